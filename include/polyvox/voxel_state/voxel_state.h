@@ -1,0 +1,92 @@
+// voxel_state.h — the Data, Head and Heap Buffers every part of Yggdrasil shares (design 4.1).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "polyvox/gpu/node_layout.h"
+#include "polyvox/yggdrasil/cl_runtime.h"
+
+namespace pv {
+
+// A slot in the Head Buffer. Typed so that a slot is never mistaken for a node index.
+struct SvoId {
+    uint32_t slot = PV_NONE;
+    bool valid() const { return slot != PV_NONE; }
+    friend bool operator==(SvoId, SvoId) = default;
+};
+
+// Zero means "the documented default" for every field.
+struct VoxelStateDesc {
+    uint32_t capacity_nodes = 0;  // default kDefaultCapacityNodes
+    uint32_t heap_sets = 0;       // default default_heap_sets(device)
+    uint32_t max_svos = 0;        // default kDefaultMaxSvos
+};
+
+inline constexpr uint32_t kDefaultCapacityNodes = 1u << 22;  // 192 MiB of nodes
+inline constexpr uint32_t kDefaultMaxSvos = 64;
+// Heap sets per compute unit: enough independent lists to keep a GPU's resident threads busy
+// (about 256 per NVIDIA SM / AMD CU in PolyVox's kernels), and a few per core on a CPU, where
+// more sets only shorten the lists without adding parallelism.
+inline constexpr uint32_t kHeapSetsPerGpuUnit = 256;
+inline constexpr uint32_t kHeapSetsPerCpuUnit = 64;
+
+uint32_t default_heap_sets(const cl::DeviceInfo& device);
+
+// All three buffers as plain host data: for the validator, tests, journals and files.
+struct VoxelStateSnapshot {
+    std::vector<pv_node> nodes;
+    std::vector<uint32_t> heads;  // PV_NONE for an unused slot
+    std::vector<pv_heap_set> heap;
+};
+
+class OutOfNodes : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+class VoxelState {
+  public:
+    VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc = {});
+
+    uint32_t capacity() const { return capacity_; }
+    uint32_t heap_sets() const { return heap_sets_; }
+    uint32_t max_svos() const { return max_svos_; }
+
+    cl_mem data_buffer() const { return data_.get(); }
+    cl_mem head_buffer() const { return heads_.get(); }
+    cl_mem heap_buffer() const { return heap_.get(); }
+    cl::Runtime& runtime() const { return runtime_; }
+
+    // Allocates the root of a new, empty SVO. Throws OutOfNodes when no node or slot is free.
+    SvoId create_svo();
+    // Frees the SVO's whole subtree and its slot.
+    void delete_svo(SvoId svo);
+    uint32_t root(SvoId svo) const;
+    std::vector<SvoId> svos() const;
+
+    // Total free nodes, read from the Heap Buffer.
+    uint64_t free_nodes() const;
+
+    VoxelStateSnapshot snapshot() const;
+    // Overwrites all three buffers; the snapshot must have this state's sizes.
+    void restore(const VoxelStateSnapshot& snapshot);
+
+  private:
+    void check_slot(SvoId svo, const char* what) const;
+
+    cl::Runtime& runtime_;
+    uint32_t capacity_;
+    uint32_t heap_sets_;
+    uint32_t max_svos_;
+    cl::Buffer data_;
+    cl::Buffer heads_;
+    cl::Buffer heap_;
+    cl::Buffer status_;
+    cl::Kernel svo_create_;
+    cl::Kernel svo_delete_;
+    std::vector<uint32_t> head_mirror_;  // host copy of the Head Buffer, kept in step by this class
+};
+
+}  // namespace pv

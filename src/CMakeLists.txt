@@ -1,0 +1,5 @@
+add_subdirectory(yggdrasil)
+add_subdirectory(voxel_state)
+add_subdirectory(render)
+add_subdirectory(xr)
+add_subdirectory(app)

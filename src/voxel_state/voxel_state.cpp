@@ -1,0 +1,121 @@
+#include "polyvox/voxel_state/voxel_state.h"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+namespace pv {
+
+uint32_t default_heap_sets(const cl::DeviceInfo& device) {
+    const uint32_t units = std::max<cl_uint>(device.compute_units, 1);
+    return units * (device.is_gpu() ? kHeapSetsPerGpuUnit : kHeapSetsPerCpuUnit);
+}
+
+VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
+    : runtime_(runtime),
+      capacity_(desc.capacity_nodes ? desc.capacity_nodes : kDefaultCapacityNodes),
+      heap_sets_(desc.heap_sets ? desc.heap_sets : default_heap_sets(runtime.device())),
+      max_svos_(desc.max_svos ? desc.max_svos : kDefaultMaxSvos) {
+    if (capacity_ == PV_NONE) throw std::invalid_argument("capacity must be below 0xFFFFFFFF nodes (PV_NONE)");
+    const uint64_t data_bytes = uint64_t{capacity_} * sizeof(pv_node);
+    if (data_bytes > runtime.device().max_alloc_bytes)
+        throw std::invalid_argument("a Data Buffer of " + std::to_string(capacity_) + " nodes (" +
+                                    std::to_string(data_bytes) + " bytes) exceeds the device's largest buffer (" +
+                                    std::to_string(runtime.device().max_alloc_bytes) + " bytes)");
+
+    data_ = runtime.buffer(data_bytes, "Data Buffer");
+    heads_ = runtime.buffer(sizeof(uint32_t) * max_svos_, "Head Buffer");
+    heap_ = runtime.buffer(sizeof(pv_heap_set) * heap_sets_, "Heap Buffer");
+    status_ = runtime.buffer(sizeof(uint32_t), "voxel state status");
+
+    cl_program program = runtime.program_from_file("voxel_state.cl");
+    cl::Kernel init_nodes = runtime.kernel(program, "heap_init_nodes");
+    cl::Kernel init_sets = runtime.kernel(program, "heap_init_sets");
+    svo_create_ = runtime.kernel(program, "svo_create");
+    svo_delete_ = runtime.kernel(program, "svo_delete");
+
+    const uint32_t first = 0;
+    cl::set_args(init_nodes.get(), data_, first, capacity_, heap_sets_);
+    runtime.run(init_nodes.get(), capacity_, "heap_init_nodes");
+    cl::set_args(init_sets.get(), heap_, first, capacity_, heap_sets_);
+    runtime.run(init_sets.get(), heap_sets_, "heap_init_sets");
+
+    head_mirror_.assign(max_svos_, PV_NONE);
+    runtime.write(heads_.get(), 0, sizeof(uint32_t) * max_svos_, head_mirror_.data());
+    runtime.finish();
+}
+
+void VoxelState::check_slot(SvoId svo, const char* what) const {
+    if (svo.slot >= max_svos_ || head_mirror_[svo.slot] == PV_NONE)
+        throw std::invalid_argument(std::string(what) + ": SVO slot " + std::to_string(svo.slot) +
+                                    " does not hold an SVO");
+}
+
+SvoId VoxelState::create_svo() {
+    const auto free_slot = std::find(head_mirror_.begin(), head_mirror_.end(), PV_NONE);
+    if (free_slot == head_mirror_.end())
+        throw OutOfNodes("all " + std::to_string(max_svos_) + " SVO slots of the Head Buffer are in use");
+    const uint32_t slot = static_cast<uint32_t>(free_slot - head_mirror_.begin());
+    cl::set_args(svo_create_.get(), data_, heap_, heads_, slot, heap_sets_, status_);
+    runtime_.run(svo_create_.get(), 1, "svo_create");
+    uint32_t status = 0;
+    runtime_.read(status_.get(), 0, sizeof status, &status);
+    if (status != 0) throw OutOfNodes("no free node for the root of a new SVO");
+    runtime_.read(heads_.get(), sizeof(uint32_t) * slot, sizeof(uint32_t), &head_mirror_[slot]);
+    return SvoId{slot};
+}
+
+void VoxelState::delete_svo(SvoId svo) {
+    check_slot(svo, "delete_svo");
+    cl::set_args(svo_delete_.get(), data_, heap_, heads_, svo.slot, heap_sets_, status_);
+    runtime_.run(svo_delete_.get(), 1, "svo_delete");
+    uint32_t status = 0;
+    runtime_.read(status_.get(), 0, sizeof status, &status);
+    if (status != 0)
+        throw std::runtime_error("svo_delete: SVO slot " + std::to_string(svo.slot) +
+                                 " is deeper than the deletion stack allows; the Voxel State needs validation");
+    head_mirror_[svo.slot] = PV_NONE;
+}
+
+uint32_t VoxelState::root(SvoId svo) const {
+    check_slot(svo, "root");
+    return head_mirror_[svo.slot];
+}
+
+std::vector<SvoId> VoxelState::svos() const {
+    std::vector<SvoId> out;
+    for (uint32_t slot = 0; slot < max_svos_; ++slot)
+        if (head_mirror_[slot] != PV_NONE) out.push_back(SvoId{slot});
+    return out;
+}
+
+uint64_t VoxelState::free_nodes() const {
+    std::vector<pv_heap_set> heap(heap_sets_);
+    runtime_.read(heap_.get(), 0, sizeof(pv_heap_set) * heap.size(), heap.data());
+    return std::accumulate(heap.begin(), heap.end(), uint64_t{0},
+                           [](uint64_t sum, const pv_heap_set& s) { return sum + s.length; });
+}
+
+VoxelStateSnapshot VoxelState::snapshot() const {
+    VoxelStateSnapshot s;
+    s.nodes.resize(capacity_);
+    s.heads.resize(max_svos_);
+    s.heap.resize(heap_sets_);
+    runtime_.read(data_.get(), 0, sizeof(pv_node) * s.nodes.size(), s.nodes.data());
+    runtime_.read(heads_.get(), 0, sizeof(uint32_t) * s.heads.size(), s.heads.data());
+    runtime_.read(heap_.get(), 0, sizeof(pv_heap_set) * s.heap.size(), s.heap.data());
+    return s;
+}
+
+void VoxelState::restore(const VoxelStateSnapshot& s) {
+    if (s.nodes.size() != capacity_ || s.heads.size() != max_svos_ || s.heap.size() != heap_sets_)
+        throw std::invalid_argument("restore: the snapshot's sizes (" + std::to_string(s.nodes.size()) + " nodes, " +
+                                    std::to_string(s.heads.size()) + " slots, " + std::to_string(s.heap.size()) +
+                                    " sets) differ from this Voxel State's");
+    runtime_.write(data_.get(), 0, sizeof(pv_node) * s.nodes.size(), s.nodes.data());
+    runtime_.write(heads_.get(), 0, sizeof(uint32_t) * s.heads.size(), s.heads.data());
+    runtime_.write(heap_.get(), 0, sizeof(pv_heap_set) * s.heap.size(), s.heap.data());
+    head_mirror_ = s.heads;
+}
+
+}  // namespace pv

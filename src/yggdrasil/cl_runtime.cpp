@@ -1,0 +1,149 @@
+#include "polyvox/yggdrasil/cl_runtime.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace pv::cl {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_data_root(const fs::path& dir) {
+    std::error_code ec;
+    return fs::is_directory(dir / "kernels", ec) && fs::is_regular_file(dir / "include/polyvox/gpu/node_layout.h", ec);
+}
+
+fs::path executable_dir() {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path() : exe.parent_path();
+}
+
+std::string build_log(cl_program program, cl_device_id device) {
+    size_t size = 0;
+    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size) != CL_SUCCESS) return {};
+    std::string log(size, '\0');
+    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, size, log.data(), nullptr) != CL_SUCCESS) return {};
+    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+    return log;
+}
+
+}  // namespace
+
+std::string data_root() {
+    std::vector<fs::path> candidates;
+    if (const char* env = std::getenv("POLYVOX_DATA_DIR")) candidates.emplace_back(env);
+    const fs::path exe_dir = executable_dir();
+    if (!exe_dir.empty()) {
+        candidates.push_back(exe_dir);
+        candidates.push_back(exe_dir / "../share/polyvox");
+    }
+    candidates.emplace_back(POLYVOX_SOURCE_DIR);
+    for (const fs::path& dir : candidates) {
+        if (!is_data_root(dir)) continue;
+        const std::string root = fs::weakly_canonical(dir).string();
+        if (root.find(' ') != std::string::npos)
+            throw std::runtime_error("PolyVox's data folder " + root +
+                                     " contains a space, which OpenCL compilers cannot take in -I; move it");
+        return root;
+    }
+    std::string tried;
+    for (const fs::path& dir : candidates) tried += " " + dir.string();
+    throw std::runtime_error("cannot find PolyVox's kernels/ and include/ folders; tried:" + tried +
+                             " (set POLYVOX_DATA_DIR to the source tree)");
+}
+
+std::string read_data_file(const std::string& relative_path) {
+    const fs::path path = fs::path(data_root()) / relative_path;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read " + path.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+Runtime::Runtime(DeviceChoice choice) : choice_(std::move(choice)) {
+    cl_int status = CL_SUCCESS;
+    const cl_context_properties properties[] = {CL_CONTEXT_PLATFORM,
+                                                reinterpret_cast<cl_context_properties>(choice_.device.platform), 0};
+    context_ = Context(clCreateContext(properties, 1, &choice_.device.device, nullptr, nullptr, &status));
+    PV_CHECK_CL_ERR("clCreateContext", status);
+    // OpenCL 1.2 entry point on purpose: it exists on every driver PolyVox targets.
+    queue_ = Queue(clCreateCommandQueue(context_.get(), choice_.device.device, 0, &status));
+    PV_CHECK_CL_ERR("clCreateCommandQueue", status);
+}
+
+Runtime Runtime::create(std::string_view preference) {
+    const std::string from_env = preference_from_environment();
+    return Runtime(choose_device(list_devices(), preference.empty() ? std::string_view(from_env) : preference));
+}
+
+cl_program Runtime::program_from_file(const std::string& relative_path, const std::string& options) {
+    return program_from_source("kernels/" + relative_path, read_data_file("kernels/" + relative_path), options);
+}
+
+cl_program Runtime::program_from_source(const std::string& name, const std::string& source,
+                                        const std::string& options) {
+    const std::string key = name + '\n' + options + '\n' + std::to_string(std::hash<std::string>{}(source));
+    if (auto found = programs_.find(key); found != programs_.end()) return found->second.get();
+
+    const std::string root = data_root();
+    // Unquoted on purpose: PoCL passes quotes through into the path. data_root() has no spaces
+    // in any layout PolyVox installs; POLYVOX_DATA_DIR with spaces is refused there.
+    const std::string all_options = "-cl-std=CL1.2 -I " + root + "/include -I " + root + "/kernels " + options;
+    const char* text = source.c_str();
+    const size_t length = source.size();
+    cl_int status = CL_SUCCESS;
+    Program program(clCreateProgramWithSource(context_.get(), 1, &text, &length, &status));
+    PV_CHECK_CL_ERR("clCreateProgramWithSource", status);
+    status = clBuildProgram(program.get(), 1, &choice_.device.device, all_options.c_str(), nullptr, nullptr);
+    if (status != CL_SUCCESS) {
+        const std::string log = build_log(program.get(), choice_.device.device);
+        throw KernelBuildError(name, log,
+                               "clBuildProgram failed with " + error_name(status) + " for " + name + "\n" + log);
+    }
+    return programs_.emplace(key, std::move(program)).first->second.get();
+}
+
+Kernel Runtime::kernel(cl_program program, const char* name) const {
+    cl_int status = CL_SUCCESS;
+    Kernel kernel(clCreateKernel(program, name, &status));
+    PV_CHECK_CL_ERR((std::string("clCreateKernel(") + name + ")").c_str(), status);
+    return kernel;
+}
+
+Buffer Runtime::buffer(size_t bytes, const char* what, cl_mem_flags flags) const {
+    cl_int status = CL_SUCCESS;
+    Buffer buffer(clCreateBuffer(context_.get(), flags, bytes, nullptr, &status));
+    if (status != CL_SUCCESS)
+        throw_cl_error((std::string("clCreateBuffer(") + what + ", " + std::to_string(bytes) + " bytes)").c_str(),
+                       status, __FILE__, __LINE__);
+    return buffer;
+}
+
+void Runtime::run(cl_kernel kernel, size_t global_size, const char* name) const {
+    if (global_size == 0) return;
+    const cl_int status = clEnqueueNDRangeKernel(queue_.get(), kernel, 1, nullptr, &global_size, nullptr, 0,
+                                                 nullptr, nullptr);
+    if (status != CL_SUCCESS)
+        throw_cl_error((std::string("clEnqueueNDRangeKernel(") + name + ")").c_str(), status, __FILE__, __LINE__);
+}
+
+void Runtime::finish() const { PV_CHECK_CL(clFinish(queue_.get())); }
+
+void Runtime::write(cl_mem buffer, size_t offset, size_t bytes, const void* data) const {
+    if (bytes == 0) return;
+    PV_CHECK_CL(clEnqueueWriteBuffer(queue_.get(), buffer, CL_TRUE, offset, bytes, data, 0, nullptr, nullptr));
+}
+
+void Runtime::read(cl_mem buffer, size_t offset, size_t bytes, void* data) const {
+    if (bytes == 0) return;
+    PV_CHECK_CL(clEnqueueReadBuffer(queue_.get(), buffer, CL_TRUE, offset, bytes, data, 0, nullptr, nullptr));
+}
+
+}  // namespace pv::cl

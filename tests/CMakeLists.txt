@@ -1,0 +1,28 @@
+# Tests, one folder per kind, each labelled for ctest -L: unit (host only), kernels (OpenCL on
+# PoCL), render (OpenGL on llvmpipe), xr. Device tests fail, never skip, when the device is missing.
+
+set(POLYVOX_POCL_CACHE "${CMAKE_BINARY_DIR}/pocl-cache")
+
+# polyvox_add_test(NAME n LABEL l SOURCES s... LIBS t...)
+function(polyvox_add_test)
+  cmake_parse_arguments(ARG "" "NAME;LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main polyvox_warnings)
+  target_compile_definitions(${ARG_NAME} PRIVATE POLYVOX_SOURCE_DIR="${POLYVOX_SOURCE_DIR}")
+  add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+  set_tests_properties(${ARG_NAME} PROPERTIES LABELS ${ARG_LABEL}
+                       ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}")
+endfunction()
+
+add_library(polyvox_test_support STATIC support/test_runtime.cpp)
+target_include_directories(polyvox_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(polyvox_test_support PRIVATE POLYVOX_SOURCE_DIR="${POLYVOX_SOURCE_DIR}")
+target_link_libraries(polyvox_test_support PUBLIC polyvox_voxel_state GTest::gtest)
+
+add_subdirectory(unit)
+add_subdirectory(kernels)
+add_subdirectory(render)
+add_subdirectory(xr)
+if(POLYVOX_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

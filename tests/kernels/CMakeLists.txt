@@ -1,0 +1,7 @@
+set(KERNEL_TEST_LIBS polyvox_voxel_state polyvox_test_support)
+polyvox_add_test(NAME layout_agreement_test LABEL kernels SOURCES layout_agreement_test.cpp LIBS ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME heap_init_test LABEL kernels SOURCES heap_init_test.cpp LIBS ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME heap_alloc_test LABEL kernels SOURCES heap_alloc_test.cpp LIBS ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME svo_lifecycle_test LABEL kernels SOURCES svo_lifecycle_test.cpp LIBS ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME validator_device_test LABEL kernels SOURCES validator_device_test.cpp LIBS ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME program_build_test LABEL kernels SOURCES program_build_test.cpp LIBS ${KERNEL_TEST_LIBS})
