@@ -11,10 +11,10 @@
 
 /* Set s owns the contiguous run [start(s), start(s) + length(s)) of the threaded range; the first
  * `count % sets` sets get one node more, so lengths differ by at most one. */
-inline uint pv_init_length(uint set, uint count, uint sets) {
+PV_INLINE uint pv_init_length(uint set, uint count, uint sets) {
     return count / sets + (set < count % sets ? 1u : 0u);
 }
-inline uint pv_init_start(uint set, uint count, uint sets) {
+PV_INLINE uint pv_init_start(uint set, uint count, uint sets) {
     return set * (count / sets) + min(set, count % sets);
 }
 
@@ -64,6 +64,7 @@ kernel void heap_init_sets(global pv_heap_set* heap, uint first, uint count, uin
  * longest set rather than always set 0. status[0]: 0 = created, 1 = no free node. */
 kernel void svo_create(global pv_node* nodes, global pv_heap_set* heap, global uint* heads, uint slot,
                        uint sets, global uint* status) {
+    if (get_global_id(0) != 0) return;
     uint best = 0u;
     for (uint s = 1u; s < sets; ++s)
         if (heap[s].length > heap[best].length) best = s;
@@ -83,6 +84,7 @@ kernel void svo_create(global pv_node* nodes, global pv_heap_set* heap, global u
 #define PV_DELETE_STACK 512
 kernel void svo_delete(global pv_node* nodes, global pv_heap_set* heap, global uint* heads, uint slot,
                        uint sets, global uint* status) {
+    if (get_global_id(0) != 0) return;
     uint stack[PV_DELETE_STACK];
     int top = 0;
     const uint root = heads[slot];

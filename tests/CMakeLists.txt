@@ -1,7 +1,8 @@
 # Tests, one folder per kind, each labelled for ctest -L: unit (host only), kernels (OpenCL on
 # PoCL), render (OpenGL on llvmpipe), xr. Device tests fail, never skip, when the device is missing.
 
-set(POLYVOX_POCL_CACHE "${CMAKE_BINARY_DIR}/pocl-cache")
+# One PoCL kernel cache for every preset and for scripts/test (which sets the same folder).
+set(POLYVOX_POCL_CACHE "${PROJECT_SOURCE_DIR}/build/pocl-cache")
 
 # polyvox_add_test(NAME n LABEL l SOURCES s... LIBS t...)
 function(polyvox_add_test)

@@ -41,6 +41,7 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
     runtime.run(init_sets.get(), heap_sets_, "heap_init_sets");
 
     head_mirror_.assign(max_svos_, PV_NONE);
+    depths_.assign(max_svos_, PV_DEFAULT_DEPTH);
     runtime.write(heads_.get(), 0, sizeof(uint32_t) * max_svos_, head_mirror_.data());
     runtime.finish();
 }
@@ -51,7 +52,10 @@ void VoxelState::check_slot(SvoId svo, const char* what) const {
                                     " does not hold an SVO");
 }
 
-SvoId VoxelState::create_svo() {
+SvoId VoxelState::create_svo(uint32_t depth) {
+    if (depth < PV_MIN_DEPTH || depth > PV_MAX_DEPTH)
+        throw std::invalid_argument("SVO depth " + std::to_string(depth) + " is outside " +
+                                    std::to_string(PV_MIN_DEPTH) + ".." + std::to_string(PV_MAX_DEPTH));
     const auto free_slot = std::find(head_mirror_.begin(), head_mirror_.end(), PV_NONE);
     if (free_slot == head_mirror_.end())
         throw OutOfNodes("all " + std::to_string(max_svos_) + " SVO slots of the Head Buffer are in use");
@@ -62,6 +66,7 @@ SvoId VoxelState::create_svo() {
     runtime_.read(status_.get(), 0, sizeof status, &status);
     if (status != 0) throw OutOfNodes("no free node for the root of a new SVO");
     runtime_.read(heads_.get(), sizeof(uint32_t) * slot, sizeof(uint32_t), &head_mirror_[slot]);
+    depths_[slot] = depth;
     return SvoId{slot};
 }
 
@@ -80,6 +85,11 @@ void VoxelState::delete_svo(SvoId svo) {
 uint32_t VoxelState::root(SvoId svo) const {
     check_slot(svo, "root");
     return head_mirror_[svo.slot];
+}
+
+uint32_t VoxelState::depth(SvoId svo) const {
+    check_slot(svo, "depth");
+    return depths_[svo.slot];
 }
 
 std::vector<SvoId> VoxelState::svos() const {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -128,7 +129,12 @@ Buffer Runtime::buffer(size_t bytes, const char* what, cl_mem_flags flags) const
 
 void Runtime::run(cl_kernel kernel, size_t global_size, const char* name) const {
     if (global_size == 0) return;
-    const cl_int status = clEnqueueNDRangeKernel(queue_.get(), kernel, 1, nullptr, &global_size, nullptr, 0,
+    // One fixed work-group size, and the global size rounded up to it (kernels ignore the extra
+    // work items): PoCL compiles a kernel anew for every work-group size it sees, and letting the
+    // driver pick one per global size would recompile on almost every launch.
+    const size_t local = std::min<size_t>(kWorkGroupSize, choice_.device.max_work_group_size);
+    const size_t global = (global_size + local - 1) / local * local;
+    const cl_int status = clEnqueueNDRangeKernel(queue_.get(), kernel, 1, nullptr, &global, &local, 0,
                                                  nullptr, nullptr);
     if (status != CL_SUCCESS)
         throw_cl_error((std::string("clEnqueueNDRangeKernel(") + name + ")").c_str(), status, __FILE__, __LINE__);

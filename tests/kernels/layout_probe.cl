@@ -4,6 +4,7 @@
 #define PV_OFFSET(type, field) ((uint)((size_t) & (((type*)0)->field)))
 
 kernel void layout_probe(global uint* out) {
+    if (get_global_id(0) != 0) return;
     out[0] = (uint)sizeof(pv_node);
     out[1] = PV_OFFSET(pv_node, meta);
     out[2] = PV_OFFSET(pv_node, surface);

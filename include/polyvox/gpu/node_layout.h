@@ -40,6 +40,12 @@ typedef uint32_t pv_u32;
 /* Saved files depend on this layout: bump it whenever a byte below changes meaning. */
 #define PV_FORMAT_VERSION 1u
 
+/* SVO depths: an SVO of depth D spans 2^D leaf voxels a side; 2^20 keeps every voxel
+ * coordinate exact in a float. */
+#define PV_MIN_DEPTH 1u
+#define PV_MAX_DEPTH 20u
+#define PV_DEFAULT_DEPTH 10u
+
 /* Meta (byte 0) says how a node's attributes are to be read. See docs/voxel-format.md. */
 #define PV_META_EMPTY 0u   /* no material anywhere in the node's cube                    */
 #define PV_META_SOLID 1u   /* the whole cube is material of one colour (leaf or collapsed) */

@@ -59,11 +59,13 @@ class VoxelState {
     cl_mem heap_buffer() const { return heap_.get(); }
     cl::Runtime& runtime() const { return runtime_; }
 
-    // Allocates the root of a new, empty SVO. Throws OutOfNodes when no node or slot is free.
-    SvoId create_svo();
+    // Allocates the root of a new, empty SVO of the given maximum depth (PV_MIN_DEPTH..PV_MAX_DEPTH,
+    // default PV_DEFAULT_DEPTH). Throws OutOfNodes when no node or slot is free.
+    SvoId create_svo(uint32_t depth = PV_DEFAULT_DEPTH);
     // Frees the SVO's whole subtree and its slot.
     void delete_svo(SvoId svo);
     uint32_t root(SvoId svo) const;
+    uint32_t depth(SvoId svo) const;
     std::vector<SvoId> svos() const;
 
     // Total free nodes, read from the Heap Buffer.
@@ -87,6 +89,7 @@ class VoxelState {
     cl::Kernel svo_create_;
     cl::Kernel svo_delete_;
     std::vector<uint32_t> head_mirror_;  // host copy of the Head Buffer, kept in step by this class
+    std::vector<uint32_t> depths_;       // per slot; the SVO's maximum depth
 };
 
 }  // namespace pv

@@ -54,8 +54,11 @@ class Runtime {
     Kernel kernel(cl_program program, const char* name) const;
     Buffer buffer(size_t bytes, const char* what, cl_mem_flags flags = CL_MEM_READ_WRITE) const;
 
-    // One-dimensional launch; global 0 is a no-op. The kernel's name goes into any error.
+    // One-dimensional launch of at least `global_size` work items, in groups of kWorkGroupSize:
+    // every kernel must ignore work items at or past the size it was asked for. Global 0 is a
+    // no-op. The kernel's name goes into any error.
     void run(cl_kernel kernel, size_t global_size, const char* name) const;
+    static constexpr size_t kWorkGroupSize = 64;
     void finish() const;
 
     void write(cl_mem buffer, size_t offset, size_t bytes, const void* data) const;

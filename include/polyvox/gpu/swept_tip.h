@@ -1,0 +1,226 @@
+/*
+ * swept_tip.h — the brush tip swept along a stroke segment, as geometry shared by the kernels and
+ * the CPU reference (one implementation, so both agree on every voxel).
+ *
+ * The tip is an ellipsoid or a box with half extents S, rotated by R, centred on p(t) = p0 + t (p1 - p0).
+ * Mapping a point by (R S)^-1 turns the tip into the unit ball (or the cube [-1, 1]^3), and the
+ * swept tip into the set of points within distance 1 (ellipsoid) or Chebyshev distance 1 (box)
+ * of the mapped segment. Both swept shapes are convex, so a cube whose eight corners are inside
+ * is inside.
+ *
+ * Functions:
+ *   pv_stroke_prepare        derive to_tip, ab, bounds and scale from the given fields
+ *   pv_swept_contains        is an SVO-space point inside the swept tip?
+ *   pv_swept_contains_cube   is a whole cube inside? (all corners)
+ *   pv_swept_may_touch       may a cube (grown by a margin) meet the swept tip? (conservative)
+ *   pv_swept_surface         approximate signed distance (voxels, < 0 inside) and outward normal
+ */
+#ifndef POLYVOX_GPU_SWEPT_TIP_H
+#define POLYVOX_GPU_SWEPT_TIP_H
+
+#include "polyvox/gpu/stroke.h"
+
+/* pv_stroke_prepare results */
+#define PV_STROKE_OK 0
+#define PV_STROKE_NOT_FINITE 1      /* a NaN or infinite coordinate, extent, quaternion or weight */
+#define PV_STROKE_BAD_EXTENT 2      /* an extent <= 0 */
+#define PV_STROKE_BAD_QUATERNION 3  /* a quaternion too far from unit length (|q| outside 0.5..2) */
+#define PV_STROKE_BAD_SHAPE 4
+#define PV_STROKE_BAD_DEPTH 5
+
+PV_INLINE float pv_clampf(float v, float lo, float hi) { return PV_FMIN(PV_FMAX(v, lo), hi); }
+
+/* Point (x, y, z) relative to p0, mapped into tip space. */
+PV_INLINE void pv_to_tip(const pv_stroke* s, float x, float y, float z, float u[3]) {
+    const float dx = x - s->p0[0], dy = y - s->p0[1], dz = z - s->p0[2];
+    for (int r = 0; r < 3; ++r) u[r] = s->to_tip[r][0] * dx + s->to_tip[r][1] * dy + s->to_tip[r][2] * dz;
+}
+
+/* The segment parameter of the point of the mapped segment nearest to u. */
+PV_INLINE float pv_nearest_t(const pv_stroke* s, const float u[3]) {
+    if (s->ab[3] <= 0.0f) return 0.0f;
+    const float along = u[0] * s->ab[0] + u[1] * s->ab[1] + u[2] * s->ab[2];
+    return pv_clampf(along / s->ab[3], 0.0f, 1.0f);
+}
+
+PV_INLINE int pv_box_contains_tip_point(const pv_stroke* s, const float u[3]) {
+    float lo = 0.0f, hi = 1.0f;
+    for (int k = 0; k < 3; ++k) {
+        const float d = s->ab[k];
+        if (d == 0.0f) {
+            if (PV_FABS(u[k]) > 1.0f) return 0;
+            continue;
+        }
+        float t0 = (u[k] - 1.0f) / d, t1 = (u[k] + 1.0f) / d;
+        if (t0 > t1) {
+            const float tmp = t0;
+            t0 = t1;
+            t1 = tmp;
+        }
+        lo = PV_FMAX(lo, t0);
+        hi = PV_FMIN(hi, t1);
+    }
+    return lo <= hi;
+}
+
+PV_INLINE int pv_swept_contains(const pv_stroke* s, float x, float y, float z) {
+    if (!(s->scale[3] > 0.0f)) return 0; /* weight 0: the tip has no size */
+    float u[3];
+    pv_to_tip(s, x, y, z, u);
+    if (s->shape == PV_TIP_BOX) return pv_box_contains_tip_point(s, u);
+    const float t = pv_nearest_t(s, u);
+    const float gx = u[0] - t * s->ab[0], gy = u[1] - t * s->ab[1], gz = u[2] - t * s->ab[2];
+    return gx * gx + gy * gy + gz * gz <= 1.0f;
+}
+
+PV_INLINE int pv_swept_contains_cube(const pv_stroke* s, float x0, float y0, float z0, float size) {
+    for (int c = 0; c < 8; ++c)
+        if (!pv_swept_contains(s, x0 + ((c & 1) ? size : 0.0f), y0 + ((c & 2) ? size : 0.0f),
+                               z0 + ((c & 4) ? size : 0.0f)))
+            return 0;
+    return 1;
+}
+
+/* Conservative: 0 only when no point of the cube [x0, x0 + size)^3 grown by `margin` can be inside. */
+PV_INLINE int pv_swept_may_touch(const pv_stroke* s, float x0, float y0, float z0, float size, float margin) {
+    if (x0 - margin > s->bounds_max[0] || x0 + size + margin < s->bounds_min[0]) return 0;
+    if (y0 - margin > s->bounds_max[1] || y0 + size + margin < s->bounds_min[1]) return 0;
+    if (z0 - margin > s->bounds_max[2] || z0 + size + margin < s->bounds_min[2]) return 0;
+    const float half_size = 0.5f * size;
+    float u[3];
+    pv_to_tip(s, x0 + half_size, y0 + half_size, z0 + half_size, u);
+    const float t = pv_nearest_t(s, u);
+    const float gx = u[0] - t * s->ab[0], gy = u[1] - t * s->ab[1], gz = u[2] - t * s->ab[2];
+    /* The cube lies within radius half*sqrt(3) + margin of its centre; (R S)^-1 stretches lengths by
+     * at most 1 / smallest half extent. The box tip lies within radius sqrt(3) in tip space. */
+    const float reach = (half_size * 1.7320508f + margin) / s->scale[3] + (s->shape == PV_TIP_BOX ? 1.7320508f : 1.0f);
+    return gx * gx + gy * gy + gz * gz <= reach * reach * 1.0001f;
+}
+
+/* Approximate signed distance from (x, y, z) to the swept tip's surface, in voxels (< 0 inside),
+ * and the outward unit normal there. Returns 0 where the normal is undefined (on the tip's axis). */
+PV_INLINE int pv_swept_surface(const pv_stroke* s, float x, float y, float z, float* distance, float normal[3]) {
+    float u[3];
+    pv_to_tip(s, x, y, z, u);
+    const float t = pv_nearest_t(s, u);
+    float g[3] = {u[0] - t * s->ab[0], u[1] - t * s->ab[1], u[2] - t * s->ab[2]};
+    float grad[3];
+    float tip_distance;
+    if (s->shape == PV_TIP_BOX) {
+        float q[3], outside = 0.0f, inside = -1e30f;
+        int axis = 0;
+        for (int k = 0; k < 3; ++k) {
+            q[k] = PV_FABS(g[k]) - 1.0f;
+            outside += PV_FMAX(q[k], 0.0f) * PV_FMAX(q[k], 0.0f);
+            if (q[k] > inside) {
+                inside = q[k];
+                axis = k;
+            }
+        }
+        if (outside > 0.0f) {
+            const float len = PV_SQRT(outside);
+            tip_distance = len;
+            for (int k = 0; k < 3; ++k) grad[k] = (g[k] < 0.0f ? -1.0f : 1.0f) * PV_FMAX(q[k], 0.0f) / len;
+        } else {
+            tip_distance = inside;
+            for (int k = 0; k < 3; ++k) grad[k] = 0.0f;
+            grad[axis] = g[axis] < 0.0f ? -1.0f : 1.0f;
+        }
+    } else {
+        const float r = PV_SQRT(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        if (r <= 1e-6f) {
+            *distance = -s->scale[3];
+            normal[0] = normal[1] = normal[2] = 0.0f;
+            return 0;
+        }
+        tip_distance = r - 1.0f;
+        for (int k = 0; k < 3; ++k) grad[k] = g[k] / r;
+    }
+    /* Gradient in SVO space is to_tip^T grad; its length converts tip-space distance to voxels. */
+    float n[3];
+    for (int c = 0; c < 3; ++c)
+        n[c] = s->to_tip[0][c] * grad[0] + s->to_tip[1][c] * grad[1] + s->to_tip[2][c] * grad[2];
+    const float len = PV_SQRT(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (len <= 0.0f) {
+        *distance = 0.0f;
+        normal[0] = normal[1] = normal[2] = 0.0f;
+        return 0;
+    }
+    for (int c = 0; c < 3; ++c) normal[c] = n[c] / len;
+    *distance = tip_distance / len;
+    return 1;
+}
+
+/* Rotation matrix of a unit quaternion (x, y, z, w): column c is the image of axis c. */
+PV_INLINE void pv_quat_matrix(const float q[4], float m[3][3]) {
+    const float x = q[0], y = q[1], z = q[2], w = q[3];
+    m[0][0] = 1.0f - 2.0f * (y * y + z * z);
+    m[0][1] = 2.0f * (x * y - z * w);
+    m[0][2] = 2.0f * (x * z + y * w);
+    m[1][0] = 2.0f * (x * y + z * w);
+    m[1][1] = 1.0f - 2.0f * (x * x + z * z);
+    m[1][2] = 2.0f * (y * z - x * w);
+    m[2][0] = 2.0f * (x * z - y * w);
+    m[2][1] = 2.0f * (y * z + x * w);
+    m[2][2] = 1.0f - 2.0f * (x * x + y * y);
+}
+
+/* Validates the given fields and derives the rest. Clamps weight to 0..1 and normalises the
+ * quaternion (documented in docs/tools.md). `weight_scales_tip`: the tip's extents are multiplied
+ * by the weight (add, remove); otherwise the weight is left for the tool to use as strength. */
+PV_INLINE int pv_stroke_prepare(pv_stroke* s, int weight_scales_tip) {
+    for (int k = 0; k < 4; ++k) {
+        if (!PV_ISFINITE(s->p0[k]) || !PV_ISFINITE(s->p1[k]) || !PV_ISFINITE(s->extent[k]) ||
+            !PV_ISFINITE(s->orientation[k]) || !PV_ISFINITE(s->colour[k]) || !PV_ISFINITE(s->params[k]))
+            return PV_STROKE_NOT_FINITE;
+    }
+    if (!PV_ISFINITE(s->weight) || !PV_ISFINITE(s->speed)) return PV_STROKE_NOT_FINITE;
+    if (!(s->extent[0] > 0.0f) || !(s->extent[1] > 0.0f) || !(s->extent[2] > 0.0f)) return PV_STROKE_BAD_EXTENT;
+    if (s->shape != PV_TIP_ELLIPSOID && s->shape != PV_TIP_BOX) return PV_STROKE_BAD_SHAPE;
+    if (s->depth < PV_MIN_DEPTH || s->depth > PV_MAX_DEPTH) return PV_STROKE_BAD_DEPTH;
+    const float qq = s->orientation[0] * s->orientation[0] + s->orientation[1] * s->orientation[1] +
+                     s->orientation[2] * s->orientation[2] + s->orientation[3] * s->orientation[3];
+    if (!(qq >= 0.25f && qq <= 4.0f)) return PV_STROKE_BAD_QUATERNION;
+    const float qn = PV_SQRT(qq);
+    for (int k = 0; k < 4; ++k) s->orientation[k] /= qn;
+    s->weight = pv_clampf(s->weight, 0.0f, 1.0f);
+    for (int k = 0; k < 4; ++k) s->colour[k] = pv_clampf(s->colour[k], 0.0f, 1.0f);
+
+    const float w = weight_scales_tip ? s->weight : 1.0f;
+    for (int k = 0; k < 3; ++k) s->scale[k] = 0.5f * s->extent[k] * w;
+    s->scale[3] = PV_FMIN(s->scale[0], PV_FMIN(s->scale[1], s->scale[2]));
+
+    float m[3][3];
+    pv_quat_matrix(s->orientation, m);
+    /* (R S)^-1 = S^-1 R^T: row r is column r of R divided by the r-th half extent. A weight of
+     * zero leaves a tip of size zero: to_tip is zeroed and bounds are empty, so nothing changes. */
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) s->to_tip[r][c] = s->scale[r] > 0.0f ? m[c][r] / s->scale[r] : 0.0f;
+    for (int r = 0; r < 3; ++r) s->to_tip[r][3] = 0.0f;
+    s->a[0] = s->a[1] = s->a[2] = s->a[3] = 0.0f;
+    float d[3] = {s->p1[0] - s->p0[0], s->p1[1] - s->p0[1], s->p1[2] - s->p0[2]};
+    for (int r = 0; r < 3; ++r) s->ab[r] = s->to_tip[r][0] * d[0] + s->to_tip[r][1] * d[1] + s->to_tip[r][2] * d[2];
+    s->ab[3] = s->ab[0] * s->ab[0] + s->ab[1] * s->ab[1] + s->ab[2] * s->ab[2];
+
+    for (int i = 0; i < 3; ++i) {
+        float reach = 0.0f;
+        for (int j = 0; j < 3; ++j) {
+            const float mij = m[i][j] * s->scale[j];
+            reach += s->shape == PV_TIP_BOX ? PV_FABS(mij) : mij * mij;
+        }
+        if (s->shape != PV_TIP_BOX) reach = PV_SQRT(reach);
+        s->bounds_min[i] = PV_FMIN(s->p0[i], s->p1[i]) - reach;
+        s->bounds_max[i] = PV_FMAX(s->p0[i], s->p1[i]) + reach;
+    }
+    s->bounds_min[3] = s->bounds_max[3] = 0.0f;
+    if (s->scale[3] <= 0.0f) {
+        /* An empty tip: bounds that no cube meets. */
+        for (int i = 0; i < 3; ++i) {
+            s->bounds_min[i] = 1.0f;
+            s->bounds_max[i] = -1.0f;
+        }
+    }
+    return PV_STROKE_OK;
+}
+
+#endif /* POLYVOX_GPU_SWEPT_TIP_H */

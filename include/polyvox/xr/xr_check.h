@@ -1,0 +1,31 @@
+#pragma once
+
+#include <openxr/openxr.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace pv::xr {
+
+// The enum's name ("XR_ERROR_RUNTIME_UNAVAILABLE"), or "XrResult(<n>)" for values this header's
+// OpenXR version does not know. Needs no XrInstance, unlike xrResultToString, so it also works
+// when xrCreateInstance itself failed.
+std::string result_name(XrResult result);
+
+// Carries the XrResult so callers can tell "no runtime" from real failures without parsing text.
+class XrError : public std::runtime_error {
+public:
+    XrError(XrResult result, const std::string& message) : std::runtime_error(message), result_(result) {}
+    XrResult result() const noexcept { return result_; }
+
+private:
+    XrResult result_;
+};
+
+// Throws XrError naming the call, its result and where it was made, when `result` is a failure.
+// Success codes (XR_SESSION_LOSS_PENDING, XR_TIMEOUT_EXPIRED...) are returned for the caller to act on.
+XrResult check_xr(XrResult result, const char* call_text, const char* file, int line);
+
+}  // namespace pv::xr
+
+#define PV_CHECK_XR(call) ::pv::xr::check_xr((call), #call, __FILE__, __LINE__)

@@ -1,0 +1,96 @@
+// reference_tools.h — a plain C++ model of one SVO's leaf voxels and the built-in tools, for property
+// tests against the Tool Executer and for benchmarks.
+//
+// Geometry and colour come only from the shared headers (swept_tip.h, surface.h), so the model and
+// the kernels agree on every voxel. Leaf voxel (i, j, k), 0 <= i, j, k < 2^depth, has its centre at
+// (i + 0.5, j + 0.5, k + 0.5) and is "inside" a stroke when pv_swept_contains() says so there.
+//
+//   add     every inside voxel becomes filled with pv_pack_rgba8(colour), overwriting it
+//   remove  every inside voxel becomes empty
+//   paint   every inside, filled voxel gets pv_blend_rgba8(old, pv_pack_rgba8(colour), weight)
+//   smooth  on the state before the stroke: for each inside voxel v, N = its 3x3x3 neighbourhood
+//           (v included; outside the grid is empty), count = filled voxels of N. count >= 14:
+//           v = pv_blend_rgba8(v filled ? old : avg, avg, weight), avg per channel
+//           = (sum over filled voxels of N + count / 2) / count; otherwise v becomes empty.
+//
+// add and remove scale the tip by the weight (WeightMode::kScalesTip); paint and smooth use it as
+// strength (WeightMode::kStrength).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "polyvox/gpu/stroke.h"
+#include "polyvox/yggdrasil/tool_executer.h"
+
+namespace pv::reference {
+
+struct VoxelKey {
+    uint32_t i = 0, j = 0, k = 0;
+    friend bool operator==(const VoxelKey&, const VoxelKey&) = default;
+    friend auto operator<=>(const VoxelKey&, const VoxelKey&) = default;  // (i, j, k) order
+};
+
+struct VoxelKeyHash {
+    size_t operator()(const VoxelKey& key) const noexcept;
+};
+
+struct Voxel {
+    uint32_t rgba = 0;  // RGBA8, R in the lowest byte (surface.h)
+    friend bool operator==(const Voxel&, const Voxel&) = default;
+};
+
+// One filled voxel, for sorted listings and comparisons.
+struct ReferenceVoxel {
+    uint32_t i = 0, j = 0, k = 0;
+    uint32_t rgba = 0;
+    friend bool operator==(const ReferenceVoxel&, const ReferenceVoxel&) = default;
+    friend auto operator<=>(const ReferenceVoxel&, const ReferenceVoxel&) = default;
+};
+
+// The weight mode of a built-in tool, or nullopt for a name that is none of them.
+std::optional<WeightMode> tool_weight_mode(const std::string& tool);
+
+// What one apply() did.
+struct ReferenceStats {
+    uint64_t visited = 0;  // voxel centres tested (the stroke's bounds clipped to the grid)
+    uint64_t inside = 0;   // of those, inside the swept tip
+    uint64_t written = 0;  // voxels whose state or colour the tool set (inside voxels it acts on)
+};
+
+class ReferenceSvo {
+  public:
+    // depth: PV_MIN_DEPTH..PV_MAX_DEPTH, else std::invalid_argument.
+    explicit ReferenceSvo(uint32_t depth);
+
+    uint32_t depth() const { return depth_; }
+    uint32_t side() const { return 1u << depth_; }  // voxels along each axis
+
+    // Applies a built-in tool ("add", "remove", "paint", "smooth") to the stroke, whose given
+    // fields are filled; root and depth are set here and prepare_stroke() derives the rest with the
+    // tool's weight mode. Throws StrokeError for an unknown tool or a refused stroke, before
+    // anything changed.
+    ReferenceStats apply(const std::string& tool, pv_stroke stroke);
+
+    const std::unordered_map<VoxelKey, Voxel, VoxelKeyHash>& voxels() const { return voxels_; }
+    size_t size() const { return voxels_.size(); }
+    // Every filled voxel, sorted by (i, j, k).
+    std::vector<ReferenceVoxel> sorted_voxels() const;
+
+    // Direct access, for setting up tests. Keys outside the grid throw std::out_of_range.
+    std::optional<uint32_t> get(uint32_t i, uint32_t j, uint32_t k) const;
+    void set(uint32_t i, uint32_t j, uint32_t k, uint32_t rgba);
+    void erase(uint32_t i, uint32_t j, uint32_t k);
+    void clear() { voxels_.clear(); }
+
+  private:
+    void check_key(uint32_t i, uint32_t j, uint32_t k) const;
+
+    uint32_t depth_;
+    std::unordered_map<VoxelKey, Voxel, VoxelKeyHash> voxels_;
+};
+
+}  // namespace pv::reference

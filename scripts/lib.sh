@@ -1,0 +1,40 @@
+# shellcheck shell=bash disable=SC2034  # variables are used by the scripts that source this
+# Shared helpers for scripts/*; sourced, not run.
+
+# The repository root, whatever the caller's cwd.
+PV_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+PV_PRESET="${POLYVOX_PRESET:-release}"
+PV_BUILD_DIR="$PV_ROOT/build/$PV_PRESET"
+PV_JOBS="${POLYVOX_JOBS:-$(nproc)}"
+
+pv_log() {
+    if [[ -t 2 ]]; then
+        printf '\033[1m[%s]\033[0m %s\n' "$(basename "$0")" "$*" >&2
+    else
+        printf '[%s] %s\n' "$(basename "$0")" "$*" >&2
+    fi
+}
+pv_die() { pv_log "error: $*"; exit 1; }
+
+# Package names from scripts/packages.txt, comments and blank lines dropped.
+pv_packages() { sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' "$PV_ROOT/scripts/packages.txt"; }
+
+pv_as_root() {
+    if [[ $(id -u) -eq 0 ]]; then
+        "$@"
+    elif command -v sudo >/dev/null; then
+        sudo "$@"
+    else
+        pv_die "need root or sudo to run: $*"
+    fi
+}
+
+pv_build() {
+    cmake --build --preset "$PV_PRESET" -j"$PV_JOBS"
+}
+
+# PoCL compiles kernels to native code on first use; a shared cache makes later runs fast.
+pv_export_pocl_cache() {
+    export POCL_CACHE_DIR="$PV_ROOT/build/pocl-cache"
+    mkdir -p "$POCL_CACHE_DIR"
+}

@@ -1,0 +1,166 @@
+// reference_tools.cpp — the CPU reference of the built-in tools (reference_tools.h).
+#include "polyvox/yggdrasil/reference_tools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "polyvox/gpu/surface.h"
+#include "polyvox/gpu/swept_tip.h"
+
+namespace pv::reference {
+namespace {
+
+// Voxel index range [lo, hi] along one axis whose centres may be inside, clipped to the grid. The
+// range is one voxel wider than the prepared bounds on each side, so the result never depends on
+// how the bounds were rounded: which voxels change is decided by pv_swept_contains() alone.
+struct AxisRange {
+    int64_t lo, hi;
+    bool empty() const { return lo > hi; }
+};
+
+AxisRange axis_range(float bmin, float bmax, uint32_t side) {
+    if (!(bmin <= bmax)) return {0, -1};  // the empty bounds of a weight-0 tip
+    const double top = static_cast<double>(side) - 1.0;
+    const double lo = std::clamp(std::ceil(static_cast<double>(bmin) - 1.5), 0.0, top + 1.0);
+    const double hi = std::clamp(std::floor(static_cast<double>(bmax) + 0.5), -1.0, top);
+    return {static_cast<int64_t>(lo), static_cast<int64_t>(hi)};
+}
+
+float centre(int64_t index) { return static_cast<float>(index) + 0.5f; }
+
+uint32_t u32(int64_t v) { return static_cast<uint32_t>(v); }
+
+}  // namespace
+
+size_t VoxelKeyHash::operator()(const VoxelKey& key) const noexcept {
+    // splitmix64's finaliser over the three 20-bit coordinates.
+    uint64_t x = (static_cast<uint64_t>(key.i) << 42) ^ (static_cast<uint64_t>(key.j) << 21) ^ key.k;
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ull;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    return static_cast<size_t>(x);
+}
+
+std::optional<WeightMode> tool_weight_mode(const std::string& tool) {
+    if (tool == "add" || tool == "remove") return WeightMode::kScalesTip;
+    if (tool == "paint" || tool == "smooth") return WeightMode::kStrength;
+    return std::nullopt;
+}
+
+ReferenceSvo::ReferenceSvo(uint32_t depth) : depth_(depth) {
+    if (depth < PV_MIN_DEPTH || depth > PV_MAX_DEPTH)
+        throw std::invalid_argument("ReferenceSvo depth " + std::to_string(depth) + " is outside " +
+                                    std::to_string(PV_MIN_DEPTH) + ".." + std::to_string(PV_MAX_DEPTH));
+}
+
+void ReferenceSvo::check_key(uint32_t i, uint32_t j, uint32_t k) const {
+    if (i >= side() || j >= side() || k >= side())
+        throw std::out_of_range("voxel (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+                                std::to_string(k) + ") is outside the grid of side " + std::to_string(side()));
+}
+
+std::optional<uint32_t> ReferenceSvo::get(uint32_t i, uint32_t j, uint32_t k) const {
+    check_key(i, j, k);
+    const auto it = voxels_.find(VoxelKey{i, j, k});
+    if (it == voxels_.end()) return std::nullopt;
+    return it->second.rgba;
+}
+
+void ReferenceSvo::set(uint32_t i, uint32_t j, uint32_t k, uint32_t rgba) {
+    check_key(i, j, k);
+    voxels_[VoxelKey{i, j, k}] = Voxel{rgba};
+}
+
+void ReferenceSvo::erase(uint32_t i, uint32_t j, uint32_t k) {
+    check_key(i, j, k);
+    voxels_.erase(VoxelKey{i, j, k});
+}
+
+std::vector<ReferenceVoxel> ReferenceSvo::sorted_voxels() const {
+    std::vector<ReferenceVoxel> out;
+    out.reserve(voxels_.size());
+    for (const auto& [key, voxel] : voxels_) out.push_back(ReferenceVoxel{key.i, key.j, key.k, voxel.rgba});
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
+    const std::optional<WeightMode> mode = tool_weight_mode(tool);
+    if (!mode) throw StrokeError("unknown tool \"" + tool + "\" (the reference knows add, remove, paint, smooth)");
+    stroke.root = 0;
+    stroke.depth = depth_;
+    prepare_stroke(stroke, *mode);
+
+    ReferenceStats stats;
+    const AxisRange rx = axis_range(stroke.bounds_min[0], stroke.bounds_max[0], side());
+    const AxisRange ry = axis_range(stroke.bounds_min[1], stroke.bounds_max[1], side());
+    const AxisRange rz = axis_range(stroke.bounds_min[2], stroke.bounds_max[2], side());
+    if (rx.empty() || ry.empty() || rz.empty()) return stats;
+
+    const uint32_t colour = pv_pack_rgba8(stroke.colour);
+    const float weight = stroke.weight;
+    enum class Kind { kAdd, kRemove, kPaint, kSmooth };
+    const Kind kind = tool == "add"      ? Kind::kAdd
+                      : tool == "remove" ? Kind::kRemove
+                      : tool == "paint"  ? Kind::kPaint
+                                         : Kind::kSmooth;
+    // smooth reads the state before the stroke: its results wait here until every voxel is done.
+    std::vector<std::pair<VoxelKey, std::optional<uint32_t>>> pending;
+
+    for (int64_t i = rx.lo; i <= rx.hi; ++i) {
+        for (int64_t j = ry.lo; j <= ry.hi; ++j) {
+            for (int64_t k = rz.lo; k <= rz.hi; ++k) {
+                ++stats.visited;
+                if (!pv_swept_contains(&stroke, centre(i), centre(j), centre(k))) continue;
+                ++stats.inside;
+                const VoxelKey key{u32(i), u32(j), u32(k)};
+                if (kind == Kind::kAdd) {
+                    voxels_[key] = Voxel{colour};
+                    ++stats.written;
+                } else if (kind == Kind::kRemove) {
+                    voxels_.erase(key);
+                    ++stats.written;
+                } else if (kind == Kind::kPaint) {
+                    const auto it = voxels_.find(key);
+                    if (it == voxels_.end()) continue;
+                    it->second.rgba = pv_blend_rgba8(it->second.rgba, colour, weight);
+                    ++stats.written;
+                } else {
+                    uint32_t count = 0;
+                    uint32_t sum[4] = {0, 0, 0, 0};
+                    const int64_t last = static_cast<int64_t>(side()) - 1;
+                    for (int64_t di = -1; di <= 1; ++di)
+                        for (int64_t dj = -1; dj <= 1; ++dj)
+                            for (int64_t dk = -1; dk <= 1; ++dk) {
+                                const int64_t ni = i + di, nj = j + dj, nk = k + dk;
+                                if (ni < 0 || nj < 0 || nk < 0 || ni > last || nj > last || nk > last) continue;
+                                const auto it = voxels_.find(VoxelKey{u32(ni), u32(nj), u32(nk)});
+                                if (it == voxels_.end()) continue;
+                                ++count;
+                                for (int c = 0; c < 4; ++c) sum[c] += (it->second.rgba >> (8 * c)) & 0xFFu;
+                            }
+                    std::optional<uint32_t> result;
+                    if (count >= 14) {
+                        uint32_t avg = 0;
+                        for (int c = 0; c < 4; ++c) avg |= ((sum[c] + count / 2) / count) << (8 * c);
+                        const auto self = voxels_.find(key);
+                        result = pv_blend_rgba8(self != voxels_.end() ? self->second.rgba : avg, avg, weight);
+                    }
+                    pending.emplace_back(key, result);
+                    ++stats.written;
+                }
+            }
+        }
+    }
+    for (const auto& [key, result] : pending) {
+        if (result) voxels_[key] = Voxel{*result};
+        else voxels_.erase(key);
+    }
+    return stats;
+}
+
+}  // namespace pv::reference

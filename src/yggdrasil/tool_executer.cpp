@@ -1,0 +1,232 @@
+#include "polyvox/yggdrasil/tool_executer.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "polyvox/gpu/swept_tip.h"
+#include "polyvox/gpu/tool_frontier.h"
+
+namespace pv {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kToolMarker = "//@TOOL@";
+
+bool valid_tool_name(const std::string& name) {
+    return !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+        return std::islower(c) || std::isdigit(c) || c == '_';
+    });
+}
+
+WeightMode weight_mode_of(const std::string& source) {
+    return source.find("@weight strength") != std::string::npos ? WeightMode::kStrength : WeightMode::kScalesTip;
+}
+
+// The template with the tool pasted at the marker; #line keeps compiler messages in the tool's
+// own file and lines.
+std::string inject(const std::string& templ, const std::string& tool_source, const std::string& tool_path) {
+    const size_t marker = templ.find(kToolMarker);
+    if (marker == std::string::npos)
+        throw std::runtime_error("kernels/tool_executer.cl has lost its " + std::string(kToolMarker) + " marker");
+    const size_t marker_line = 1 + static_cast<size_t>(std::count(templ.begin(), templ.begin() + marker, '\n'));
+    const size_t rest = templ.find('\n', marker);
+    return templ.substr(0, marker) + "#line 1 \"" + tool_path + "\"\n" + tool_source + "\n#line " +
+           std::to_string(marker_line + 1) + " \"kernels/tool_executer.cl\"\n" +
+           (rest == std::string::npos ? std::string() : templ.substr(rest + 1));
+}
+
+// The first error in a build log: "kernels/tools/x.cl:12:5: error: ..." (clang) or
+// "error: kernels/tools/x.cl:12:5: ..." (PoCL).
+std::string first_error(const std::string& log, const std::string& tool_path) {
+    const std::regex line_re(std::regex_replace(tool_path, std::regex(R"([.\\/])"), R"(\$&)") +
+                             R"(:(\d+):(\d+): (?:error: )?([^\n]*))");
+    std::smatch m;
+    if (std::regex_search(log, m, line_re))
+        return tool_path + " line " + m[1].str() + ", column " + m[2].str() + ": " + m[3].str();
+    const size_t error = log.find("error:");
+    if (error != std::string::npos) return log.substr(error, log.find('\n', error) - error);
+    return "see the build log";
+}
+
+struct LoadedTool {
+    ToolInfo info;
+    cl::Kernel descend, leaf, commit, aggregate;
+};
+
+// A device buffer that only grows, for the per-level lists. `keep` elements survive a growth.
+struct GrowingBuffer {
+    cl::Buffer buffer;
+    size_t capacity = 0;  // elements
+    void ensure(const cl::Runtime& rt, size_t count, size_t element_size, const char* what, size_t keep = 0) {
+        if (count <= capacity) return;
+        const size_t grown = std::max<size_t>(count, std::max<size_t>(capacity * 2, 256));
+        cl::Buffer bigger = rt.buffer(grown * element_size, what);
+        if (keep > 0)
+            PV_CHECK_CL(clEnqueueCopyBuffer(rt.queue(), buffer.get(), bigger.get(), 0, 0, keep * element_size, 0,
+                                            nullptr, nullptr));
+        buffer = std::move(bigger);
+        capacity = grown;
+    }
+};
+
+}  // namespace
+
+std::vector<ToolInfo> list_tools() {
+    const fs::path dir = fs::path(cl::data_root()) / "kernels/tools";
+    std::vector<ToolInfo> tools;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+        if (!entry.is_regular_file() || entry.path().extension() != ".cl") continue;
+        const std::string name = entry.path().stem().string();
+        if (!valid_tool_name(name)) continue;
+        const std::string path = "kernels/tools/" + name + ".cl";
+        tools.push_back({name, path, weight_mode_of(cl::read_data_file(path))});
+    }
+    std::sort(tools.begin(), tools.end(), [](const ToolInfo& a, const ToolInfo& b) { return a.name < b.name; });
+    return tools;
+}
+
+struct ToolExecuter::Impl {
+    VoxelState& state;
+    cl::Runtime& rt;
+    std::map<std::string, LoadedTool> tools;
+    cl::Buffer stroke = rt.buffer(sizeof(pv_stroke), "stroke segment", CL_MEM_READ_ONLY);
+    cl::Buffer counters = rt.buffer(sizeof(uint32_t) * PV_COUNTER_COUNT, "executer counters");
+    std::vector<GrowingBuffer> levels;     // pv_cube_ref per level
+    std::vector<GrowingBuffer> decisions;  // uchar per level entry
+    GrowingBuffer apply_list;              // pv_cube_ref
+    GrowingBuffer results;                 // pv_node
+
+    explicit Impl(VoxelState& s) : state(s), rt(s.runtime()) {}
+
+    const LoadedTool& load(const std::string& name) {
+        if (auto found = tools.find(name); found != tools.end()) return found->second;
+        if (!valid_tool_name(name)) throw StrokeError("\"" + name + "\" is not a tool name (use a-z, 0-9 and _)");
+        const std::string path = "kernels/tools/" + name + ".cl";
+        if (!fs::is_regular_file(fs::path(cl::data_root()) / path)) {
+            std::string known;
+            for (const ToolInfo& t : list_tools()) known += (known.empty() ? "" : ", ") + t.name;
+            throw StrokeError("unknown tool \"" + name + "\" (no " + path + "); tools: " + known);
+        }
+        const std::string source = cl::read_data_file(path);
+        cl_program program = nullptr;
+        try {
+            program = rt.program_from_source(path, inject(cl::read_data_file("kernels/tool_executer.cl"), source, path));
+        } catch (const cl::KernelBuildError& e) {
+            throw ToolBuildError("tool \"" + name + "\" does not compile: " + first_error(e.log(), path) +
+                                 "\nbuild log:\n" + e.log());
+        }
+        LoadedTool tool{{name, path, weight_mode_of(source)},
+                        rt.kernel(program, "te_descend"),
+                        rt.kernel(program, "te_leaf"),
+                        rt.kernel(program, "te_commit"),
+                        rt.kernel(program, "te_aggregate")};
+        return tools.emplace(name, std::move(tool)).first->second;
+    }
+
+    std::array<uint32_t, PV_COUNTER_COUNT> read_counters() const {
+        std::array<uint32_t, PV_COUNTER_COUNT> c{};
+        rt.read(counters.get(), 0, sizeof(uint32_t) * c.size(), c.data());
+        return c;
+    }
+
+    uint32_t items_for(size_t count) const {
+        return static_cast<uint32_t>(std::min<size_t>(count, state.heap_sets()));
+    }
+
+    StrokeStats apply(SvoId svo, const std::string& name, pv_stroke s) {
+        const LoadedTool& tool = load(name);
+        s.root = state.root(svo);
+        s.depth = state.depth(svo);
+        prepare_stroke(s, tool.info.weight_mode);
+
+        StrokeStats stats;
+        const float side = static_cast<float>(1u << s.depth);
+        for (int k = 0; k < 3; ++k)
+            if (s.bounds_max[k] < 0.0f || s.bounds_min[k] > side || s.bounds_min[k] > s.bounds_max[k]) return stats;
+
+        rt.write(stroke.get(), 0, sizeof s, &s);
+        const uint32_t zero_counters[PV_COUNTER_COUNT] = {0, 0, PV_STATUS_OK};
+        rt.write(counters.get(), 0, sizeof zero_counters, zero_counters);
+
+        if (levels.size() < s.depth + 1) {
+            levels.resize(s.depth + 1);
+            decisions.resize(s.depth + 1);
+        }
+        const pv_cube_ref root{s.root, 0, 0, 0, 0};
+        levels[0].ensure(rt, 1, sizeof(pv_cube_ref), "executer level 0");
+        rt.write(levels[0].buffer.get(), 0, sizeof root, &root);
+
+        // Down: one level per launch; the host learns each level's size before the next.
+        std::vector<uint32_t> level_counts{1};
+        uint32_t apply_count = 0;
+        bool out_of_nodes = false;
+        for (uint32_t level = 0; level <= s.depth && level_counts[level] > 0; ++level) {
+            const uint32_t count = level_counts[level];
+            const uint32_t next = std::min(level + 1, s.depth);
+            levels[next].ensure(rt, level == s.depth ? 1 : size_t{count} * 8, sizeof(pv_cube_ref), "executer level");
+            decisions[level].ensure(rt, count, 1, "executer decisions");
+            apply_list.ensure(rt, size_t{apply_count} + count, sizeof(pv_cube_ref), "executer apply list", apply_count);
+            const uint32_t reset = 0;
+            rt.write(counters.get(), sizeof(uint32_t) * PV_COUNTER_NEXT_LEVEL, sizeof reset, &reset);
+            const uint32_t items = items_for(count);
+            cl::set_args(tool.descend.get(), state.data_buffer(), state.heap_buffer(), stroke, levels[level].buffer,
+                         count, decisions[level].buffer, levels[next].buffer, apply_list.buffer, counters, items);
+            rt.run(tool.descend.get(), items, "te_descend");
+            const auto c = read_counters();
+            stats.levels = level + 1;
+            stats.frontier_nodes += count;
+            apply_count = c[PV_COUNTER_APPLY];
+            if (c[PV_COUNTER_STATUS] == PV_STATUS_OUT_OF_NODES) {
+                out_of_nodes = true;
+                break;
+            }
+            level_counts.push_back(level == s.depth ? 0 : c[PV_COUNTER_NEXT_LEVEL]);
+        }
+
+        // Leaves: evaluate all against the old tree, then commit.
+        if (!out_of_nodes && apply_count > 0) {
+            results.ensure(rt, apply_count, sizeof(pv_node), "executer results");
+            const uint32_t items = items_for(apply_count);
+            cl::set_args(tool.leaf.get(), state.data_buffer(), stroke, apply_list.buffer, apply_count, results.buffer,
+                         items);
+            rt.run(tool.leaf.get(), items, "te_leaf");
+            cl::set_args(tool.commit.get(), state.data_buffer(), state.heap_buffer(), apply_list.buffer, apply_count,
+                         results.buffer, items);
+            rt.run(tool.commit.get(), items, "te_commit");
+            stats.applied = apply_count;
+        }
+
+        // Up: deepest level first. After running out of nodes this still runs, so the empty
+        // children and splits made on the way down are folded back and nothing half-applies.
+        for (int level = static_cast<int>(stats.levels) - 1; level >= 0; --level) {
+            const uint32_t count = level_counts[static_cast<size_t>(level)];
+            const uint32_t items = items_for(count);
+            cl::set_args(tool.aggregate.get(), state.data_buffer(), state.heap_buffer(), levels[level].buffer, count,
+                         decisions[level].buffer, items);
+            rt.run(tool.aggregate.get(), items, "te_aggregate");
+        }
+        rt.finish();
+        if (out_of_nodes)
+            throw OutOfNodes("a heap set ran dry during a \"" + name +
+                             "\" stroke; the stroke was not applied (free nodes: " +
+                             std::to_string(state.free_nodes()) + " of " + std::to_string(state.capacity()) + ")");
+        stats.changed = stats.applied > 0;
+        return stats;
+    }
+};
+
+ToolExecuter::ToolExecuter(VoxelState& state) : impl_(std::make_unique<Impl>(state)) {}
+ToolExecuter::~ToolExecuter() = default;
+
+const ToolInfo& ToolExecuter::load(const std::string& name) { return impl_->load(name).info; }
+
+StrokeStats ToolExecuter::apply(SvoId svo, const std::string& tool, pv_stroke stroke) {
+    return impl_->apply(svo, tool, stroke);
+}
+
+}  // namespace pv

@@ -1,0 +1,13 @@
+# Google Benchmark binaries; scripts/bench runs every bench_* here and writes docs/benchmarks.md.
+function(polyvox_add_bench name)
+  add_executable(${name} ${ARGN} bench_context.cpp)
+  target_link_libraries(${name} PRIVATE polyvox_tool_executer polyvox_test_support benchmark::benchmark
+                                        polyvox_warnings)
+  target_compile_definitions(${name} PRIVATE POLYVOX_SOURCE_DIR="${POLYVOX_SOURCE_DIR}")
+endfunction()
+
+polyvox_add_bench(bench_voxel_state bench_voxel_state.cpp)
+polyvox_add_bench(bench_tool_executer bench_tool_executer.cpp)
+target_link_libraries(bench_tool_executer PRIVATE polyvox_reference)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/openvdb.cmake OPTIONAL)

@@ -1,0 +1,9 @@
+// bench_context.h — names the OpenCL device in every benchmark's JSON context (scripts/bench).
+#pragma once
+
+#include "polyvox/yggdrasil/cl_runtime.h"
+
+namespace pv::bench {
+// The shared runtime, after recording cl_platform and cl_device as benchmark context.
+cl::Runtime& runtime();
+}  // namespace pv::bench
