@@ -27,11 +27,7 @@ pv_node tool_leaf(const pv_node* node, const pv_cube* cube, const pv_stroke* s, 
     float distance, normal[3];
     if (pv_swept_surface(s, p.x, p.y, p.z, &distance, normal) && distance <= REMOVE_SHELL) {
         const float inward[3] = {-normal[0], -normal[1], -normal[2]};
-        uchar bytes[3];
-        pv_surface_encode(inward, distance, bytes);
-        out.surface[0] = bytes[0];
-        out.surface[1] = bytes[1];
-        out.surface[2] = bytes[2];
+        pv_set_surface(&out, inward, distance);
     }
     return out;
 }

@@ -42,11 +42,7 @@ pv_node tool_leaf(const pv_node* node, const pv_cube* cube, const pv_stroke* s, 
     const float len = sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
     if (len > 0.0f) {
         const float n[3] = {normal[0] / len, normal[1] / len, normal[2] / len};
-        uchar bytes[3];
-        pv_surface_encode(n, 0.0f, bytes);
-        out.surface[0] = bytes[0];
-        out.surface[1] = bytes[1];
-        out.surface[2] = bytes[2];
+        pv_set_surface(&out, n, 0.0f);
     }
     return out;
 }
