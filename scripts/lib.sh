@@ -17,7 +17,14 @@ pv_log() {
 pv_die() { pv_log "error: $*"; exit 1; }
 
 # Package names from scripts/packages.txt, comments and blank lines dropped.
-pv_packages() { sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' "$PV_ROOT/scripts/packages.txt"; }
+# The packages every build needs, plus those of any extra lists named in $POLYVOX_PACKAGE_LISTS
+# (scripts/bench adds scripts/packages-bench.txt).
+pv_packages() {
+    local lists=("$PV_ROOT/scripts/packages.txt")
+    local extra
+    for extra in ${POLYVOX_PACKAGE_LISTS:-}; do lists+=("$PV_ROOT/$extra"); done
+    sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' "${lists[@]}"
+}
 
 pv_as_root() {
     if [[ $(id -u) -eq 0 ]]; then

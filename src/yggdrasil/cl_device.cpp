@@ -83,6 +83,9 @@ std::vector<DeviceInfo> list_devices() {
             info.global_mem_bytes = device_value<cl_ulong>(id, CL_DEVICE_GLOBAL_MEM_SIZE);
             info.max_alloc_bytes = device_value<cl_ulong>(id, CL_DEVICE_MAX_MEM_ALLOC_SIZE);
             info.max_work_group_size = device_value<size_t>(id, CL_DEVICE_MAX_WORK_GROUP_SIZE);
+            info.correctly_rounded_divide_sqrt =
+                (device_value<cl_device_fp_config>(id, CL_DEVICE_SINGLE_FP_CONFIG) &
+                 CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
             info.gl_sharing = device_string(id, CL_DEVICE_EXTENSIONS).find("cl_khr_gl_sharing") != std::string::npos;
             devices.push_back(std::move(info));
         }

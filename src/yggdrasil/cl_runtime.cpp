@@ -96,7 +96,14 @@ cl_program Runtime::program_from_source(const std::string& name, const std::stri
     const std::string root = data_root();
     // Unquoted on purpose: PoCL passes quotes through into the path. data_root() has no spaces
     // in any layout PolyVox installs; POLYVOX_DATA_DIR with spaces is refused there.
-    const std::string all_options = "-cl-std=CL1.2 -I " + root + "/include -I " + root + "/kernels " + options;
+    // Correctly rounded division and square root where the device offers them: the shared brush
+    // geometry divides, and OpenCL 1.2 otherwise allows 2.5 ulp, which would let a voxel centre on
+    // a brush's edge fall differently on the device than in the CPU reference.
+    const std::string all_options = "-cl-std=CL1.2 -I " + root + "/include -I " + root + "/kernels " +
+                                    (choice_.device.correctly_rounded_divide_sqrt
+                                         ? "-cl-fp32-correctly-rounded-divide-sqrt "
+                                         : "") +
+                                    options;
     const char* text = source.c_str();
     const size_t length = source.size();
     cl_int status = CL_SUCCESS;

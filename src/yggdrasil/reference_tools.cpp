@@ -110,6 +110,11 @@ ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
                                          : Kind::kSmooth;
     // smooth reads the state before the stroke: its results wait here until every voxel is done.
     std::vector<std::pair<VoxelKey, std::optional<uint32_t>>> pending;
+    if (kind == Kind::kAdd) {
+        // At most the box's voxels are added: reserve once instead of rehashing as the map grows.
+        const uint64_t box = uint64_t(rx.hi - rx.lo + 1) * uint64_t(ry.hi - ry.lo + 1) * uint64_t(rz.hi - rz.lo + 1);
+        voxels_.reserve(voxels_.size() + static_cast<size_t>(std::min<uint64_t>(box, uint64_t{1} << 20)));
+    }
 
     for (int64_t i = rx.lo; i <= rx.hi; ++i) {
         for (int64_t j = ry.lo; j <= ry.hi; ++j) {

@@ -366,7 +366,7 @@ TEST(SweptTip, MayTouchNeverMissesACubeWithAnInsidePoint) {
 // dab of radius 1 at (20, 20, 20); the cube [22, 23)^3 grown by 2 is [20, 25)^3 and holds the inside
 // point (20.3, 20.3, 20.3), yet pv_swept_may_touch says 0. Enable once the header grows the
 // reach by (half + margin) * sqrt(3).
-TEST(SweptTip, DISABLED_MayTouchWithAMarginCoversTheCubeGrownAlongEachAxis) {
+TEST(SweptTip, MayTouchWithAMarginCoversTheCubeGrownAlongEachAxis) {
     const pv_stroke s = prepared(dab(20.0f, 20.0f, 20.0f, 2.0f));
     ASSERT_TRUE(contains(s, 20.3, 20.3, 20.3));
     EXPECT_EQ(pv_swept_may_touch(&s, 22.0f, 22.0f, 22.0f, 1.0f, 2.0f), 1);

@@ -27,6 +27,10 @@ PV_INLINE float pv_u8_signed_to_unorm(pv_u8 v) { return ((float)v - 128.0f) / 12
 /* Encodes a unit normal and an offset (voxels) into surface bytes. */
 PV_INLINE void pv_surface_encode(const float n[3], float offset, pv_u8 out[3]) {
     const float l1 = PV_FABS(n[0]) + PV_FABS(n[1]) + PV_FABS(n[2]);
+    if (!(l1 > 0.0f)) { /* no direction: no surface */
+        out[0] = out[1] = out[2] = 0;
+        return;
+    }
     float ox = l1 > 0.0f ? n[0] / l1 : 0.0f, oy = l1 > 0.0f ? n[1] / l1 : 0.0f;
     if (l1 > 0.0f && n[2] < 0.0f) {
         const float fx = (1.0f - PV_FABS(oy)) * (ox >= 0.0f ? 1.0f : -1.0f);

@@ -83,6 +83,7 @@ PV_INLINE int pv_swept_contains_cube(const pv_stroke* s, float x0, float y0, flo
 
 /* Conservative: 0 only when no point of the cube [x0, x0 + size)^3 grown by `margin` can be inside. */
 PV_INLINE int pv_swept_may_touch(const pv_stroke* s, float x0, float y0, float z0, float size, float margin) {
+    if (!(s->scale[3] > 0.0f)) return 0;
     if (x0 - margin > s->bounds_max[0] || x0 + size + margin < s->bounds_min[0]) return 0;
     if (y0 - margin > s->bounds_max[1] || y0 + size + margin < s->bounds_min[1]) return 0;
     if (z0 - margin > s->bounds_max[2] || z0 + size + margin < s->bounds_min[2]) return 0;
@@ -91,15 +92,22 @@ PV_INLINE int pv_swept_may_touch(const pv_stroke* s, float x0, float y0, float z
     pv_to_tip(s, x0 + half_size, y0 + half_size, z0 + half_size, u);
     const float t = pv_nearest_t(s, u);
     const float gx = u[0] - t * s->ab[0], gy = u[1] - t * s->ab[1], gz = u[2] - t * s->ab[2];
-    /* The cube lies within radius half*sqrt(3) + margin of its centre; (R S)^-1 stretches lengths by
-     * at most 1 / smallest half extent. The box tip lies within radius sqrt(3) in tip space. */
-    const float reach = (half_size * 1.7320508f + margin) / s->scale[3] + (s->shape == PV_TIP_BOX ? 1.7320508f : 1.0f);
+    /* The cube grown by the margin on every axis lies within radius (half + margin) sqrt(3) of its
+     * centre; (R S)^-1 stretches lengths by at most 1 / smallest half extent. The box tip lies
+     * within radius sqrt(3) in tip space. */
+    const float reach =
+        (half_size + margin) * 1.7320508f / s->scale[3] + (s->shape == PV_TIP_BOX ? 1.7320508f : 1.0f);
     return gx * gx + gy * gy + gz * gz <= reach * reach * 1.0001f;
 }
 
 /* Approximate signed distance from (x, y, z) to the swept tip's surface, in voxels (< 0 inside),
  * and the outward unit normal there. Returns 0 where the normal is undefined (on the tip's axis). */
 PV_INLINE int pv_swept_surface(const pv_stroke* s, float x, float y, float z, float* distance, float normal[3]) {
+    if (!(s->scale[3] > 0.0f)) { /* weight 0: no tip, so no surface */
+        *distance = 1e30f;
+        normal[0] = normal[1] = normal[2] = 0.0f;
+        return 0;
+    }
     float u[3];
     pv_to_tip(s, x, y, z, u);
     const float t = pv_nearest_t(s, u);
