@@ -27,3 +27,13 @@ add_subdirectory(xr)
 if(POLYVOX_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# `polyvox --info` (what scripts/run shows): the device report names the choice, the heap sets and
+# the OpenXR answer; with no runtime that answer is a normal line, not a crash.
+add_test(NAME polyvox_info COMMAND polyvox --info)
+set_tests_properties(polyvox_info PROPERTIES LABELS kernels
+  ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE};XR_RUNTIME_JSON=${CMAKE_BINARY_DIR}/no-such-runtime.json"
+  PASS_REGULAR_EXPRESSION "Chosen: .*because.*Heap sets: [0-9]+.*OpenXR runtime: none \\(xrCreateInstance returned XR_ERROR")
+add_test(NAME polyvox_info_unknown_device COMMAND polyvox --info --cl-device no-such-device)
+set_tests_properties(polyvox_info_unknown_device PROPERTIES LABELS kernels WILL_FAIL TRUE
+  ENVIRONMENT "XR_RUNTIME_JSON=${CMAKE_BINARY_DIR}/no-such-runtime.json")

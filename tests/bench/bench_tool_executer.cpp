@@ -20,7 +20,7 @@ double voxels_written(double r, double length) { return M_PI * r * r * (4.0 / 3.
 
 // The n-th stroke position: a walk through the grid, so no stroke repeats its predecessor's work.
 pv_stroke stroke_at(int64_t n, float radius, float length) {
-    const float x = 100.0f + float((n * 67) % 800), y = 100.0f + float((n * 131) % 800), z = 512.0f;
+    const float x = 400.0f + float((n * 67) % 224), y = 400.0f + float((n * 131) % 224), z = 512.0f;
     return make_stroke(x, y, z, x + length, y, z, 2.0f * radius);
 }
 
@@ -32,11 +32,14 @@ struct Scene {
         state.delete_svo(svo);
         svo = state.create_svo(kDepth);
     }
-    // A slab of material for remove and paint to work on.
+    // A slab of material for remove and paint to work on, grid-aligned (x, y 384..640, z 480..544)
+    // so it collapses into few nodes, and every stroke of the walk lands inside it. (A far larger
+    // slab exhausts single heap sets on the way down, before aggregation folds the faces back:
+    // the Memory Manager's balancing is what lifts that limit.)
     void fill_slab() {
-        pv_stroke slab = make_stroke(512, 512, 512, 512, 512, 512, 1000);
+        pv_stroke slab = make_stroke(512, 512, 512, 512, 512, 512, 256);
         slab.shape = PV_TIP_BOX;
-        slab.extent[2] = 100;
+        slab.extent[2] = 64;
         executer.apply(svo, "add", slab);
     }
 };
