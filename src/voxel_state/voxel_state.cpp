@@ -44,6 +44,7 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
     depths_.assign(max_svos_, PV_DEFAULT_DEPTH);
     runtime.write(heads_.get(), 0, sizeof(uint32_t) * max_svos_, head_mirror_.data());
     runtime.finish();
+    mark_all_changed();
 }
 
 void VoxelState::check_slot(SvoId svo, const char* what) const {
@@ -66,6 +67,7 @@ SvoId VoxelState::create_svo(uint32_t depth) {
     runtime_.read(status_.get(), 0, sizeof status, &status);
     if (status != 0) throw OutOfNodes("no free node for the root of a new SVO");
     runtime_.read(heads_.get(), sizeof(uint32_t) * slot, sizeof(uint32_t), &head_mirror_[slot]);
+    mark_changed({head_mirror_[slot], 1});
     depths_[slot] = depth;
     return SvoId{slot};
 }
@@ -126,6 +128,34 @@ void VoxelState::restore(const VoxelStateSnapshot& s) {
     runtime_.write(heads_.get(), 0, sizeof(uint32_t) * s.heads.size(), s.heads.data());
     runtime_.write(heap_.get(), 0, sizeof(pv_heap_set) * s.heap.size(), s.heap.data());
     head_mirror_ = s.heads;
+    mark_all_changed();
+}
+
+void VoxelState::mark_changed(NodeRange range) {
+    if (range.first >= capacity_ || range.count == 0) return;
+    range.count = std::min(range.count, capacity_ - range.first);
+    changed_.push_back(range);
+    // Keep the list short between frames: past a few thousand entries, merge now.
+    if (changed_.size() > 4096) changed_ = coalesce(std::move(changed_));
+}
+
+std::vector<NodeRange> VoxelState::take_changed_ranges() {
+    std::vector<NodeRange> out = coalesce(std::move(changed_));
+    changed_.clear();
+    return out;
+}
+
+std::vector<NodeRange> coalesce(std::vector<NodeRange> ranges) {
+    std::erase_if(ranges, [](const NodeRange& r) { return r.count == 0; });
+    std::sort(ranges.begin(), ranges.end(), [](const NodeRange& a, const NodeRange& b) { return a.first < b.first; });
+    std::vector<NodeRange> out;
+    for (const NodeRange& r : ranges) {
+        if (!out.empty() && r.first <= out.back().end())
+            out.back().count = std::max(out.back().end(), r.end()) - out.back().first;
+        else
+            out.push_back(r);
+    }
+    return out;
 }
 
 }  // namespace pv

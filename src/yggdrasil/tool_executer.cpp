@@ -211,6 +211,7 @@ struct ToolExecuter::Impl {
             rt.run(tool.aggregate.get(), items, "te_aggregate");
         }
         rt.finish();
+        state.mark_all_changed();
         if (out_of_nodes)
             throw OutOfNodes("a heap set ran dry during a \"" + name +
                              "\" stroke; the stroke was not applied (free nodes: " +

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "polyvox/gpu/node_layout.h"
+#include "polyvox/voxel_state/node_range.h"
 #include "polyvox/yggdrasil/cl_runtime.h"
 
 namespace pv {
@@ -71,6 +72,13 @@ class VoxelState {
     // Total free nodes, read from the Heap Buffer.
     uint64_t free_nodes() const;
 
+    // Node ranges of the Data Buffer written since the last call, sorted and coalesced; after a
+    // growth or a restore, one range over the whole buffer. The renderer's copy of the Data
+    // Buffer uploads exactly these. Writers of the Data Buffer call mark_changed.
+    std::vector<NodeRange> take_changed_ranges();
+    void mark_changed(NodeRange range);
+    void mark_all_changed() { mark_changed({0, capacity_}); }
+
     VoxelStateSnapshot snapshot() const;
     // Overwrites all three buffers; the snapshot must have this state's sizes.
     void restore(const VoxelStateSnapshot& snapshot);
@@ -90,6 +98,7 @@ class VoxelState {
     cl::Kernel svo_delete_;
     std::vector<uint32_t> head_mirror_;  // host copy of the Head Buffer, kept in step by this class
     std::vector<uint32_t> depths_;       // per slot; the SVO's maximum depth
+    std::vector<NodeRange> changed_;     // since the last take_changed_ranges
 };
 
 }  // namespace pv
