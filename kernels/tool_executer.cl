@@ -16,11 +16,23 @@
  * Every kernel runs `items` work items (at most the number of heap sets); work item g handles
  * entries g, g + items, g + 2 items, ... and allocates and frees only through heap set g, so each
  * set has one user in every dispatch however large the frontier.
+ *
+ * A segment is a transaction: every node write is journalled first (journal.clh). When a set runs
+ * dry or the journal is full, the work item raises the status and stops, and every later kernel
+ * of the segment returns at once; the host replays the journal backwards, so the Voxel State is
+ * byte for byte what it was before the segment.
  */
 #include "heap.clh"
 #include "tool_api.clh"
 
 //@TOOL@
+
+#define PV_AGGREGATE tool_aggregate
+#include "aggregate.clh"
+
+/* The journal of this segment: its count and status live in the executer's counters. */
+#define PV_SEGMENT_JOURNAL pv_operation_journal(journal, journal_capacity, counters)
+#define PV_SEGMENT_FAILED pv_operation_failed(counters)
 
 PV_INLINE pv_cube pv_cube_of(const pv_cube_ref* e, uint depth) {
     pv_cube c;
@@ -42,20 +54,18 @@ PV_INLINE pv_cube pv_child_cube(const pv_cube* parent, uint c) {
     return k;
 }
 
-/* A childless node stands for its whole cube; copies of it make eight children with the same state. */
-PV_INLINE int pv_split(global pv_node* nodes, global pv_heap_set* heap, uint set, pv_node* node) {
+/* A childless node stands for its whole cube; copies of it make eight children with the same state.
+ * 0 when the set or the journal ran out (the caller raises the status and stops). */
+PV_INLINE int pv_split(global pv_node* nodes, global pv_heap_set* heap, uint set, pv_node* node, const pv_journal* j) {
     uint made[8];
     for (int c = 0; c < 8; ++c) {
-        made[c] = pv_heap_alloc(nodes, heap, set);
-        if (made[c] == PV_NONE) {
-            for (int k = 0; k < c; ++k) pv_heap_free(nodes, heap, set, made[k]);
-            return 0;
-        }
+        made[c] = pv_heap_alloc_journalled(nodes, heap, set, j);
+        if (made[c] == PV_NONE) return 0;
     }
     for (int c = 0; c < 8; ++c) {
         pv_node copy = *node;
         for (int k = 0; k < 8; ++k) copy.child[k] = PV_NONE;
-        nodes[made[c]] = copy;
+        nodes[made[c]] = copy; /* fresh from the heap: its old bytes are already journalled */
         node->child[c] = made[c];
     }
     node->meta = PV_META_MIXED;
@@ -65,9 +75,11 @@ PV_INLINE int pv_split(global pv_node* nodes, global pv_heap_set* heap, uint set
 kernel void te_descend(global pv_node* nodes, global pv_heap_set* heap, global const pv_stroke* stroke,
                        global const pv_cube_ref* level_in, uint in_count, global uchar* decisions,
                        global pv_cube_ref* level_out, global pv_cube_ref* apply_list,
-                       volatile global uint* counters, uint items) {
+                       volatile global uint* counters, uint items, global pv_journal_entry* journal,
+                       uint journal_capacity) {
     const uint g = get_global_id(0);
-    if (g >= items) return;
+    if (g >= items || PV_SEGMENT_FAILED) return;
+    const pv_journal j = PV_SEGMENT_JOURNAL;
     const pv_stroke s = *stroke;
     for (uint i = g; i < in_count; i += items) {
         const pv_cube_ref e = level_in[i];
@@ -75,45 +87,47 @@ kernel void te_descend(global pv_node* nodes, global pv_heap_set* heap, global c
         const pv_cube cube = pv_cube_of(&e, s.depth);
         int decision = tool_descend(&node, &cube, &s);
         if (decision == PV_DESCEND && e.level == s.depth) decision = PV_APPLY;
+        decisions[i] = (uchar)decision;
         if (decision == PV_APPLY) {
             apply_list[atomic_inc(&counters[PV_COUNTER_APPLY])] = e;
-        } else if (decision == PV_DESCEND) {
-            if (node.meta == PV_META_SOLID && !pv_has_children(&node) && !pv_split(nodes, heap, g, &node)) {
-                counters[PV_COUNTER_STATUS] = PV_STATUS_OUT_OF_NODES;
-                decision = PV_SKIP;
-            } else {
-                for (uint c = 0; c < 8u; ++c) {
-                    const pv_cube child_cube = pv_child_cube(&cube, c);
-                    uint child = node.child[c];
-                    pv_node state = child == PV_NONE ? pv_empty_node() : nodes[child];
-                    if (tool_descend(&state, &child_cube, &s) == PV_SKIP) continue;
-                    if (child == PV_NONE) {
-                        child = pv_heap_alloc(nodes, heap, g);
-                        if (child == PV_NONE) {
-                            counters[PV_COUNTER_STATUS] = PV_STATUS_OUT_OF_NODES;
-                            continue;
-                        }
-                        node.child[c] = child;
-                    }
-                    pv_cube_ref next;
-                    next.node = child;
-                    next.level = child_cube.level;
-                    next.x = child_cube.x;
-                    next.y = child_cube.y;
-                    next.z = child_cube.z;
-                    level_out[atomic_inc(&counters[PV_COUNTER_NEXT_LEVEL])] = next;
-                }
-                nodes[e.node] = node;
-            }
+            continue;
         }
-        decisions[i] = (uchar)decision;
+        if (decision != PV_DESCEND) continue;
+        if (!pv_journal_save(&j, nodes, e.node)) return;
+        if (node.meta == PV_META_SOLID && !pv_has_children(&node) && !pv_split(nodes, heap, g, &node, &j)) {
+            pv_raise(j.status, PV_STATUS_OUT_OF_NODES);
+            return;
+        }
+        for (uint c = 0; c < 8u; ++c) {
+            const pv_cube child_cube = pv_child_cube(&cube, c);
+            uint child = node.child[c];
+            pv_node state = child == PV_NONE ? pv_empty_node() : nodes[child];
+            if (tool_descend(&state, &child_cube, &s) == PV_SKIP) continue;
+            if (child == PV_NONE) {
+                child = pv_heap_alloc_journalled(nodes, heap, g, &j);
+                if (child == PV_NONE) {
+                    pv_raise(j.status, PV_STATUS_OUT_OF_NODES);
+                    nodes[e.node] = node; /* keep what was attached reachable until the rollback */
+                    return;
+                }
+                node.child[c] = child;
+            }
+            pv_cube_ref next;
+            next.node = child;
+            next.level = child_cube.level;
+            next.x = child_cube.x;
+            next.y = child_cube.y;
+            next.z = child_cube.z;
+            level_out[atomic_inc(&counters[PV_COUNTER_NEXT_LEVEL])] = next;
+        }
+        nodes[e.node] = node;
     }
 }
 
 kernel void te_leaf(global const pv_node* nodes, global const pv_stroke* stroke, global const pv_cube_ref* apply_list,
-                    uint count, global pv_node* results, uint items) {
+                    uint count, global pv_node* results, uint items, volatile global const uint* counters) {
     const uint g = get_global_id(0);
-    if (g >= items) return;
+    if (g >= items || PV_SEGMENT_FAILED) return;
     const pv_stroke s = *stroke;
     pv_tree tree;
     tree.nodes = nodes;
@@ -132,8 +146,10 @@ kernel void te_leaf(global const pv_node* nodes, global const pv_stroke* stroke,
     }
 }
 
-/* Frees every node below `node` into heap set `set` (depth-first, bounded by the SVO's depth). */
-PV_INLINE void pv_free_subtree(global pv_node* nodes, global pv_heap_set* heap, uint set, uint node) {
+/* Frees every node below `node` into heap set `set` (depth-first, bounded by the SVO's depth);
+ * `node` itself must already be journalled. 0 when the journal filled up on the way. */
+PV_INLINE int pv_free_subtree(global pv_node* nodes, global pv_heap_set* heap, uint set, uint node,
+                              const pv_journal* j) {
     uint stack[8 * PV_MAX_DEPTH + 8];
     int top = 0;
     for (int c = 0; c < 8; ++c)
@@ -142,70 +158,38 @@ PV_INLINE void pv_free_subtree(global pv_node* nodes, global pv_heap_set* heap, 
         const uint n = stack[--top];
         for (int c = 0; c < 8; ++c)
             if (nodes[n].child[c] != PV_NONE) stack[top++] = nodes[n].child[c];
-        pv_heap_free(nodes, heap, set, n);
+        if (!pv_heap_free_journalled(nodes, heap, set, n, j)) return 0;
     }
     for (int c = 0; c < 8; ++c) nodes[node].child[c] = PV_NONE;
+    return 1;
 }
 
 kernel void te_commit(global pv_node* nodes, global pv_heap_set* heap, global const pv_cube_ref* apply_list,
-                      uint count, global const pv_node* results, uint items) {
+                      uint count, global const pv_node* results, uint items, volatile global uint* counters,
+                      global pv_journal_entry* journal, uint journal_capacity) {
     const uint g = get_global_id(0);
-    if (g >= items) return;
+    if (g >= items || PV_SEGMENT_FAILED) return;
+    const pv_journal j = PV_SEGMENT_JOURNAL;
     for (uint i = g; i < count; i += items) {
         const uint index = apply_list[i].node;
         pv_node result = results[i];
+        if (!pv_journal_save(&j, nodes, index)) return;
         if (result.meta != PV_META_MIXED) {
-            pv_free_subtree(nodes, heap, g, index);
+            if (!pv_free_subtree(nodes, heap, g, index, &j)) return;
             for (int c = 0; c < 8; ++c) result.child[c] = PV_NONE;
         }
         nodes[index] = result;
     }
 }
 
-PV_INLINE int pv_same_state(const pv_node* a, const pv_node* b) {
-    return a->meta == b->meta && a->surface[0] == b->surface[0] && a->surface[1] == b->surface[1] &&
-           a->surface[2] == b->surface[2] && a->attr[0] == b->attr[0] && a->attr[1] == b->attr[1] &&
-           a->attr[2] == b->attr[2];
-}
-
 kernel void te_aggregate(global pv_node* nodes, global pv_heap_set* heap, global const pv_cube_ref* level_list,
-                         uint count, global const uchar* decisions, uint items) {
+                         uint count, global const uchar* decisions, uint items, volatile global uint* counters,
+                         global pv_journal_entry* journal, uint journal_capacity) {
     const uint g = get_global_id(0);
-    if (g >= items) return;
+    if (g >= items || PV_SEGMENT_FAILED) return;
+    const pv_journal j = PV_SEGMENT_JOURNAL;
     for (uint i = g; i < count; i += items) {
         if (decisions[i] != PV_DESCEND) continue;
-        const uint index = level_list[i].node;
-        pv_node node = nodes[index];
-        pv_node children[8];
-        uint present = 0u;
-        for (int c = 0; c < 8; ++c) {
-            const uint child = node.child[c];
-            if (child == PV_NONE) {
-                children[c] = pv_empty_node();
-                continue;
-            }
-            children[c] = nodes[child];
-            /* An empty child without children is the same as no child: give it back. */
-            if (children[c].meta == PV_META_EMPTY && !pv_has_children(&children[c])) {
-                pv_heap_free(nodes, heap, g, child);
-                node.child[c] = PV_NONE;
-                continue;
-            }
-            present |= 1u << c;
-        }
-        int uniform = present == 0xFFu;
-        for (int c = 0; uniform && c < 8; ++c)
-            uniform = children[c].meta == PV_META_SOLID && !pv_has_children(&children[c]) &&
-                      pv_same_state(&children[c], &children[0]);
-        if (present == 0u) {
-            node = pv_empty_node();
-        } else if (uniform) {
-            for (int c = 0; c < 8; ++c) pv_heap_free(nodes, heap, g, node.child[c]);
-            node = children[0];
-        } else {
-            tool_aggregate(children, present, &node);
-            node.meta = PV_META_MIXED;
-        }
-        nodes[index] = node;
+        if (!pv_aggregate_node(nodes, heap, g, level_list[i].node, &j)) return;
     }
 }

@@ -4,6 +4,8 @@
  * Kernels:
  *   heap_init_nodes — threads nodes [first, first + count) into `sets` balanced free lists
  *   heap_init_sets  — writes each set's head, middle link, length and links after the middle
+ *   heap_append_runs — after heap_init_nodes threaded grown nodes, puts each set's run in front
+ *                      of that set's list (Data Buffer growth)
  *   svo_create      — allocates the root of a new SVO into a Head Buffer slot (one work item)
  *   svo_delete      — frees an SVO's whole subtree and clears its slot (one work item)
  */
@@ -58,6 +60,30 @@ kernel void heap_init_sets(global pv_heap_set* heap, uint first, uint count, uin
     s->head = head;
     s->middle = head + before;
     s->after_middle = length - 1u - before;
+}
+
+kernel void heap_append_runs(global pv_node* nodes, global pv_heap_set* heap, uint first, uint count, uint sets) {
+    const uint set = get_global_id(0);
+    if (set >= sets) return;
+    const uint run = pv_init_length(set, count, sets);
+    if (run == 0u) return;
+    const uint run_first = first + pv_init_start(set, count, sets);
+    const uint run_last = run_first + run - 1u;
+    global pv_heap_set* s = heap + set;
+    const uint old_length = s->length;
+    nodes[run_last].child[PV_LINK_TAILWARD] = s->head;
+    if (old_length) nodes[s->head].child[PV_LINK_HEADWARD] = run_last;
+    s->head = run_first;
+    s->length = run + old_length;
+    const uint target = (s->length - 1u) / 2u;
+    if (target < run) {
+        /* The halfway point is inside the run, whose links are consecutive indices. */
+        s->middle = run_first + target;
+        s->after_middle = s->length - 1u - target;
+    } else {
+        /* The old middle keeps its links after it and is now `run` links further from the head. */
+        pv_heap_walk_middle(nodes, s, PV_HEAP_WALK);
+    }
 }
 
 /* A single work item: it is the only user of the heap in this dispatch, so it may take from the

@@ -1,5 +1,6 @@
 add_subdirectory(yggdrasil)
 add_subdirectory(voxel_state)
+add_subdirectory(interchange)
 add_subdirectory(render)
 add_subdirectory(xr)
 add_subdirectory(app)

@@ -2,6 +2,7 @@
 
 #include <iomanip>
 
+#include "polyvox/render/node_mirror.h"
 #include "polyvox/voxel_state/voxel_state.h"
 #include "polyvox/xr/runtime_probe.h"
 #include "polyvox/yggdrasil/cl_device.h"
@@ -39,6 +40,8 @@ int print_device_report(std::ostream& out, const InfoOptions& options) {
             << "\n";
         out << "Data Buffer default: " << kDefaultCapacityNodes << " nodes ("
             << mebibytes(cl_ulong{kDefaultCapacityNodes} * sizeof(pv_node)) << ")\n";
+        const render::DataPathChoice path = render::choose_data_path(choice.device);
+        out << "Renderer data path: " << render::to_string(path.path) << " (" << path.reason << ")\n";
     } catch (const std::exception& e) {
         out << "\nNo usable OpenCL device: " << e.what() << "\n";
         exit_code = 1;

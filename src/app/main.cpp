@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "device_report.h"
+#include "render_command.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"PolyVox: paint solid, coloured 3D geometry into sparse voxel octrees"};
@@ -14,9 +15,12 @@ int main(int argc, char** argv) {
                    "Use the OpenCL device whose platform or device name contains this text (also POLYVOX_CL_DEVICE)");
     app.add_option("--heap-sets", info.heap_sets, "Number of heap sets (default: derived from the device)")
         ->check(CLI::PositiveNumber);
+    pv::app::RenderOptions render;
+    CLI::App* render_cmd = pv::app::add_render_command(app, render);
     CLI11_PARSE(app, argc, argv);
 
     try {
+        if (render_cmd->parsed()) return pv::app::run_render_command(render);
         if (show_info) return pv::app::print_device_report(std::cout, info);
         std::cout << "PolyVox " << POLYVOX_VERSION
                   << ": painting arrives with the Interchange; for now `polyvox --info` reports the devices.\n";

@@ -1,10 +1,17 @@
 #include "polyvox/voxel_state/voxel_state.h"
 
+#include "polyvox/gpu/journal.h"
+
 #include <algorithm>
 #include <numeric>
 #include <string>
 
 namespace pv {
+namespace {
+
+size_t dirty_page_count(uint32_t capacity) { return (size_t{capacity} >> PV_DIRTY_PAGE_SHIFT) + 1; }
+
+}  // namespace
 
 uint32_t default_heap_sets(const cl::DeviceInfo& device) {
     const uint32_t units = std::max<cl_uint>(device.compute_units, 1);
@@ -29,14 +36,17 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
     status_ = runtime.buffer(sizeof(uint32_t), "voxel state status");
 
     cl_program program = runtime.program_from_file("voxel_state.cl");
-    cl::Kernel init_nodes = runtime.kernel(program, "heap_init_nodes");
+    init_nodes_ = runtime.kernel(program, "heap_init_nodes");
     cl::Kernel init_sets = runtime.kernel(program, "heap_init_sets");
+    append_runs_ = runtime.kernel(program, "heap_append_runs");
     svo_create_ = runtime.kernel(program, "svo_create");
     svo_delete_ = runtime.kernel(program, "svo_delete");
+    dirty_pages_ = runtime.buffer(dirty_page_count(capacity_), "dirty pages");
+    runtime.zero(dirty_pages_.get(), 0, dirty_page_count(capacity_));
 
     const uint32_t first = 0;
-    cl::set_args(init_nodes.get(), data_, first, capacity_, heap_sets_);
-    runtime.run(init_nodes.get(), capacity_, "heap_init_nodes");
+    cl::set_args(init_nodes_.get(), data_, first, capacity_, heap_sets_);
+    runtime.run(init_nodes_.get(), capacity_, "heap_init_nodes");
     cl::set_args(init_sets.get(), heap_, first, capacity_, heap_sets_);
     runtime.run(init_sets.get(), heap_sets_, "heap_init_sets");
 
@@ -140,9 +150,56 @@ void VoxelState::mark_changed(NodeRange range) {
 }
 
 std::vector<NodeRange> VoxelState::take_changed_ranges() {
+    if (device_pages_marked_) {
+        std::vector<uint8_t> pages(dirty_page_count(capacity_));
+        runtime_.read(dirty_pages_.get(), 0, pages.size(), pages.data());
+        runtime_.zero(dirty_pages_.get(), 0, pages.size());
+        constexpr uint32_t kPage = 1u << PV_DIRTY_PAGE_SHIFT;
+        for (uint32_t p = 0; p < pages.size(); ++p)
+            if (pages[p]) mark_changed({p * kPage, kPage});
+        device_pages_marked_ = false;
+    }
     std::vector<NodeRange> out = coalesce(std::move(changed_));
     changed_.clear();
     return out;
+}
+
+void VoxelState::grow(uint32_t new_capacity) {
+    if (new_capacity <= capacity_)
+        throw std::invalid_argument("grow: " + std::to_string(new_capacity) + " nodes is not more than the " +
+                                    std::to_string(capacity_) + " the Data Buffer has");
+    if (new_capacity == PV_NONE) throw std::invalid_argument("grow: capacity must be below 0xFFFFFFFF nodes");
+    const uint64_t bytes = uint64_t{new_capacity} * sizeof(pv_node);
+    if (bytes > runtime_.device().max_alloc_bytes)
+        throw std::invalid_argument("grow: a Data Buffer of " + std::to_string(bytes) +
+                                    " bytes exceeds the device's largest buffer (" +
+                                    std::to_string(runtime_.device().max_alloc_bytes) + " bytes)");
+    cl::Buffer bigger = runtime_.buffer(bytes, "grown Data Buffer");
+    cl::Buffer pages = runtime_.buffer(dirty_page_count(new_capacity), "dirty pages");
+    runtime_.copy(data_.get(), 0, bigger.get(), 0, size_t{capacity_} * sizeof(pv_node));
+    runtime_.zero(pages.get(), 0, dirty_page_count(new_capacity));
+    const uint32_t first = capacity_, count = new_capacity - capacity_;
+    cl::set_args(init_nodes_.get(), bigger, first, count, heap_sets_);
+    runtime_.run(init_nodes_.get(), count, "heap_init_nodes (growth)");
+    cl::set_args(append_runs_.get(), bigger, heap_, first, count, heap_sets_);
+    runtime_.run(append_runs_.get(), heap_sets_, "heap_append_runs");
+    // Waiting here makes a device fault surface as this call's error, before the old buffer goes.
+    runtime_.finish();
+    data_ = std::move(bigger);
+    dirty_pages_ = std::move(pages);
+    device_pages_marked_ = false;
+    capacity_ = new_capacity;
+    ++data_generation_;
+    changed_.clear();
+    mark_all_changed();
+}
+
+void VoxelState::set_depth(SvoId svo, uint32_t depth) {
+    check_slot(svo, "set_depth");
+    if (depth < PV_MIN_DEPTH || depth > PV_MAX_DEPTH)
+        throw std::invalid_argument("set_depth: " + std::to_string(depth) + " is outside " +
+                                    std::to_string(PV_MIN_DEPTH) + ".." + std::to_string(PV_MAX_DEPTH));
+    depths_[svo.slot] = depth;
 }
 
 std::vector<NodeRange> coalesce(std::vector<NodeRange> ranges) {

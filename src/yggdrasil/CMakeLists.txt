@@ -5,7 +5,8 @@ target_compile_definitions(polyvox_cl_runtime PRIVATE POLYVOX_SOURCE_DIR="${POLY
 target_link_libraries(polyvox_cl_runtime PUBLIC polyvox_opencl PRIVATE polyvox_warnings)
 
 # The Tool Executer (design 4.2.4): the template in kernels/tool_executer.cl plus kernels/tools/*.cl.
-add_library(polyvox_tool_executer STATIC tool_executer.cpp)
+# The Memory Manager (design 4.2.6) lives beside it: the executer balances before large strokes.
+add_library(polyvox_tool_executer STATIC tool_executer.cpp memory_manager.cpp memory_report.cpp)
 target_link_libraries(polyvox_tool_executer PUBLIC polyvox_voxel_state polyvox_stroke PRIVATE polyvox_warnings)
 # pv::prepare_stroke and pv::make_stroke (tool_executer.h): shared by the Tool Executer and the CPU
 # reference. Host evaluation of the shared geometry headers must round once per operation, as the

@@ -159,4 +159,15 @@ void Runtime::read(cl_mem buffer, size_t offset, size_t bytes, void* data) const
     PV_CHECK_CL(clEnqueueReadBuffer(queue_.get(), buffer, CL_TRUE, offset, bytes, data, 0, nullptr, nullptr));
 }
 
+void Runtime::copy(cl_mem from, size_t from_offset, cl_mem to, size_t to_offset, size_t bytes) const {
+    if (bytes == 0) return;
+    PV_CHECK_CL(clEnqueueCopyBuffer(queue_.get(), from, to, from_offset, to_offset, bytes, 0, nullptr, nullptr));
+}
+
+void Runtime::zero(cl_mem buffer, size_t offset, size_t bytes) const {
+    if (bytes == 0) return;
+    const cl_uchar zero = 0;
+    PV_CHECK_CL(clEnqueueFillBuffer(queue_.get(), buffer, &zero, sizeof zero, offset, bytes, 0, nullptr, nullptr));
+}
+
 }  // namespace pv::cl

@@ -11,3 +11,7 @@ polyvox_add_bench(bench_tool_executer bench_tool_executer.cpp)
 target_link_libraries(bench_tool_executer PRIVATE polyvox_reference)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/openvdb.cmake OPTIONAL)
+
+# The Renderer on the GL device (llvmpipe headless here): frames, rays, nodes per ray, uploads.
+polyvox_add_bench(bench_renderer bench_renderer.cpp)
+target_link_libraries(bench_renderer PRIVATE polyvox_render_scenes)

@@ -1,6 +1,8 @@
 // The node and heap-set layout must be byte-for-byte the same in OpenCL C and in C++.
 #include <cstddef>
 
+#include "polyvox/gpu/heap_summary.h"
+#include "polyvox/gpu/journal.h"
 #include "support/test_runtime.h"
 
 namespace pv {
@@ -9,10 +11,10 @@ namespace {
 TEST(LayoutAgreement, OpenClSeesTheSameBytesAsCpp) {
     cl::Runtime& rt = test::runtime();
     cl::Kernel probe = rt.kernel(test::test_program("layout_probe.cl"), "layout_probe");
-    cl::Buffer out = rt.buffer(sizeof(uint32_t) * 21, "probe output");
+    cl::Buffer out = rt.buffer(sizeof(uint32_t) * 28, "probe output");
     cl::set_args(probe.get(), out);
     rt.run(probe.get(), 1, "layout_probe");
-    uint32_t seen[21] = {};
+    uint32_t seen[28] = {};
     rt.read(out.get(), 0, sizeof seen, seen);
 
     EXPECT_EQ(seen[0], sizeof(pv_node));
@@ -30,6 +32,13 @@ TEST(LayoutAgreement, OpenClSeesTheSameBytesAsCpp) {
     EXPECT_EQ(seen[18], offsetof(pv_heap_set, after_middle));
     EXPECT_EQ(seen[19], PV_NONE);
     EXPECT_EQ(seen[20], PV_FORMAT_VERSION);
+    EXPECT_EQ(seen[21], sizeof(pv_journal_entry));
+    EXPECT_EQ(seen[22], offsetof(pv_journal_entry, node));
+    EXPECT_EQ(seen[23], offsetof(pv_journal_entry, before));
+    EXPECT_EQ(seen[24], sizeof(pv_heap_summary));
+    EXPECT_EQ(seen[25], offsetof(pv_heap_summary, min_length));
+    EXPECT_EQ(seen[26], offsetof(pv_heap_summary, max_length));
+    EXPECT_EQ(seen[27], offsetof(pv_heap_summary, total));
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 /* Reports the node and heap-set layout as OpenCL C sees it, for comparison with the C++ side. */
+#include "polyvox/gpu/heap_summary.h"
+#include "polyvox/gpu/journal.h"
 #include "polyvox/gpu/node_layout.h"
 
 #define PV_OFFSET(type, field) ((uint)((size_t) & (((type*)0)->field)))
@@ -19,4 +21,11 @@ kernel void layout_probe(global uint* out) {
     out[18] = PV_OFFSET(pv_heap_set, after_middle);
     out[19] = PV_NONE;
     out[20] = PV_FORMAT_VERSION;
+    out[21] = (uint)sizeof(pv_journal_entry);
+    out[22] = PV_OFFSET(pv_journal_entry, node);
+    out[23] = PV_OFFSET(pv_journal_entry, before);
+    out[24] = (uint)sizeof(pv_heap_summary);
+    out[25] = PV_OFFSET(pv_heap_summary, min_length);
+    out[26] = PV_OFFSET(pv_heap_summary, max_length);
+    out[27] = PV_OFFSET(pv_heap_summary, total);
 }

@@ -232,17 +232,18 @@ TEST(ToolExecuter, OutOfRangeWeightIsClampedAndAScaledQuaternionNormalised) {
     EXPECT_EQ(b.voxels().size(), before);
 }
 
-TEST(ToolExecuter, RunningOutOfNodesRefusesTheStrokeWithoutHalfApplyingIt) {
+TEST(ToolExecuter, RunningOutOfNodesRollsTheSegmentBackByteForByte) {
     Fixture f(8, 1500, 2);
     f.executer.apply(f.svo, "add", make_stroke(40, 40, 40, 40, 40, 40, 10));
-    const auto before = f.voxels();
-    const uint64_t nodes_before = f.tree_nodes();
-    EXPECT_THROW(f.executer.apply(f.svo, "add", make_stroke(100, 100, 100, 200, 180, 150, 40)), OutOfNodes);
+    const VoxelStateSnapshot before = f.state.snapshot();
+    const StrokeStats stats = f.executer.apply(f.svo, "add", make_stroke(100, 100, 100, 200, 180, 150, 40));
+    EXPECT_EQ(stats.status, SegmentStatus::kNeedMemory);
+    EXPECT_FALSE(stats.changed);
     PV_EXPECT_VALID(f.state);
-    const auto after = f.voxels();
-    ASSERT_EQ(after.size(), before.size());
-    for (size_t i = 0; i < after.size(); ++i) EXPECT_EQ(after[i].rgba, before[i].rgba);
-    EXPECT_EQ(f.tree_nodes(), nodes_before);
+    const VoxelStateSnapshot after = f.state.snapshot();
+    EXPECT_EQ(std::memcmp(after.nodes.data(), before.nodes.data(), sizeof(pv_node) * before.nodes.size()), 0);
+    EXPECT_EQ(std::memcmp(after.heap.data(), before.heap.data(), sizeof(pv_heap_set) * before.heap.size()), 0);
+    EXPECT_EQ(after.heads, before.heads);
 }
 
 TEST(ToolExecuter, ListsEveryToolInTheFolder) {

@@ -12,3 +12,32 @@ polyvox_add_test(NAME render_png_tests LABEL render
 polyvox_add_test(NAME render_link_tests LABEL render
   SOURCES link_smoke_test.cpp
   LIBS polyvox_gl glm::glm)
+
+# The Renderer against its CPU reference, the LOD counter, the data path and the shaders' C twins.
+# Scenes are painted with the Tool Executer, so these need PoCL as well as llvmpipe.
+polyvox_add_test(NAME render_renderer_tests LABEL render
+  SOURCES render_fixture.cpp render_compare_test.cpp lod_test.cpp upload_test.cpp overlay_test.cpp
+  LIBS polyvox_render_scenes polyvox_test_support)
+
+polyvox_add_test(NAME render_shader_tests LABEL render
+  SOURCES shader_test.cpp
+  LIBS polyvox_renderer)
+
+polyvox_add_test(NAME render_geometry_tests LABEL render
+  SOURCES proxy_geometry_test.cpp
+  LIBS polyvox_renderer)
+
+# `polyvox render` end to end: a built-in scene into a PNG; bad input is a clear error.
+add_test(NAME polyvox_render_png
+  COMMAND polyvox render --scene builtin:sphere --size 64x48 --select 0 --brush 0.3,1.2,0.5,0.1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/polyvox_render_sphere.png)
+set_tests_properties(polyvox_render_png PROPERTIES LABELS render
+  ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}"
+  PASS_REGULAR_EXPRESSION "Renderer data path: copy of changed node ranges.*Wrote .*polyvox_render_sphere.png \\(64x48")
+add_test(NAME polyvox_render_unknown_scene COMMAND polyvox render --scene builtin:nope --out unused.png)
+set_tests_properties(polyvox_render_unknown_scene PROPERTIES LABELS render
+  ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}"
+  PASS_REGULAR_EXPRESSION "unknown built-in scene \"nope\"; there are: voxel sphere room pair painted")
+add_test(NAME polyvox_render_bad_size COMMAND polyvox render --size 64by48)
+set_tests_properties(polyvox_render_bad_size PROPERTIES LABELS render
+  PASS_REGULAR_EXPRESSION "--size must be WxH")

@@ -5,3 +5,4 @@ polyvox_add_test(NAME swept_tip_test LABEL unit SOURCES swept_tip_test.cpp LIBS 
 polyvox_add_test(NAME surface_test LABEL unit SOURCES surface_test.cpp LIBS polyvox_stroke)
 polyvox_add_test(NAME reference_tools_test LABEL unit SOURCES reference_tools_test.cpp LIBS polyvox_reference)
 polyvox_add_test(NAME leaf_voxels_test LABEL unit SOURCES leaf_voxels_test.cpp LIBS polyvox_voxel_state)
+polyvox_add_test(NAME memory_report_test LABEL unit SOURCES memory_report_test.cpp LIBS polyvox_tool_executer)

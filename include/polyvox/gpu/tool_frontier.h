@@ -8,6 +8,7 @@
 #ifndef POLYVOX_GPU_TOOL_FRONTIER_H
 #define POLYVOX_GPU_TOOL_FRONTIER_H
 
+#include "polyvox/gpu/journal.h"
 #include "polyvox/gpu/node_layout.h"
 
 typedef struct pv_cube_ref {
@@ -24,13 +25,12 @@ typedef struct pv_cube_ref {
 #define PV_DESCEND 2  /* go into the children the stroke may change                */
 
 /* Executer counters, one buffer of PV_COUNTER_COUNT uints. */
-#define PV_COUNTER_NEXT_LEVEL 0 /* entries appended to the next level's list  */
-#define PV_COUNTER_APPLY 1      /* entries appended to the apply list          */
-#define PV_COUNTER_STATUS 2     /* PV_STATUS_*                                 */
-#define PV_COUNTER_COUNT 3
-
-#define PV_STATUS_OK 0u
-#define PV_STATUS_OUT_OF_NODES 1u
+#define PV_COUNTER_NEXT_LEVEL 0 /* entries appended to the next level's list            */
+#define PV_COUNTER_APPLY 1      /* entries appended to the apply list                    */
+#define PV_COUNTER_STATUS PV_OPERATION_STATUS         /* PV_STATUS_* (journal.h)          */
+#define PV_COUNTER_JOURNAL PV_OPERATION_JOURNAL_COUNT /* journal entries reserved; past
+                                                         capacity = it overflowed          */
+#define PV_COUNTER_COUNT 4
 
 #ifndef __OPENCL_VERSION__
 PV_STATIC_ASSERT(sizeof(pv_cube_ref) == 20, "pv_cube_ref must be 20 bytes");

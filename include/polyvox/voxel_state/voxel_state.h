@@ -72,12 +72,28 @@ class VoxelState {
     // Total free nodes, read from the Heap Buffer.
     uint64_t free_nodes() const;
 
+    // Grows the Data Buffer to `new_capacity` nodes: a new buffer, the old nodes copied, the new
+    // ones threaded into the heap sets (in front of each list, the middle links re-centred). The
+    // old cl_mem is released: holders of data_buffer() must ask again (data_generation() says
+    // when). Throws std::invalid_argument for a capacity that is not larger or that the device
+    // cannot hold in one buffer, cl::ClError when the device refuses the allocation; in both
+    // cases nothing changed.
+    void grow(uint32_t new_capacity);
+    uint32_t data_generation() const { return data_generation_; }
+
+    // The Memory Manager's culling lowers an SVO's depth (its leaves become twice as large).
+    void set_depth(SvoId svo, uint32_t depth);
+
     // Node ranges of the Data Buffer written since the last call, sorted and coalesced; after a
     // growth or a restore, one range over the whole buffer. The renderer's copy of the Data
     // Buffer uploads exactly these. Writers of the Data Buffer call mark_changed.
     std::vector<NodeRange> take_changed_ranges();
     void mark_changed(NodeRange range);
     void mark_all_changed() { mark_changed({0, capacity_}); }
+    // One byte per page of 2^PV_DIRTY_PAGE_SHIFT nodes, for kernels that mark what they wrote;
+    // call pages_marked() after queueing such a kernel.
+    cl_mem dirty_pages() const { return dirty_pages_.get(); }
+    void pages_marked() { device_pages_marked_ = true; }
 
     VoxelStateSnapshot snapshot() const;
     // Overwrites all three buffers; the snapshot must have this state's sizes.
@@ -94,11 +110,16 @@ class VoxelState {
     cl::Buffer heads_;
     cl::Buffer heap_;
     cl::Buffer status_;
+    cl::Buffer dirty_pages_;
+    cl::Kernel init_nodes_;
+    cl::Kernel append_runs_;
     cl::Kernel svo_create_;
     cl::Kernel svo_delete_;
     std::vector<uint32_t> head_mirror_;  // host copy of the Head Buffer, kept in step by this class
     std::vector<uint32_t> depths_;       // per slot; the SVO's maximum depth
     std::vector<NodeRange> changed_;     // since the last take_changed_ranges
+    bool device_pages_marked_ = false;
+    uint32_t data_generation_ = 0;
 };
 
 }  // namespace pv

@@ -63,6 +63,9 @@ class Runtime {
 
     void write(cl_mem buffer, size_t offset, size_t bytes, const void* data) const;
     void read(cl_mem buffer, size_t offset, size_t bytes, void* data) const;
+    // Device-side copy and zero fill, queued (not waited for).
+    void copy(cl_mem from, size_t from_offset, cl_mem to, size_t to_offset, size_t bytes) const;
+    void zero(cl_mem buffer, size_t offset, size_t bytes) const;
 
   private:
     DeviceChoice choice_;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "polyvox/gpu/stroke.h"
+#include "polyvox/voxel_state/journal.h"
 #include "polyvox/voxel_state/voxel_state.h"
 
 namespace pv {
@@ -44,27 +45,59 @@ struct ToolInfo {
 // Every kernels/tools/*.cl, sorted by name.
 std::vector<ToolInfo> list_tools();
 
-// What one segment did, for benchmarks and the log.
+// How a segment ended. Only kApplied changed the Voxel State.
+enum class SegmentStatus {
+    kApplied,     // committed
+    kUnchanged,   // the swept tip missed the grid, or nothing in it needed changing
+    kNeedMemory,  // a heap set ran dry: rolled back byte for byte; grow (or cull) and retry
+};
+const char* to_string(SegmentStatus status);
+
+// What one segment did, for the Interchange, benchmarks and the log.
 struct StrokeStats {
-    bool changed = false;              // false: the swept tip missed the grid (or weight 0)
+    SegmentStatus status = SegmentStatus::kUnchanged;
+    bool changed = false;              // status == kApplied
     uint32_t levels = 0;               // levels descended
     uint64_t frontier_nodes = 0;       // nodes visited over all levels
     uint64_t applied = 0;              // nodes whose new state the tool's leaf function set
+    uint32_t journal_entries = 0;      // nodes saved by the segment's journal
+    uint32_t attempts = 0;             // runs of the segment (a full journal grows and reruns it)
+    uint32_t estimated_nodes_per_set = 0;  // the conservative need checked before the segment
+    bool balanced_first = false;       // the estimate asked for balancing before the segment
+};
+
+// A conservative bound on the nodes one work item (heap set) may allocate for this prepared
+// stroke in an SVO of `depth`, with `sets` heap sets: eight children for each frontier entry the
+// work item may handle at each level, counting every cube that overlaps the swept tip's bounds.
+uint32_t estimate_nodes_per_set(const pv_stroke& prepared, uint32_t depth, uint32_t sets);
+
+struct ExecuterOptions {
+    // Journal every write so a failed segment rolls back. Off only to measure what the journal
+    // costs (bench_memory_manager): a failure then leaves a half-applied segment.
+    bool journal = true;
+    // The journal's first size in entries; it doubles (rerunning the segment) when too small.
+    uint32_t journal_entries = kDefaultJournalEntries;
 };
 
 class ToolExecuter {
   public:
-    explicit ToolExecuter(VoxelState& state);
+    explicit ToolExecuter(VoxelState& state, ExecuterOptions options = {});
     ~ToolExecuter();
 
     // Loads (injects and builds) a tool; already-loaded tools are kept. Throws ToolBuildError,
     // and the tools loaded before keep working.
     const ToolInfo& load(const std::string& name);
 
-    // Applies one segment. `stroke` has its given fields filled (p0, p1, extent, orientation,
-    // colour, params, weight, speed, phase, shape); root and depth come from the SVO. Throws
-    // StrokeError for bad input, OutOfNodes when a heap set runs dry.
+    // Applies one segment as a transaction. `stroke` has its given fields filled (p0, p1,
+    // extent, orientation, colour, params, weight, speed, phase, shape); root and depth come from
+    // the SVO. Before it runs, the heap sets it will use are checked against
+    // estimate_nodes_per_set and balanced when short. A heap set running dry rolls it back and
+    // returns kNeedMemory; an OpenCL error rolls it back and is rethrown. Throws StrokeError for
+    // bad input (nothing changed).
     StrokeStats apply(SvoId svo, const std::string& tool, pv_stroke stroke);
+
+    // The journal of the last applied segment, for undo.
+    JournalRecord last_journal() const;
 
   private:
     struct Impl;

@@ -1,0 +1,82 @@
+// renderer.h — the Renderer (design document 4.2.5): every SVO cone-traced per eye from the SSBO
+// copy of the Data Buffer, then the floor grid, the selected SVO's outline and the brush previews.
+//
+// Use on the thread whose GL 4.5 context (HeadlessGl or WindowGl) is current:
+//     Renderer r(state);
+//     per frame: r.upload(); for each eye: r.draw(eye_view, frame); r.end_frame();
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "polyvox/render/gl_handle.h"
+#include "polyvox/render/node_mirror.h"
+#include "polyvox/render/svo_draw.h"
+#include "polyvox/render/view.h"
+
+namespace pv::render {
+
+struct TraceCounters {
+    uint64_t rays = 0;    // fragments traced (one per SVO proxy fragment)
+    uint64_t visits = 0;  // nodes visited by them
+    uint64_t hit_rays = 0;    // of those, rays that met material
+    uint64_t hit_visits = 0;  // nodes visited by the rays that met material
+    double visits_per_ray() const { return rays ? double(visits) / double(rays) : 0.0; }
+    double visits_per_hit_ray() const { return hit_rays ? double(hit_visits) / double(hit_rays) : 0.0; }
+};
+
+class Renderer {
+public:
+    // Throws GlError when no GL 4.5 core context is current and ShaderError when a shader of
+    // shaders/ does not build.
+    explicit Renderer(VoxelState& state);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Copies what changed in the Data Buffer since the last call (all of it the first time or
+    // after the capacity changed). Call once per frame, before the eyes are drawn.
+    UploadStats upload();
+
+    // Draws `frame` from `view` into the bound framebuffer's viewport (x, y, width, height),
+    // clearing it first when `clear` is set. The framebuffer needs a depth attachment.
+    void draw(const View& view, const FrameDesc& frame, bool clear = true);
+
+    // Marks the frame's end, so the next upload waits only for what this frame drew.
+    void end_frame();
+
+    // Debug counters: while counting, every traced fragment adds its nodes visited.
+    void set_counting(bool on) { counting_ = on; }
+    void reset_counters();
+    TraceCounters counters() const;  // waits for the GPU
+
+    DataPathChoice data_path() const { return data_path_; }
+    const NodeMirror& mirror() const { return mirror_; }
+
+private:
+    void build_trace_program(int chunks);
+    void draw_grid(const View& view, const glm::mat4& clip_from_world);
+    void draw_outline(const SvoDraw& draw);
+    void draw_brush(const glm::mat4& clip_from_world, const BrushPreview& brush);
+
+    VoxelState& state_;
+    NodeMirror mirror_;
+    DataPathChoice data_path_;
+    GlProgram trace_;
+    int trace_chunks_ = 0;
+    GlProgram overlay_;
+    GlProgram grid_;
+    GlVertexArray proxy_vao_;
+    GlBuffer proxy_vbo_;
+    size_t proxy_capacity_ = 0;
+    GlVertexArray mesh_vao_;
+    GlBuffer mesh_vbo_;
+    GLint sphere_first_ = 0, sphere_count_ = 0, box_first_ = 0, box_count_ = 0, edges_first_ = 0, edges_count_ = 0;
+    GlVertexArray empty_vao_;
+    GlBuffer counters_;
+    bool counting_ = false;
+    std::vector<ProxyVertex> proxy_;
+};
+
+}  // namespace pv::render

@@ -1,0 +1,192 @@
+#include "render_command.h"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "polyvox/render/builtin_scenes.h"
+#include "polyvox/render/headless_gl.h"
+#include "polyvox/render/offscreen_target.h"
+#include "polyvox/render/png_writer.h"
+#include "polyvox/render/renderer.h"
+#include "polyvox/render/trace_constants.h"
+#include "polyvox/render/window_gl.h"
+
+namespace pv::app {
+namespace {
+
+std::vector<float> numbers(const std::string& text, const char* what) {
+    std::vector<float> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        try {
+            size_t used = 0;
+            out.push_back(std::stof(item, &used));
+            if (used != item.size()) throw std::invalid_argument(item);
+        } catch (const std::exception&) {
+            throw std::invalid_argument(std::string(what) + ": \"" + item + "\" is not a number");
+        }
+    }
+    return out;
+}
+
+void parse_size(const std::string& text, int& w, int& h) {
+    const size_t x = text.find('x');
+    try {
+        if (x == std::string::npos) throw std::invalid_argument(text);
+        w = std::stoi(text.substr(0, x));
+        h = std::stoi(text.substr(x + 1));
+    } catch (const std::exception&) {
+        throw std::invalid_argument("--size must be WxH, e.g. 960x540, not \"" + text + "\"");
+    }
+    if (w <= 0 || h <= 0 || w > 16384 || h > 16384) throw std::invalid_argument("--size " + text + " is out of range");
+}
+
+struct Camera {
+    glm::vec3 eye, target;
+    float fovy;
+};
+
+// The two eyes 64 mm apart along the camera's right axis, or the one centre eye.
+std::vector<render::View> eye_views(const Camera& cam, int w, int h, bool stereo) {
+    if (!stereo) return {render::look_at(cam.eye, cam.target, cam.fovy, w, h)};
+    const render::View centre = render::look_at(cam.eye, cam.target, cam.fovy, w, h);
+    const glm::vec3 right = glm::vec3(glm::inverse(centre.view)[0]);
+    std::vector<render::View> views;
+    for (int e = 0; e < 2; ++e) {
+        const glm::vec3 offset = right * (e == 0 ? -0.032f : 0.032f);
+        render::View v = render::look_at(cam.eye + offset, cam.target + offset, cam.fovy, w, h);
+        v.x = e * w;
+        views.push_back(v);
+    }
+    return views;
+}
+
+int run_window(render::Renderer& renderer, const render::FrameDesc& frame, Camera cam) {
+    // The context already exists (made before the renderer); orbit with the left button, zoom with the wheel.
+    GLFWwindow* window = glfwGetCurrentContext();
+    static double scroll = 0.0;
+    glfwSetScrollCallback(window, [](GLFWwindow*, double, double dy) { scroll += dy; });
+    double last_x = 0.0, last_y = 0.0;
+    glfwGetCursorPos(window, &last_x, &last_y);
+    while (!glfwWindowShouldClose(window)) {
+        glfwPollEvents();
+        if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS) break;
+        double x = 0.0, y = 0.0;
+        glfwGetCursorPos(window, &x, &y);
+        glm::vec3 arm = cam.eye - cam.target;
+        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+            arm = glm::angleAxis(float(last_x - x) * 0.005f, glm::vec3(0, 1, 0)) * arm;
+            const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), arm));
+            arm = glm::angleAxis(float(last_y - y) * 0.005f, right) * arm;
+        }
+        arm *= float(std::pow(0.9, scroll));
+        scroll = 0.0;
+        cam.eye = cam.target + arm;
+        last_x = x, last_y = y;
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        if (w > 0 && h > 0) {
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            renderer.upload();
+            renderer.draw(render::look_at(cam.eye, cam.target, cam.fovy, w, h), frame);
+            renderer.end_frame();
+        }
+        glfwSwapBuffers(window);
+    }
+    return 0;
+}
+
+}  // namespace
+
+CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene headless into a PNG (or in a window)");
+    cmd->add_option("--scene", o.scene, "builtin:NAME (voxel, sphere, room, pair, painted) or a stroke script (JSON)")
+        ->capture_default_str();
+    cmd->add_option("--camera", o.camera, "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]: eye and target in metres");
+    cmd->add_option("--size", o.size, "Image size per eye, WxH")->capture_default_str();
+    cmd->add_option("--out", o.out, "PNG file to write")->capture_default_str();
+    cmd->add_option("--brush", o.brush, "X,Y,Z,DIAMETER[,R,G,B]: draw a brush-tip preview there");
+    cmd->add_option("--select", o.selected, "Outline the box of this SVO (index in the scene)");
+    cmd->add_flag("--stereo", o.stereo, "Both eyes side by side (the image is 2W x H)");
+    cmd->add_flag("--no-grid", o.no_grid, "Leave out the floor grid");
+    cmd->add_flag("--visits", o.visits, "Show nodes visited per pixel (white = 64) instead of colour");
+    cmd->add_flag("--window", o.window, "Show the scene in a window instead of writing a PNG");
+    cmd->add_option("--cl-device", o.cl_device, "OpenCL device (as for --info)");
+    return cmd;
+}
+
+int run_render_command(const RenderOptions& o) {
+    int w = 0, h = 0;
+    parse_size(o.size, w, h);
+    // The GL context first: its errors (no EGL, no 4.5 core) are the likeliest and the clearest.
+    std::unique_ptr<render::HeadlessGl> headless;
+    std::unique_ptr<render::WindowGl> window;
+    if (o.window)
+        window = std::make_unique<render::WindowGl>(o.stereo ? 2 * w : w, h, "PolyVox — " + o.scene);
+    else
+        headless = std::make_unique<render::HeadlessGl>();
+
+    cl::Runtime runtime = cl::Runtime::create(o.cl_device);
+    VoxelState state(runtime);
+    ToolExecuter executer(state);
+    const auto t_paint = std::chrono::steady_clock::now();
+    const render::Scene scene = render::load_scene(o.scene, state, executer);
+    const double paint_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_paint).count();
+
+    Camera cam{scene.eye, scene.target, scene.fovy};
+    if (!o.camera.empty()) {
+        const std::vector<float> c = numbers(o.camera, "--camera");
+        if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs 6 or 7 numbers: EX,EY,EZ,TX,TY,TZ[,FOV]");
+        cam.eye = {c[0], c[1], c[2]};
+        cam.target = {c[3], c[4], c[5]};
+        if (c.size() == 7) cam.fovy = glm::radians(c[6]);
+    }
+    render::FrameDesc frame;
+    frame.svos = scene.svos;
+    frame.grid = !o.no_grid;
+    frame.selected = o.selected;
+    frame.output = o.visits ? PV_OUTPUT_VISITS : PV_OUTPUT_SHADED;
+    if (!o.brush.empty()) {
+        const std::vector<float> b = numbers(o.brush, "--brush");
+        if (b.size() != 4 && b.size() != 7) throw std::invalid_argument("--brush needs X,Y,Z,DIAMETER[,R,G,B]");
+        render::BrushPreview p;
+        p.position = {b[0], b[1], b[2]};
+        p.extent = glm::vec3(b[3]);
+        if (b.size() == 7) p.colour = {b[4], b[5], b[6], 1.0f};
+        frame.brushes.push_back(p);
+    }
+
+    render::Renderer renderer(state);
+    std::cout << "Renderer data path: " << render::to_string(renderer.data_path().path) << " ("
+              << renderer.data_path().reason << ")\n";
+    if (window) return run_window(renderer, frame, cam);
+
+    const std::vector<render::View> views = eye_views(cam, w, h, o.stereo);
+    render::OffscreenTarget target(o.stereo ? 2 * w : w, h);
+    target.bind();
+    const render::UploadStats up = renderer.upload();
+    renderer.set_counting(true);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const render::View& v : views) renderer.draw(v, frame);
+    renderer.end_frame();
+    glFinish();
+    const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const render::TraceCounters counters = renderer.counters();
+    render::write_png_rgba8(o.out, target.width(), target.height(), target.read_rgba(), true);
+    std::cout << "Wrote " << o.out << " (" << target.width() << "x" << target.height() << ", " << scene.svos.size()
+              << " SVOs, painted in " << paint_ms << " ms, uploaded " << (up.bytes >> 10) << " KiB, frame "
+              << frame_ms << " ms on " << headless->gl_renderer() << ", " << counters.rays << " rays, "
+              << counters.visits_per_ray() << " nodes per ray)\n";
+    return 0;
+}
+
+}  // namespace pv::app

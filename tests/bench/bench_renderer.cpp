@@ -1,0 +1,134 @@
+// Renderer figures on the GL device (llvmpipe here): ms per stereo frame and rays per second for
+// the reference painted scene at Vive resolution (2 x 1080 x 1200) and at 2 x 540 x 300, nodes
+// visited per ray, and the cost of uploading a stroke's changed ranges to the GL copy.
+#include <benchmark/benchmark.h>
+
+#include <glad/gl.h>
+
+#include <cstring>
+#include <memory>
+
+#include "bench_context.h"
+#include "polyvox/render/builtin_scenes.h"
+#include "polyvox/render/headless_gl.h"
+#include "polyvox/render/offscreen_target.h"
+#include "polyvox/render/renderer.h"
+
+namespace pv {
+namespace {
+
+// One context, Voxel State (default capacity, as the application runs) and painted scene for
+// every benchmark: painting it takes seconds on PoCL.
+struct World {
+    render::HeadlessGl gl;
+    VoxelState state{bench::runtime()};
+    ToolExecuter executer{state};
+    render::Scene scene = render::build_builtin_scene("painted", state, executer);
+    render::Renderer renderer{state};
+    World() {
+        renderer.upload();
+        benchmark::AddCustomContext("gl_renderer", gl.gl_renderer());
+        benchmark::AddCustomContext("gl_data_path", render::to_string(renderer.data_path().path));
+    }
+};
+
+World& world() {
+    static World w;
+    return w;
+}
+
+std::vector<render::View> eyes(const render::Scene& s, int w, int h) {
+    std::vector<render::View> views;
+    for (int e = 0; e < 2; ++e) {
+        const glm::vec3 offset(e == 0 ? -0.032f : 0.032f, 0.0f, 0.0f);
+        render::View v = render::look_at(s.eye + offset, s.target + offset, s.fovy, w, h);
+        v.x = e * w;
+        views.push_back(v);
+    }
+    return views;
+}
+
+void BM_StereoFrame(benchmark::State& st) {
+    World& wd = world();
+    const int w = int(st.range(0)), h = int(st.range(1));
+    render::OffscreenTarget target(2 * w, h);
+    target.bind();
+    render::FrameDesc frame;
+    frame.svos = wd.scene.svos;
+    const std::vector<render::View> views = eyes(wd.scene, w, h);
+    auto draw_frame = [&] {
+        wd.renderer.upload();
+        for (const render::View& v : views) wd.renderer.draw(v, frame);
+        wd.renderer.end_frame();
+        glFinish();
+    };
+    // One counted frame (outside the timing): rays and nodes per ray; it also warms llvmpipe's
+    // shader variants.
+    wd.renderer.set_counting(true);
+    wd.renderer.reset_counters();
+    draw_frame();
+    const render::TraceCounters c = wd.renderer.counters();
+    wd.renderer.set_counting(false);
+    for (auto _ : st) draw_frame();
+    st.counters["rays_per_s"] = benchmark::Counter(double(c.rays), benchmark::Counter::kIsIterationInvariantRate);
+    st.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+    st.counters["rays"] = double(c.rays);
+    st.counters["nodes_per_ray"] = c.visits_per_ray();
+    st.counters["nodes_per_hit_ray"] = c.visits_per_hit_ray();
+}
+BENCHMARK(BM_StereoFrame)
+    ->ArgNames({"w", "h"})
+    ->Args({540, 300})
+    ->Args({1080, 1200})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// One paint stroke, then the upload of what the Voxel State reports as changed (today the Tool
+// Executer reports the whole Data Buffer, so this is the whole-buffer copy).
+void BM_StrokeUpload(benchmark::State& st) {
+    World& wd = world();
+    const SvoId svo = wd.scene.svos.front().svo;
+    uint64_t bytes = 0;
+    int64_t n = 0;
+    for (auto _ : st) {
+        st.PauseTiming();
+        const float x = 140.0f + float((n++ * 37) % 200);
+        wd.executer.apply(svo, "paint", make_stroke(x, 120, 200, x + 20, 120, 200, 24));
+        st.ResumeTiming();
+        bytes = wd.renderer.upload().bytes;
+    }
+    st.counters["bytes"] = double(bytes);
+    st.counters["bytes_per_s"] = benchmark::Counter(double(bytes), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_StrokeUpload)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(8);
+
+// The same stroke with only the nodes it really changed reported (found by comparing snapshots):
+// what the upload costs once the Tool Executer reports the ranges it touched.
+void BM_StrokeUploadTouchedRanges(benchmark::State& st) {
+    World& wd = world();
+    const SvoId svo = wd.scene.svos.front().svo;
+    uint64_t bytes = 0, ranges = 0;
+    int64_t n = 0;
+    for (auto _ : st) {
+        st.PauseTiming();
+        const VoxelStateSnapshot before = wd.state.snapshot();
+        const float x = 140.0f + float((n++ * 37) % 200);
+        wd.executer.apply(svo, "paint", make_stroke(x, 120, 200, x + 20, 120, 200, 24));
+        const VoxelStateSnapshot after = wd.state.snapshot();
+        wd.state.take_changed_ranges();
+        for (uint32_t i = 0; i < wd.state.capacity(); ++i)
+            if (std::memcmp(&before.nodes[i], &after.nodes[i], sizeof(pv_node)) != 0) wd.state.mark_changed({i, 1});
+        st.ResumeTiming();
+        const render::UploadStats up = wd.renderer.upload();
+        bytes = up.bytes;
+        ranges = up.ranges;
+    }
+    st.counters["bytes"] = double(bytes);
+    st.counters["ranges"] = double(ranges);
+}
+BENCHMARK(BM_StrokeUploadTouchedRanges)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+}  // namespace
+}  // namespace pv
+
+BENCHMARK_MAIN();
