@@ -14,8 +14,10 @@
  *                childless SOLID children collapse into the parent, EMPTY childless children are freed
  *
  * Every kernel runs `items` work items (at most the number of heap sets); work item g handles
- * entries g, g + items, g + 2 items, ... and allocates and frees only through heap set g, so each
- * set has one user in every dispatch however large the frontier.
+ * entries g, g + items, g + 2 items, ... and allocates and frees only through heap set
+ * (g + set_base) mod sets, so each set has one user in every dispatch however large the
+ * frontier. The host advances set_base from segment to segment, so that small strokes, whose
+ * few work items would otherwise always drain the first sets, spread their use over all.
  *
  * A segment is a transaction: every node write is journalled first (journal.clh). When a set runs
  * dry or the journal is full, the work item raises the status and stops, and every later kernel
@@ -76,9 +78,10 @@ kernel void te_descend(global pv_node* nodes, global pv_heap_set* heap, global c
                        global const pv_cube_ref* level_in, uint in_count, global uchar* decisions,
                        global pv_cube_ref* level_out, global pv_cube_ref* apply_list,
                        volatile global uint* counters, uint items, global pv_journal_entry* journal,
-                       uint journal_capacity) {
+                       uint journal_capacity, uint set_base, uint sets) {
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
+    const uint set = (g + set_base) % sets;
     const pv_journal j = PV_SEGMENT_JOURNAL;
     const pv_stroke s = *stroke;
     for (uint i = g; i < in_count; i += items) {
@@ -94,7 +97,7 @@ kernel void te_descend(global pv_node* nodes, global pv_heap_set* heap, global c
         }
         if (decision != PV_DESCEND) continue;
         if (!pv_journal_save(&j, nodes, e.node)) return;
-        if (node.meta == PV_META_SOLID && !pv_has_children(&node) && !pv_split(nodes, heap, g, &node, &j)) {
+        if (node.meta == PV_META_SOLID && !pv_has_children(&node) && !pv_split(nodes, heap, set, &node, &j)) {
             pv_raise(j.status, PV_STATUS_OUT_OF_NODES);
             return;
         }
@@ -104,7 +107,7 @@ kernel void te_descend(global pv_node* nodes, global pv_heap_set* heap, global c
             pv_node state = child == PV_NONE ? pv_empty_node() : nodes[child];
             if (tool_descend(&state, &child_cube, &s) == PV_SKIP) continue;
             if (child == PV_NONE) {
-                child = pv_heap_alloc_journalled(nodes, heap, g, &j);
+                child = pv_heap_alloc_journalled(nodes, heap, set, &j);
                 if (child == PV_NONE) {
                     pv_raise(j.status, PV_STATUS_OUT_OF_NODES);
                     nodes[e.node] = node; /* keep what was attached reachable until the rollback */
@@ -166,16 +169,17 @@ PV_INLINE int pv_free_subtree(global pv_node* nodes, global pv_heap_set* heap, u
 
 kernel void te_commit(global pv_node* nodes, global pv_heap_set* heap, global const pv_cube_ref* apply_list,
                       uint count, global const pv_node* results, uint items, volatile global uint* counters,
-                      global pv_journal_entry* journal, uint journal_capacity) {
+                      global pv_journal_entry* journal, uint journal_capacity, uint set_base, uint sets) {
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
+    const uint set = (g + set_base) % sets;
     const pv_journal j = PV_SEGMENT_JOURNAL;
     for (uint i = g; i < count; i += items) {
         const uint index = apply_list[i].node;
         pv_node result = results[i];
         if (!pv_journal_save(&j, nodes, index)) return;
         if (result.meta != PV_META_MIXED) {
-            if (!pv_free_subtree(nodes, heap, g, index, &j)) return;
+            if (!pv_free_subtree(nodes, heap, set, index, &j)) return;
             for (int c = 0; c < 8; ++c) result.child[c] = PV_NONE;
         }
         nodes[index] = result;
@@ -184,12 +188,13 @@ kernel void te_commit(global pv_node* nodes, global pv_heap_set* heap, global co
 
 kernel void te_aggregate(global pv_node* nodes, global pv_heap_set* heap, global const pv_cube_ref* level_list,
                          uint count, global const uchar* decisions, uint items, volatile global uint* counters,
-                         global pv_journal_entry* journal, uint journal_capacity) {
+                         global pv_journal_entry* journal, uint journal_capacity, uint set_base, uint sets) {
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
+    const uint set = (g + set_base) % sets;
     const pv_journal j = PV_SEGMENT_JOURNAL;
     for (uint i = g; i < count; i += items) {
         if (decisions[i] != PV_DESCEND) continue;
-        if (!pv_aggregate_node(nodes, heap, g, level_list[i].node, &j)) return;
+        if (!pv_aggregate_node(nodes, heap, set, level_list[i].node, &j)) return;
     }
 }

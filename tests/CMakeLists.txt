@@ -15,7 +15,7 @@ function(polyvox_add_test)
                        ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}")
 endfunction()
 
-add_library(polyvox_test_support STATIC support/test_runtime.cpp)
+add_library(polyvox_test_support STATIC support/test_runtime.cpp support/test_heaps.cpp)
 target_include_directories(polyvox_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polyvox_test_support PRIVATE POLYVOX_SOURCE_DIR="${POLYVOX_SOURCE_DIR}")
 target_link_libraries(polyvox_test_support PUBLIC polyvox_voxel_state GTest::gtest)

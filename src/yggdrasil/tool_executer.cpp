@@ -143,6 +143,8 @@ struct ToolExecuter::Impl {
     GrowingBuffer apply_list;              // pv_cube_ref
     GrowingBuffer results;                 // pv_node
     uint32_t last_journal_entries = 0;
+    uint32_t set_base = 0;      // heap set of work item 0 in the next segment
+    uint32_t widest_items = 0;  // most work items of any launch in the current segment
 
     Impl(VoxelState& s, ExecuterOptions o)
         : state(s), rt(s.runtime()), options(o), journal(s, o.journal ? o.journal_entries : 1024u) {}
@@ -203,6 +205,7 @@ struct ToolExecuter::Impl {
                          uint32_t& journal_count) {
         const uint32_t zero_counters[PV_COUNTER_COUNT] = {0, 0, PV_STATUS_OK, 0};
         rt.write(counters.get(), 0, sizeof zero_counters, zero_counters);
+        widest_items = 0;
         if (options.journal) journal.begin();
         const cl_mem jbuf = journal_buffer();
         const uint32_t jcap = journal_capacity();
@@ -234,7 +237,8 @@ struct ToolExecuter::Impl {
             const uint32_t items = items_for(count);
             cl::set_args(tool.descend.get(), state.data_buffer(), state.heap_buffer(), stroke, levels[level].buffer,
                          count, decisions[level].buffer, levels[next].buffer, apply_list.buffer, counters, items,
-                         jbuf, jcap);
+                         jbuf, jcap, set_base, state.heap_sets());
+            widest_items = std::max(widest_items, items);
             rt.run(tool.descend.get(), items, "te_descend");
             c = read_counters();
             stats.levels = level + 1;
@@ -256,7 +260,7 @@ struct ToolExecuter::Impl {
                          items, counters);
             rt.run(tool.leaf.get(), items, "te_leaf");
             cl::set_args(tool.commit.get(), state.data_buffer(), state.heap_buffer(), apply_list.buffer, apply_count,
-                         results.buffer, items, counters, jbuf, jcap);
+                         results.buffer, items, counters, jbuf, jcap, set_base, state.heap_sets());
             rt.run(tool.commit.get(), items, "te_commit");
             stats.applied = apply_count;
         }
@@ -266,7 +270,7 @@ struct ToolExecuter::Impl {
             const uint32_t count = level_counts[static_cast<size_t>(level)];
             const uint32_t items = items_for(count);
             cl::set_args(tool.aggregate.get(), state.data_buffer(), state.heap_buffer(), levels[level].buffer, count,
-                         decisions[level].buffer, items, counters, jbuf, jcap);
+                         decisions[level].buffer, items, counters, jbuf, jcap, set_base, state.heap_sets());
             rt.run(tool.aggregate.get(), items, "te_aggregate");
         }
         c = read_counters();
@@ -310,6 +314,7 @@ struct ToolExecuter::Impl {
             }
             stats.journal_entries = journal_count;
             if (status == PV_STATUS_OK) {
+                set_base = static_cast<uint32_t>((uint64_t{set_base} + widest_items) % state.heap_sets());
                 if (options.journal) journal.mark_changed(journal_count);
                 else state.mark_all_changed();
                 last_journal_entries = journal_count;

@@ -8,6 +8,7 @@ endfunction()
 
 polyvox_add_bench(bench_voxel_state bench_voxel_state.cpp)
 polyvox_add_bench(bench_tool_executer bench_tool_executer.cpp)
+polyvox_add_bench(bench_memory_manager bench_memory_manager.cpp)
 target_link_libraries(bench_tool_executer PRIVATE polyvox_reference)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/openvdb.cmake OPTIONAL)

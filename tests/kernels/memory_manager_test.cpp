@@ -3,50 +3,21 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <random>
 
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "polyvox/yggdrasil/memory_manager.h"
 #include "polyvox/yggdrasil/tool_executer.h"
+#include "support/test_heaps.h"
 #include "support/test_runtime.h"
 
 namespace pv {
 namespace {
 
-// A Voxel State with no SVO whose free lists have exactly `lengths` (their sum is the capacity),
-// built on the host from the nodes in a shuffled order, middle links at the halfway points.
-void set_free_lists(VoxelState& state, const std::vector<uint32_t>& lengths, uint32_t seed) {
-    VoxelStateSnapshot s = state.snapshot();
-    ASSERT_EQ(lengths.size(), s.heap.size());
-    ASSERT_EQ(std::accumulate(lengths.begin(), lengths.end(), uint64_t{0}), s.nodes.size());
-    std::vector<uint32_t> order(s.nodes.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::shuffle(order.begin(), order.end(), std::mt19937(seed));
-    size_t next = 0;
-    for (size_t set = 0; set < lengths.size(); ++set) {
-        pv_heap_set& h = s.heap[set];
-        h = {PV_NONE, PV_NONE, lengths[set], 0};
-        for (uint32_t i = 0; i < lengths[set]; ++i) {
-            const uint32_t n = order[next + i];
-            pv_node& node = s.nodes[n];
-            node = {};
-            node.meta = PV_META_FREE;
-            for (uint32_t& c : node.child) c = PV_NONE;
-            node.child[PV_LINK_HEADWARD] = i == 0 ? PV_NONE : order[next + i - 1];
-            node.child[PV_LINK_TAILWARD] = i + 1 == lengths[set] ? PV_NONE : order[next + i + 1];
-        }
-        if (lengths[set]) {
-            const uint32_t before = (lengths[set] - 1) / 2;
-            h.head = order[next];
-            h.middle = order[next + before];
-            h.after_middle = lengths[set] - 1 - before;
-        }
-        next += lengths[set];
-    }
-    for (uint32_t& head : s.heads) head = PV_NONE;
-    state.restore(s);
-}
+using test::set_free_lists;
 
 struct Case {
     const char* name;
@@ -67,16 +38,10 @@ Case one_empty(uint32_t sets, uint32_t per_set, uint32_t empty) {
 }
 
 Case random_lengths(uint32_t sets, uint32_t max_length, uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::vector<uint32_t> l(sets);
-    for (uint32_t& x : l) x = std::uniform_int_distribution<uint32_t>(0, max_length)(rng);
-    if (std::accumulate(l.begin(), l.end(), uint64_t{0}) == 0) l[0] = 1;
-    return {"random lengths", sets, l};
+    return {"random lengths", sets, test::random_lengths(sets, max_length, seed)};
 }
 
-uint32_t total(const std::vector<uint32_t>& lengths) {
-    return static_cast<uint32_t>(std::accumulate(lengths.begin(), lengths.end(), uint64_t{0}));
-}
+uint32_t total(const std::vector<uint32_t>& lengths) { return static_cast<uint32_t>(test::total_length(lengths)); }
 
 // Runs `passes` single passes, validating after each, and returns the spread after each.
 std::vector<uint32_t> spreads_over_passes(VoxelState& state, MemoryManager& mm, uint32_t passes, uint64_t nodes) {
@@ -121,6 +86,11 @@ TEST_P(BalancingBound, SpreadShrinksToTheDocumentedBoundAndTheHeapStaysValid) {
     const uint32_t initial = mm.measure().spread();
     const std::vector<uint32_t> spreads = spreads_over_passes(state, mm, 32, nodes);
     EXPECT_LT(spreads.front(), initial) << c.name << ": the first pass did not narrow the spread";
+    if (std::getenv("PV_PRINT_SPREADS")) {
+        std::printf("| %s | %u | %u |", c.name, c.sets, initial);
+        for (int p : {1, 2, 4, 8, 16, 32}) std::printf(" %u |", spreads[size_t(p - 1)]);
+        std::printf("\n");
+    }
     EXPECT_LE(spreads[7], kSpreadShareAfter8 * initial)
         << c.name << " with " << c.sets << " sets: spread " << spreads[7] << " after 8 passes, from " << initial;
     EXPECT_LE(spreads[31], kSpreadShareAfter32 * initial)
