@@ -1,6 +1,7 @@
 // trace.glsl — the cone trace of one SVO along one eye ray (design document 4.2.5).
-// Twin: trace_svo() in src/render/reference_tracer.cpp, step for step; docs/renderer.md explains
-// the rules. Units: SVO voxels; the ray is o + t d with |d| = 1, so t is a distance in voxels.
+// Twin: trace_svo() in src/render/reference_tracer.cpp (one loop there; the same nodes in the same
+// order here), docs/renderer.md explains the rules. Units: SVO voxels; the ray is o + t d with |d| = 1,
+// so t is a distance in voxels.
 
 struct Trace {
     vec3 colour;   // premultiplied by alpha
@@ -42,20 +43,48 @@ Trace trace_svo(uint root, uint depth, vec3 o, vec3 dir, float t_start, float pi
     sp = 1;
     float transmittance = 1.0;
 
+    // Two nested loops, so the sampling code runs once per sample, not once per node: the inner
+    // loop pops and descends until it reaches a node to sample whole (llvmpipe runs both sides of
+    // a divergent branch, so one loop holding both would pay for the sampling at every step).
+    // The nodes visited and their order are those of a single loop (and of the reference).
     while (sp > 0 && transmittance >= PV_TRACE_MIN_TRANSMITTANCE) {
-        --sp;
-        uint node = st_node[sp];
-        vec3 lo = st_box[sp].xyz;
-        float size = st_box[sp].w;
-        float na = st_t[sp].x, nb = st_t[sp].y;
-        r.visits += 1u;
-        uint w0 = node_word(node, 0u);
-        uint meta = w0 & 255u;
-        if (meta != PV_META_SOLID && meta != PV_META_MIXED) continue;
-        // Level of detail: a node no larger than the cone's footprint is sampled whole.
-        bool lod = size <= PV_LOD_SCALE * pixel_angle * na;
-
-        if (meta == PV_META_MIXED && !lod) {
+        uint node = PV_NONE, w0 = 0u;
+        uvec2 ref = uvec2(0u);
+        vec3 lo = vec3(0.0);
+        float size = 0.0, na = 0.0, nb = 0.0;
+        bool found = false;
+        // The nearest child of the node just descended stays in registers (`next`) instead of
+        // being pushed and popped at once; only its farther siblings go on the stack.
+        bool has_next = false;
+        uint next_node = PV_NONE;
+        vec4 next_box = vec4(0.0);
+        vec2 next_t = vec2(0.0);
+        while (has_next || sp > 0) {
+            if (has_next) {
+                node = next_node;
+                lo = next_box.xyz;
+                size = next_box.w;
+                na = next_t.x;
+                nb = next_t.y;
+                has_next = false;
+            } else {
+                --sp;
+                node = st_node[sp];
+                lo = st_box[sp].xyz;
+                size = st_box[sp].w;
+                na = st_t[sp].x;
+                nb = st_t[sp].y;
+            }
+            r.visits += 1u;
+            ref = node_ref(node);
+            w0 = node_read(ref, 0u);
+            uint m = w0 & 255u;
+            if (m != PV_META_SOLID && m != PV_META_MIXED) continue;
+            // Level of detail: a node no larger than the cone's footprint is sampled whole.
+            if (m == PV_META_SOLID || size <= PV_LOD_SCALE * pixel_angle * na) {
+                found = true;
+                break;
+            }
             // Children in the order the ray meets them: start octant, then one bit flips at each
             // mid-plane crossed inside (na, nb).
             float half_size = size * 0.5;
@@ -73,20 +102,29 @@ Trace trace_svo(uint root, uint depth, vec3 o, vec3 dir, float t_start, float pi
             int crossings = int(ev[a0] < 3.0e38) + int(ev[a1] < 3.0e38) + int(ev[a2] < 3.0e38);
             uint c0 = first, c1 = c0 ^ (1u << a0), c2 = c1 ^ (1u << a1), c3 = c2 ^ (1u << a2);
             float s1 = ev[a0], s2 = ev[a1], s3 = ev[a2];
-            // Push back to front so the nearest child is popped first.
+            // Push back to front so the nearest child is popped first (it is kept in `next`).
             for (int k = crossings; k >= 0; --k) {
                 uint c = k == 0 ? c0 : (k == 1 ? c1 : (k == 2 ? c2 : c3));
                 float sa = k == 0 ? na : (k == 1 ? s1 : (k == 2 ? s2 : s3));
                 float sb = k == crossings ? nb : (k == 0 ? s1 : (k == 1 ? s2 : s3));
-                uint child = node_word(node, PV_CHILD_WORD + c);
-                if (child == PV_NONE || !(sa < sb) || sp >= PV_TRACE_STACK_SIZE) continue;
-                st_node[sp] = child;
-                st_box[sp] = vec4(lo + vec3(uvec3(c & 1u, (c >> 1) & 1u, (c >> 2) & 1u)) * half_size, half_size);
-                st_t[sp] = vec2(sa, sb);
-                ++sp;
+                uint child = node_read(ref, PV_CHILD_WORD + c);
+                if (child == PV_NONE || !(sa < sb)) continue;
+                vec4 box = vec4(lo + vec3(uvec3(c & 1u, (c >> 1) & 1u, (c >> 2) & 1u)) * half_size, half_size);
+                if (k == 0) {
+                    has_next = true;
+                    next_node = child;
+                    next_box = box;
+                    next_t = vec2(sa, sb);
+                } else if (sp < PV_TRACE_STACK_SIZE) {
+                    st_node[sp] = child;
+                    st_box[sp] = box;
+                    st_t[sp] = vec2(sa, sb);
+                    ++sp;
+                }
             }
-            continue;
         }
+        if (!found) break;
+        uint meta = w0 & 255u;
 
         // Sample the node whole.
         uvec3 s = surface_bytes(w0);
@@ -96,7 +134,7 @@ Trace trace_svo(uint root, uint depth, vec3 o, vec3 dir, float t_start, float pi
         if (meta == PV_META_MIXED) {
             // A coarse sample: coverage is the node's material fraction; over the chord the ray
             // runs inside it, Beer-Lambert with that density (a full crossing gives the coverage).
-            float coverage = float(node_word(node, PV_COVERAGE_WORD)) / float(PV_COVERAGE_FULL);
+            float coverage = float(node_read(ref, PV_COVERAGE_WORD)) / float(PV_COVERAGE_FULL);
             alpha = coverage >= 1.0 ? 1.0 : 1.0 - pow(1.0 - coverage, (nb - na) / size);
         } else if (has_surface) {
             // Material lies where dot(p - centre, n) <= offset * size: the smooth surface.
@@ -116,7 +154,7 @@ Trace trace_svo(uint root, uint depth, vec3 o, vec3 dir, float t_start, float pi
             alpha = 1.0;
         }
         if (alpha <= 0.0) continue;
-        vec3 albedo = unpack_colour(node_word(node, PV_COLOUR_WORD)).rgb;
+        vec3 albedo = unpack_colour(node_read(ref, PV_COLOUR_WORD)).rgb;
         r.colour += transmittance * alpha * shade(albedo, n, d, light, up);
         if (r.t_hit < 0.0) r.t_hit = t_hit;
         transmittance *= 1.0 - alpha;

@@ -1,10 +1,14 @@
-// polyvox — the application's entry point. Until the Interchange exists, the one mode is --info.
+// polyvox — the application's entry point: the session (OpenXR, else the desktop simulator),
+// `--info` (the device report), `render` and `replay`.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "polyvox/xr/runtime_probe.h"
+
 #include "device_report.h"
 #include "render_command.h"
+#include "xr_command.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"PolyVox: paint solid, coloured 3D geometry into sparse voxel octrees"};
@@ -17,14 +21,36 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     pv::app::RenderOptions render;
     CLI::App* render_cmd = pv::app::add_render_command(app, render);
+    pv::app::SessionOptions session;
+    pv::app::add_session_options(app, session);
+    bool probe_xr = false;
+    app.add_flag("--probe-xr", probe_xr, "Say whether an OpenXR runtime is active; exit 0 if so, 3 if not");
+    pv::app::ReplayOptions replay;
+    CLI::App* replay_cmd = pv::app::add_replay_command(app, replay);
     CLI11_PARSE(app, argc, argv);
+    session.cl_device = info.cl_device;
+    static pv::app::InfoOptions fallback_info;
+    fallback_info = info;
 
     try {
         if (render_cmd->parsed()) return pv::app::run_render_command(render);
+        if (replay_cmd->parsed()) {
+            if (replay.cl_device.empty()) replay.cl_device = info.cl_device;
+            return pv::app::run_replay_command(replay);
+        }
         if (show_info) return pv::app::print_device_report(std::cout, info);
-        std::cout << "PolyVox " << POLYVOX_VERSION
-                  << ": painting arrives with the Interchange; for now `polyvox --info` reports the devices.\n";
-        return pv::app::print_device_report(std::cout, info);
+        if (probe_xr) {
+            const pv::xr::RuntimeProbe probe = pv::xr::probe_runtime();
+            std::cout << "OpenXR: " << probe.detail << '\n';
+            return probe.present ? 0 : 3;
+        }
+        // No mode named: OpenXR when a runtime is active, else the desktop simulator when there is a
+        // display, else the device report (until the Interchange's headless demo exists).
+        return pv::app::run_session(session, [] {
+            std::cout << "PolyVox " << POLYVOX_VERSION
+                      << ": no headset and no display; `polyvox --info` reports the devices.\n";
+            return pv::app::print_device_report(std::cout, fallback_info);
+        });
     } catch (const std::exception& e) {
         std::cerr << "polyvox: " << e.what() << '\n';
         return 1;

@@ -3,8 +3,6 @@
 #include <glad/gl.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 
 #include "polyvox/render/gl_check.h"
 #include "polyvox/render/trace_constants.h"
@@ -113,25 +111,18 @@ void NodeMirror::copy(VoxelState& state, const std::vector<NodeRange>& ranges) {
             }
         }
         staging_.resize(std::max(staging_.size(), used));
-        auto T0 = std::chrono::steady_clock::now();
         for (const Piece& p : pieces)
             PV_CHECK_CL(clEnqueueReadBuffer(state.runtime().queue(), state.data_buffer(), CL_FALSE, p.offset, p.bytes,
                                             staging_.data() + p.staging, 0, nullptr, nullptr));
-        auto T1 = std::chrono::steady_clock::now();
         state.runtime().finish();
-        auto T2 = std::chrono::steady_clock::now();
         for (const Piece& p : pieces)
             PV_CHECK_GL(glNamedBufferSubData(nodes_.get(), GLintptr(p.offset), GLsizeiptr(p.bytes),
                                              staging_.data() + p.staging));
-        auto T3 = std::chrono::steady_clock::now();
-        auto ms=[](auto a, auto b){return std::chrono::duration<double,std::milli>(b-a).count();};
-        std::fprintf(stderr, "UPLOAD pieces=%zu enqueue=%.3f finish=%.3f gl=%.3f\n", pieces.size(), ms(T0,T1), ms(T1,T2), ms(T2,T3));
     }
 }
 
 UploadStats NodeMirror::sync(VoxelState& state) {
     UploadStats stats;
-    auto S0 = std::chrono::steady_clock::now();
     // The previous frame's draws must be done reading before the buffer is overwritten (GL
     // orders glBufferSubData after them anyway; waiting here keeps drivers from shadow copies).
     if (fence_ != nullptr) {
@@ -139,9 +130,7 @@ UploadStats NodeMirror::sync(VoxelState& state) {
         glDeleteSync(fence_);
         fence_ = nullptr;
     }
-    auto S1 = std::chrono::steady_clock::now();
     std::vector<NodeRange> ranges = merge_close(state.take_changed_ranges());
-    auto S2 = std::chrono::steady_clock::now();
     if (!nodes_ || state.capacity() != capacity_) {
         reallocate(state.capacity());
         ranges = {{0, capacity_}};
@@ -153,7 +142,6 @@ UploadStats NodeMirror::sync(VoxelState& state) {
         stats.bytes += uint64_t(std::min(r.count, capacity_ - r.first)) * sizeof(pv_node);
     }
     copy(state, ranges);
-    auto S3 = std::chrono::steady_clock::now();
 
     // The Head Buffer is max_svos words: cheaper to send whole than to track.
     head_copy_.assign(state.max_svos(), PV_NONE);
@@ -167,9 +155,6 @@ UploadStats NodeMirror::sync(VoxelState& state) {
         max_svos_ = state.max_svos();
     }
     PV_CHECK_GL(glNamedBufferSubData(heads_.get(), 0, GLsizeiptr(head_copy_.size() * 4), head_copy_.data()));
-    auto S4 = std::chrono::steady_clock::now();
-    auto ms=[](auto a, auto b){return std::chrono::duration<double,std::milli>(b-a).count();};
-    std::fprintf(stderr, "SYNC fence=%.3f take=%.3f copy=%.3f heads=%.3f\n", ms(S0,S1), ms(S1,S2), ms(S2,S3), ms(S3,S4));
     return stats;
 }
 

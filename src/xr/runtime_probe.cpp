@@ -10,12 +10,6 @@
 namespace pv::xr {
 namespace {
 
-// What the loader returns when nothing is installed or the active runtime cannot start.
-bool means_no_runtime(XrResult result) {
-    return result == XR_ERROR_RUNTIME_UNAVAILABLE || result == XR_ERROR_RUNTIME_FAILURE ||
-           result == XR_ERROR_INSTANCE_LOST;
-}
-
 std::string version_text(XrVersion v) {
     return std::to_string(XR_VERSION_MAJOR(v)) + "." + std::to_string(XR_VERSION_MINOR(v)) + "." +
            std::to_string(XR_VERSION_PATCH(v));

@@ -46,6 +46,13 @@ SessionAction SessionStateMachine::on_state_changed(XrSessionState next) {
             running_ = true;
             // A quit asked for before READY still lets the session begin, so it can end cleanly.
             return SessionAction::kBegin;
+        case XR_SESSION_STATE_IDLE:
+            // Stopped by the runtime while a quit was pending that it never heard of: nothing to wait for.
+            if (quit_requested_ && !exit_requested_ && !running_ && history_.find("STOPPING") != std::string::npos) {
+                exit_ = true;
+                return SessionAction::kExit;
+            }
+            return SessionAction::kNone;
         case XR_SESSION_STATE_STOPPING:
             if (!running_) return SessionAction::kNone;
             running_ = false;
@@ -77,7 +84,10 @@ SessionAction SessionStateMachine::request_quit() {
     if (quit_requested_) return SessionAction::kNone;
     quit_requested_ = true;
     log(std::string("quit requested in state ") + state_name(state_));
-    if (running_) return SessionAction::kRequestExit;
+    if (running_) {
+        exit_requested_ = true;
+        return SessionAction::kRequestExit;
+    }
     // Not begun (IDLE, UNKNOWN) or already stopping: nothing to hand back to the runtime.
     if (state_ == XR_SESSION_STATE_STOPPING) return SessionAction::kNone;
     exit_ = true;

@@ -24,4 +24,25 @@ XrResult check_xr(XrResult result, const char* call_text, const char* file, int 
     return result;
 }
 
+bool means_no_runtime(XrResult result) {
+    return result == XR_ERROR_RUNTIME_UNAVAILABLE || result == XR_ERROR_RUNTIME_FAILURE ||
+           result == XR_ERROR_INSTANCE_LOST;
+}
+
+std::string result_text(XrInstance instance, XrResult result) {
+    if (instance != XR_NULL_HANDLE) {
+        char buffer[XR_MAX_RESULT_STRING_SIZE] = {};
+        if (XR_SUCCEEDED(xrResultToString(instance, result, buffer)) && buffer[0] != '\0') return buffer;
+    }
+    return result_name(result);
+}
+
+XrResult check_xr(XrInstance instance, XrResult result, const char* call_text, const char* file, int line) {
+    if (XR_FAILED(result)) {
+        throw XrError(result, std::string(call_text) + " failed with " + result_text(instance, result) + " at " +
+                                  file + ":" + std::to_string(line));
+    }
+    return result;
+}
+
 }  // namespace pv::xr

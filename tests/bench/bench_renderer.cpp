@@ -83,8 +83,8 @@ BENCHMARK(BM_StereoFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// One paint stroke, then the upload of what the Voxel State reports as changed (today the Tool
-// Executer reports the whole Data Buffer, so this is the whole-buffer copy).
+// One paint stroke, then the upload of what the Voxel State reports as changed (the pages of 256
+// nodes the stroke's journal touched, VoxelState::take_changed_ranges).
 void BM_StrokeUpload(benchmark::State& st) {
     World& wd = world();
     const SvoId svo = wd.scene.svos.front().svo;
@@ -111,13 +111,18 @@ void BM_StrokeUploadTouchedRanges(benchmark::State& st) {
     int64_t n = 0;
     for (auto _ : st) {
         st.PauseTiming();
-        const VoxelStateSnapshot before = wd.state.snapshot();
-        const float x = 140.0f + float((n++ * 37) % 200);
-        wd.executer.apply(svo, "paint", make_stroke(x, 120, 200, x + 20, 120, 200, 24));
-        const VoxelStateSnapshot after = wd.state.snapshot();
-        wd.state.take_changed_ranges();
-        for (uint32_t i = 0; i < wd.state.capacity(); ++i)
-            if (std::memcmp(&before.nodes[i], &after.nodes[i], sizeof(pv_node)) != 0) wd.state.mark_changed({i, 1});
+        {
+            // The two snapshots (the whole Data Buffer each) are freed here, outside the timing:
+            // unmapping 2 x 192 MiB takes tens of ms, far more than the upload itself.
+            const VoxelStateSnapshot before = wd.state.snapshot();
+            const float x = 140.0f + float((n++ * 37) % 200);
+            wd.executer.apply(svo, "paint", make_stroke(x, 120, 200, x + 20, 120, 200, 24));
+            const VoxelStateSnapshot after = wd.state.snapshot();
+            wd.state.take_changed_ranges();
+            for (uint32_t i = 0; i < wd.state.capacity(); ++i)
+                if (std::memcmp(&before.nodes[i], &after.nodes[i], sizeof(pv_node)) != 0)
+                    wd.state.mark_changed({i, 1});
+        }
         st.ResumeTiming();
         const render::UploadStats up = wd.renderer.upload();
         bytes = up.bytes;

@@ -13,3 +13,5 @@ polyvox_add_test(NAME memory_manager_test LABEL kernels SOURCES memory_manager_t
                  LIBS polyvox_tool_executer ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME stroke_transaction_test LABEL kernels SOURCES stroke_transaction_test.cpp
                  LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME interchange_test LABEL kernels SOURCES interchange_test.cpp
+                 LIBS polyvox_interchange polyvox_reference ${KERNEL_TEST_LIBS})

@@ -17,55 +17,53 @@ void expect_agreement(const Comparison& c, float min_colour_fraction = 0.99f) {
     EXPECT_GE(c.depth_fraction(), 0.995) << c.summary();
 }
 
-TEST_F(RenderTest, SingleVoxel) {
-    const Scene s = scene("voxel");
-    const FrameDesc frame = bare_frame(s);
-    const View view = look_at(s.eye, s.target, s.fovy, kW, kH);
-    const GpuImage gpu = render(frame, view);
-    const ReferenceImage ref = reference(frame, view);
-    const Comparison c = compare(gpu, ref, view, kColourTolerance, s.svos[0].voxel_size);
+class RenderCompareTest : public RenderTest {
+protected:
+    struct Result {
+        GpuImage gpu;
+        ReferenceImage ref;
+        Comparison c;
+    };
+    // Renders `frame` from `view` on the GPU and with the reference, compares them (depth within
+    // `depth_tolerance` metres), expects agreement and saves both images when a check failed.
+    Result render_and_compare(const std::string& name, const FrameDesc& frame, const View& view,
+                              float depth_tolerance, float min_colour_fraction = 0.99f) {
+        Result r{render(frame, view), reference(frame, view), {}};
+        r.c = compare(r.gpu, r.ref, view, kColourTolerance, depth_tolerance);
+        expect_agreement(r.c, min_colour_fraction);
+        save_on_failure(name, r.gpu, r.ref);
+        return r;
+    }
+    // The same for a built-in scene from its own camera, depth within one voxel.
+    Result render_and_compare(const std::string& name, const Scene& s) {
+        return render_and_compare(name, bare_frame(s), look_at(s.eye, s.target, s.fovy, kW, kH),
+                                  s.svos[0].voxel_size);
+    }
+};
+
+TEST_F(RenderCompareTest, SingleVoxel) {
+    const Result r = render_and_compare("single_voxel", scene("voxel"));
     // The 5 cm voxel fills a good part of a 0.5 rad view from 0.23 m, and not all of it.
-    EXPECT_GT(c.ref_covered, c.pixels / 20) << c.summary();
-    EXPECT_LT(c.ref_covered, c.pixels / 2) << c.summary();
-    expect_agreement(c);
-    save_on_failure("single_voxel", gpu, ref);
+    EXPECT_GT(r.c.ref_covered, r.c.pixels / 20) << r.c.summary();
+    EXPECT_LT(r.c.ref_covered, r.c.pixels / 2) << r.c.summary();
 }
 
-TEST_F(RenderTest, Sphere) {
-    const Scene s = scene("sphere");
-    const FrameDesc frame = bare_frame(s);
-    const View view = look_at(s.eye, s.target, s.fovy, kW, kH);
-    const GpuImage gpu = render(frame, view);
-    const ReferenceImage ref = reference(frame, view);
-    const Comparison c = compare(gpu, ref, view, kColourTolerance, s.svos[0].voxel_size);
-    EXPECT_GT(c.ref_covered, c.pixels / 10) << c.summary();
-    expect_agreement(c);
-    save_on_failure("sphere", gpu, ref);
+TEST_F(RenderCompareTest, Sphere) {
+    const Result r = render_and_compare("sphere", scene("sphere"));
+    EXPECT_GT(r.c.ref_covered, r.c.pixels / 10) << r.c.summary();
 }
 
-TEST_F(RenderTest, BoxSeenFromInside) {
-    const Scene s = scene("room");
-    const FrameDesc frame = bare_frame(s);
-    const View view = look_at(s.eye, s.target, s.fovy, kW, kH);
-    const GpuImage gpu = render(frame, view);
-    const ReferenceImage ref = reference(frame, view);
-    const Comparison c = compare(gpu, ref, view, kColourTolerance, s.svos[0].voxel_size);
+TEST_F(RenderCompareTest, BoxSeenFromInside) {
+    const Result r = render_and_compare("room", scene("room"));
     // Inside a closed room every pixel sees a wall, the floor or the things on it.
-    EXPECT_EQ(c.ref_covered, c.pixels) << c.summary();
-    expect_agreement(c);
-    save_on_failure("room", gpu, ref);
+    EXPECT_EQ(r.c.ref_covered, r.c.pixels) << r.c.summary();
 }
 
-TEST_F(RenderTest, TwoRotatedSvosOfDifferentVoxelSizesOverlap) {
+TEST_F(RenderCompareTest, TwoRotatedSvosOfDifferentVoxelSizesOverlap) {
     const Scene s = scene("pair");
     const FrameDesc frame = bare_frame(s);
     const View view = look_at(s.eye, s.target, s.fovy, kW, kH);
-    const GpuImage gpu = render(frame, view);
-    const ReferenceImage ref = reference(frame, view);
-    const float voxel = std::max(s.svos[0].voxel_size, s.svos[1].voxel_size);
-    const Comparison c = compare(gpu, ref, view, kColourTolerance, voxel);
-    expect_agreement(c);
-    save_on_failure("pair", gpu, ref);
+    render_and_compare("pair", frame, view, std::max(s.svos[0].voxel_size, s.svos[1].voxel_size));
 
     // Each SVO alone covers part of the image, and their projections overlap.
     FrameDesc only_a = frame, only_b = frame;
@@ -77,22 +75,17 @@ TEST_F(RenderTest, TwoRotatedSvosOfDifferentVoxelSizesOverlap) {
     EXPECT_GT(overlap, size_t(50));
 }
 
-TEST_F(RenderTest, FarAwaySceneUsesCoarseLevels) {
+TEST_F(RenderCompareTest, FarAwaySceneUsesCoarseLevels) {
     const Scene s = scene("sphere");
-    const FrameDesc frame = bare_frame(s);
     const glm::vec3 dir = glm::normalize(s.eye - s.target);
     const View view = look_at(s.target + dir * 10.0f, s.target, s.fovy, kW, kH);
-    const GpuImage gpu = render(frame, view);
-    const ReferenceImage ref = reference(frame, view);
     // At 10 m a pixel spans about 9 leaf voxels, so the trace samples nodes of 8 voxels, three
     // levels above the leaves; depth agrees within such a node.
-    const Comparison c = compare(gpu, ref, view, kColourTolerance, 8.0f * s.svos[0].voxel_size);
-    EXPECT_GT(c.ref_covered, size_t(40)) << c.summary();
-    expect_agreement(c, 0.95f);
-    ASSERT_GT(ref.rays, 0u);
+    const Result r = render_and_compare("far", bare_frame(s), view, 8.0f * s.svos[0].voxel_size, 0.95f);
+    EXPECT_GT(r.c.ref_covered, size_t(40)) << r.c.summary();
+    ASSERT_GT(r.ref.rays, 0u);
     // Root to an 8-voxel node is four levels: a handful of nodes per ray, not a leaf-deep walk.
-    EXPECT_LT(double(ref.total_visits) / double(ref.rays), 12.0);
-    save_on_failure("far", gpu, ref);
+    EXPECT_LT(double(r.ref.total_visits) / double(r.ref.rays), 12.0);
 }
 
 }  // namespace

@@ -6,3 +6,7 @@ polyvox_add_test(NAME surface_test LABEL unit SOURCES surface_test.cpp LIBS poly
 polyvox_add_test(NAME reference_tools_test LABEL unit SOURCES reference_tools_test.cpp LIBS polyvox_reference)
 polyvox_add_test(NAME leaf_voxels_test LABEL unit SOURCES leaf_voxels_test.cpp LIBS polyvox_voxel_state)
 polyvox_add_test(NAME memory_report_test LABEL unit SOURCES memory_report_test.cpp LIBS polyvox_tool_executer)
+polyvox_add_test(NAME controls_test LABEL unit SOURCES controls_test.cpp LIBS polyvox_interchange)
+polyvox_add_test(NAME ui_menu_test LABEL unit SOURCES ui_menu_test.cpp LIBS polyvox_ui)
+polyvox_add_test(NAME ui_placement_test LABEL unit SOURCES ui_placement_test.cpp LIBS polyvox_ui)
+polyvox_add_test(NAME ui_settings_test LABEL unit SOURCES ui_settings_test.cpp LIBS polyvox_ui)

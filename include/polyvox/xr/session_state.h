@@ -60,6 +60,7 @@ private:
     XrSessionState state_ = XR_SESSION_STATE_UNKNOWN;
     bool running_ = false;
     bool quit_requested_ = false;
+    bool exit_requested_ = false;  // xrRequestExitSession was called
     bool exit_ = false;
     bool rebuild_ = false;
     std::string history_;

@@ -26,6 +26,17 @@ private:
 // Success codes (XR_SESSION_LOSS_PENDING, XR_TIMEOUT_EXPIRED...) are returned for the caller to act on.
 XrResult check_xr(XrResult result, const char* call_text, const char* file, int line);
 
+// Whether a failed xrCreateInstance means "no usable runtime here" (the desktop fallback applies).
+bool means_no_runtime(XrResult result);
+
+// The runtime's own name for `result` (xrResultToString) when `instance` is live, else result_name.
+std::string result_text(XrInstance instance, XrResult result);
+
+// As check_xr, but names the result with xrResultToString on `instance`.
+XrResult check_xr(XrInstance instance, XrResult result, const char* call_text, const char* file, int line);
+
 }  // namespace pv::xr
 
 #define PV_CHECK_XR(call) ::pv::xr::check_xr((call), #call, __FILE__, __LINE__)
+// For calls made while an XrInstance exists: the message uses the runtime's xrResultToString.
+#define PV_CHECK_XR_I(instance, call) ::pv::xr::check_xr((instance), (call), #call, __FILE__, __LINE__)

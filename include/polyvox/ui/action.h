@@ -1,0 +1,75 @@
+// action.h — what the menu asks for (design document 4.4): plain values the Interchange turns into
+// engine commands. The menu never changes the engine itself; it emits one Action per thing the
+// artist did and shows whatever the next MenuContext says is true.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+
+#include <glm/glm.hpp>
+
+#include "polyvox/xr/input_frame.h"
+
+namespace pv::ui {
+
+// A layer (one SVO) as the UI names it; the Interchange maps it to its SvoId.
+struct LayerId {
+    uint32_t value = 0;
+    friend bool operator==(LayerId a, LayerId b) { return a.value == b.value; }
+    friend bool operator!=(LayerId a, LayerId b) { return a.value != b.value; }
+};
+
+enum class TipShape : uint8_t { kEllipsoid = 0, kBox = 1 };  // PV_TIP_ELLIPSOID, PV_TIP_BOX
+
+// How the trigger's travel (0..1) becomes the stroke's weight: see brush_weight().
+enum class WeightResponse : uint8_t {
+    kConstant,  // weight, whatever the trigger (the trigger is only on/off)
+    kLinear,    // weight * trigger
+    kSoft,      // weight * trigger^2: fine control at light pressure
+};
+
+struct Brush {
+    glm::vec3 extent{0.05f};     // full width, height, depth of the tip, metres
+    bool extent_locked = true;   // changing one of the three scales all three
+    TipShape shape = TipShape::kEllipsoid;
+    WeightResponse response = WeightResponse::kLinear;
+    float weight = 1.0f;         // 0..1, the stroke weight at full trigger
+    glm::vec4 colour{0.90f, 0.55f, 0.20f, 1.0f};  // linear RGBA 0..1
+};
+
+// The stroke weight for a trigger value under the brush's response (what the Interchange puts in
+// StrokeDesc::weight).
+float brush_weight(const Brush& brush, float trigger);
+
+namespace action {
+struct SetTool { std::string name; };          // a tool of kernels/tools by name
+struct SetBrush { Brush brush; };               // the whole brush after one change
+struct NewLayer { float voxel_size; int depth; };
+struct SelectLayer { LayerId layer; };
+struct DeleteLayer { LayerId layer; };
+struct SetLayerVisible { LayerId layer; bool visible; };
+struct SetLayerVoxelSize { LayerId layer; float voxel_size; };  // metres per leaf voxel
+struct SetLayerDepth { LayerId layer; int depth; };             // only when MenuContext::backends.layer_depth
+struct SetRotationLock { bool on; };            // ui::apply() handles it
+struct MovePanel {};                            // start the move mode: Placement::begin_move()
+struct SetDominantHand { xr::Hand hand; };      // ui::apply() handles it
+struct SetPanelDistance { float metres; };      // ui::apply() handles it
+struct SetPanelScale { float scale; };          // ui::apply() handles it
+struct Undo {};                                 // issue 9
+struct Redo {};                                 // issue 9
+struct Save {};                                 // issue 9
+struct Open {};                                 // issue 9
+struct Export {};                               // issue 9
+}  // namespace action
+
+using Action = std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,
+                            action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
+                            action::SetLayerDepth, action::SetRotationLock, action::MovePanel,
+                            action::SetDominantHand, action::SetPanelDistance, action::SetPanelScale,
+                            action::Undo, action::Redo, action::Save, action::Open, action::Export>;
+
+// "set_tool add", "set_layer_visible 3 false", ...: for logs and test messages.
+std::string describe(const Action& action);
+
+}  // namespace pv::ui

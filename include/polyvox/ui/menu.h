@@ -1,0 +1,215 @@
+// menu.h — the menu model (design document 4.4): states, the tree of pages and elements, focus and
+// navigation, toasts. Plain C++, no GL and no ImGui: menu_panel.h draws it.
+//
+// States: kInactive shows three elements (open menu, rotation lock, move panel). kActive shows a page
+// of the tree; every page starts with Back, and Back on the top page returns to kInactive. The top
+// page also has the inactive state's rotation lock and move panel, then the traversal nodes Tools,
+// Brush, Layers, Edit, File, Memory, Settings.
+//
+// Each frame: set_context() with what is true now, then navigate() per trackpad event (PadNavigator
+// makes them) and activate()/set_value() for what the laser or mouse did; each returns the Actions to
+// carry out. tick() ages the toasts.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "polyvox/ui/action.h"
+#include "polyvox/ui/settings.h"
+#include "polyvox/xr/input_frame.h"
+#include "polyvox/yggdrasil/memory_report.h"
+
+namespace pv::ui {
+
+struct LayerInfo {
+    LayerId id;
+    std::string name;
+    bool visible = true;
+    float voxel_size = 0.005f;  // metres per leaf voxel
+    int depth = 10;             // PV_MIN_DEPTH..PV_MAX_DEPTH
+};
+
+// Which back ends exist yet. An element whose back end is missing is shown disabled with a note.
+struct Backends {
+    bool undo = false;         // issue 9
+    bool redo = false;         // issue 9
+    bool save = false;         // issue 9
+    bool open = false;         // issue 9
+    bool export_mesh = false;  // issue 9
+    bool layer_depth = false;  // changing an existing SVO's depth (not only culling's)
+};
+
+// Everything the menu shows, as the engine says it is this frame.
+struct MenuContext {
+    std::vector<std::string> tools;  // list_tools() names, sorted
+    std::string tool;                // the current tool
+    std::vector<LayerInfo> layers;
+    std::optional<LayerId> selected;
+    MemoryReport memory;
+    Brush brush;
+    PanelSettings settings;
+    Backends backends;
+};
+
+enum class MenuState : uint8_t { kInactive, kActive };
+
+enum class Page : uint8_t { kInactive, kTop, kTools, kBrush, kColour, kLayers, kLayer, kEdit, kFile, kMemory, kSettings };
+const char* to_string(Page page);
+
+// What a row is. Every row takes the focus (so disabled rows and warnings can be read).
+enum class ElementKind : uint8_t {
+    kBack,    // press: the parent page (the top page: the inactive state)
+    kPage,    // press or right: opens `target`
+    kButton,  // press: does its thing
+    kToggle,  // press: flips `on`
+    kChoice,  // press or right: next option; left: previous
+    kSlider,  // left/right: one step down/up (times `step`, or plus `step` when !log_steps)
+    kSwatch,  // press: sets the brush colour to `colour`
+    kBar,     // the memory bar: `fraction` full; nothing to press
+    kText,    // a line to read (a warning); nothing to press
+};
+
+// What a row controls; `arg` says which tool, layer or recent colour.
+enum class Control : uint8_t {
+    kNone, kBack, kOpenPage, kOpenMenu, kRotationLock, kMovePanel,
+    kTool, kBrushWidth, kBrushHeight, kBrushDepth, kBrushLock, kBrushShape, kBrushResponse, kBrushWeight,
+    kHue, kSaturation, kValue, kRecentColour,
+    kNewLayerVoxelSize, kNewLayerDepth, kNewLayer, kLayer, kLayerSelect, kLayerVisible, kLayerVoxelSize,
+    kLayerDepth, kLayerDelete,
+    kUndo, kRedo, kSave, kOpen, kExport,
+    kMemoryBar, kMemoryLine,
+    kDominantHand, kPanelDistance, kPanelScale,
+};
+
+struct Element {
+    ElementKind kind = ElementKind::kText;
+    Control control = Control::kNone;
+    uint32_t arg = 0;
+    std::string key;    // stable path for tests and logs: "top/brush", "brush/width", "tools/add"
+    std::string label;  // what is drawn
+    bool enabled = true;
+    std::string note;   // why it is disabled (always set when !enabled), or a hint
+    Page target = Page::kTop;  // kPage
+    bool on = false;           // kToggle
+    std::vector<std::string> options;  // kChoice
+    int choice = 0;
+    float value = 0.0f, min = 0.0f, max = 1.0f, step = 0.1f;  // kSlider
+    bool log_steps = false;    // kSlider: a step multiplies by `step`
+    bool integer = false;      // kSlider: whole numbers
+    const char* format = "%.3f";
+    glm::vec4 colour{0.0f};    // kSwatch
+    float fraction = 0.0f;     // kBar
+};
+
+enum class NavEvent : uint8_t { kUp, kDown, kLeft, kRight, kPress };
+const char* to_string(NavEvent event);
+
+enum class Severity : uint8_t { kInfo, kWarning, kError };
+
+struct Toast {
+    Severity severity = Severity::kInfo;
+    std::string text;
+    float remaining_s = 0.0f;
+};
+
+class Menu {
+public:
+    static constexpr size_t kMaxRecentColours = 8;
+    static constexpr size_t kMaxToasts = 4;
+
+    Menu();
+
+    // What is true now. Keeps the focus on the same row where it can (clamped when a list shrank)
+    // and leaves a Layer page whose layer is gone.
+    void set_context(const MenuContext& context);
+    const MenuContext& context() const { return context_; }
+
+    MenuState state() const { return stack_.empty() ? MenuState::kInactive : MenuState::kActive; }
+    Page page() const;
+    std::optional<LayerId> page_layer() const;  // the layer a kLayer page is about
+    std::vector<Page> path() const;             // top page first; empty when inactive
+    const std::vector<Element>& elements() const { return elements_; }
+    int focus() const;                          // index into elements()
+    const Element& focused() const { return elements_[size_t(focus())]; }
+    std::string title() const;
+
+    // Trackpad navigation: up/down move the focus (stopping at the ends); left/right adjust a slider
+    // or choice, else left is Back and right opens a page; press activates the focused row.
+    std::vector<Action> navigate(NavEvent event);
+    // What a click (laser or mouse) on row `index` does: focuses it and presses it.
+    std::vector<Action> activate(int index);
+    // A slider dragged to `value` (clamped, rounded for integer sliders).
+    std::vector<Action> set_value(int index, float value);
+    void set_focus(int index);
+
+    // Closes the tree (back to the inactive state), e.g. when painting starts.
+    void close();
+
+    // Short messages for warnings and errors the engine raises; the oldest go when there are too many.
+    void toast(Severity severity, std::string text, float lifetime_s = 4.0f);
+    void tick(float dt_s);
+    const std::vector<Toast>& toasts() const { return toasts_; }
+
+    // Adds a colour to the front of the recent colours (once; at most kMaxRecentColours). The menu
+    // does this itself when the artist leaves the Colour page having changed the colour.
+    void remember_colour(glm::vec4 colour);
+    const std::vector<glm::vec4>& recent_colours() const { return recent_; }
+
+    // Settings for a new layer (the Layers page).
+    float new_layer_voxel_size() const { return new_voxel_size_; }
+    int new_layer_depth() const { return new_depth_; }
+
+private:
+    struct Frame {
+        Page page;
+        uint32_t arg = 0;
+        int focus = 0;
+    };
+    void rebuild();
+    void push(Page page, uint32_t arg);
+    void pop();
+    std::vector<Action> press(const Element& e);
+    std::vector<Action> adjust(const Element& e, int direction);
+    std::vector<Action> apply_value(const Element& e, float value);
+    std::vector<Action> set_brush(const Brush& brush);
+    void build_page(Page page, uint32_t arg);
+    const LayerInfo* layer(uint32_t id) const;
+    void sync_hsv();
+
+    MenuContext context_;
+    std::vector<Frame> stack_;  // empty: inactive
+    int inactive_focus_ = 0;
+    std::vector<Element> elements_;
+    std::vector<Toast> toasts_;
+    std::vector<glm::vec4> recent_;
+    glm::vec3 hsv_{0.0f};
+    glm::vec4 colour_on_entry_{0.0f};
+    float new_voxel_size_ = 0.005f;
+    int new_depth_ = 10;
+};
+
+// Trackpad to NavEvents: a direction fires when the thumb enters it and repeats while held
+// (after `repeat_delay_s`, every `repeat_interval_s`); a click fires kPress once.
+// `direction` is xr::HandMapping::pad (kNone/kCentre fire nothing).
+class PadNavigator {
+public:
+    float repeat_delay_s = 0.45f;
+    float repeat_interval_s = 0.15f;
+
+    std::vector<NavEvent> update(xr::PadDirection direction, bool click, float dt_s);
+
+private:
+    xr::PadDirection held_ = xr::PadDirection::kNone;
+    float held_s_ = 0.0f;
+    float next_repeat_s_ = 0.0f;
+    bool clicked_ = false;
+};
+
+glm::vec3 rgb_to_hsv(glm::vec3 rgb);  // h in [0, 1)
+glm::vec3 hsv_to_rgb(glm::vec3 hsv);
+
+}  // namespace pv::ui

@@ -1,0 +1,82 @@
+// menu_panel.h — the thin Dear ImGui layer over the menu model: draws a Menu with ImGui into a
+// fixed-size texture (kPanelPixelsX x kPanelPixelsY), then that texture as a quad in the world for
+// each eye, with depth test and depth write, so painting in front of the panel hides it. In desktop
+// mode the same menu is drawn straight into the bound framebuffer.
+//
+// Needs a current GL 4.5 core context (HeadlessGl or WindowGl, glad loaded). Owns its own ImGui
+// context, so it does not disturb any other ImGui use; the context that was current is restored.
+//
+// Per frame (VR):
+//     auto actions = panel.render_texture(menu, laser_pointer(pose, hand, trigger), dt);
+//     for each eye: renderer.draw(view, frame); panel.draw_in_world(view, pose);
+// Per frame (desktop), after the scene:
+//     auto actions = panel.render_on_screen(menu, mouse, width, height, dt);
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "polyvox/render/gl_handle.h"
+#include "polyvox/render/view.h"
+#include "polyvox/ui/menu.h"
+#include "polyvox/ui/placement.h"
+
+struct ImGuiContext;
+
+namespace pv::ui {
+
+struct MenuPanelDesc {
+    int width = 0;          // 0: kPanelPixelsX
+    int height = 0;         // 0: kPanelPixelsY
+    float font_pixels = 0;  // 0: 20 (readable at 0.6 m on a 0.32 m wide panel)
+};
+
+class MenuPanel {
+public:
+    // Throws render::GlError without a current GL 4.5 core context, render::ShaderError when the
+    // quad's shader does not build.
+    explicit MenuPanel(const MenuPanelDesc& desc = {});
+    ~MenuPanel();
+    MenuPanel(const MenuPanel&) = delete;
+    MenuPanel& operator=(const MenuPanel&) = delete;
+
+    // Draws `menu` into the panel texture (cleared to transparent) with `pointer` as ImGui's mouse,
+    // and returns what clicks and drags asked for (the menu's own navigate() covers the trackpad).
+    // Leaves the framebuffer binding and viewport as they were.
+    std::vector<Action> render_texture(Menu& menu, const PointerInput& pointer, float dt_s);
+
+    // Draws the texture as the panel at `pose` into the bound framebuffer's `view` viewport: depth
+    // test LESS and depth write on, premultiplied blending; fully transparent texels are discarded
+    // (no depth), and the back face shows as a dark plate. Restores the GL state it changes.
+    void draw_in_world(const render::View& view, const PanelPose& pose) const;
+
+    // Desktop mode: draws the menu into the bound framebuffer (width x height pixels, the mouse in
+    // its pixels, y down) in a panel-sized window at the top-left.
+    std::vector<Action> render_on_screen(Menu& menu, const PointerInput& mouse, int width, int height, float dt_s);
+
+    GLuint texture() const { return colour_.get(); }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    // Where the last frame drew each of menu.elements(): (min x, min y, max x, max y) in panel pixels,
+    // y down (what a laser must hit to click it; for haptics on hover and for tests).
+    const std::vector<glm::vec4>& element_rects() const { return rects_; }
+    // The texture's pixels, bottom-up rows, premultiplied RGBA8 (tests and debugging).
+    std::vector<uint8_t> read_texture() const;
+
+private:
+    std::vector<Action> build(Menu& menu, const PointerInput& pointer, int display_w, int display_h, float dt_s);
+
+    int width_, height_;
+    ImGuiContext* imgui_ = nullptr;
+    render::GlTexture colour_;
+    render::GlFramebuffer fbo_;
+    render::GlProgram quad_;
+    render::GlVertexArray vao_;
+    GLint clip_from_panel_ = -1;
+    std::vector<glm::vec4> rects_;
+    int last_focus_ = -1;
+    Page last_page_ = Page::kInactive;
+};
+
+}  // namespace pv::ui

@@ -1,0 +1,121 @@
+#include "script_replay.h"
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "polyvox/interchange/replay.h"
+#include "polyvox/render/headless_gl.h"
+#include "polyvox/render/offscreen_target.h"
+#include "polyvox/render/png_writer.h"
+#include "polyvox/render/renderer.h"
+#include "polyvox/voxel_state/leaf_voxels.h"
+
+namespace pv::app {
+namespace {
+
+std::vector<float> numbers(const std::string& text, const char* what) {
+    std::vector<float> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        size_t used = 0;
+        try {
+            out.push_back(std::stof(item, &used));
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size())
+            throw std::invalid_argument(std::string(what) + ": \"" + item + "\" is not a number");
+    }
+    return out;
+}
+
+// A camera that frames every filled voxel of the visible layers: from the front, a little above.
+void frame_painting(interchange::Engine& engine, glm::vec3& eye, glm::vec3& target) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    const VoxelStateSnapshot snapshot = engine.state().snapshot();
+    for (const interchange::Layer& l : engine.layers()) {
+        if (!l.visible) continue;
+        for (const LeafVoxel& v : leaf_voxels(snapshot, engine.state().root(l.svo), engine.state().depth(l.svo))) {
+            const glm::vec3 p = interchange::world_from_layer(l, glm::vec3(v.i, v.j, v.k) + 0.5f);
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    }
+    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+    target = 0.5f * (lo + hi);
+    const float radius = std::max(0.5f * glm::length(hi - lo), 0.05f);
+    eye = target + glm::normalize(glm::vec3(0.35f, 0.45f, 1.0f)) * (radius / std::tan(0.5f) * 1.15f);
+}
+
+void write_png(interchange::Engine& engine, const ScriptReplayOptions& o) {
+    int w = 0, h = 0;
+    if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        throw std::invalid_argument("--size must be WxH, e.g. 960x540, not \"" + o.size + "\"");
+    glm::vec3 eye, target;
+    float fovy = 1.0f;
+    if (o.camera.empty()) {
+        frame_painting(engine, eye, target);
+    } else {
+        const std::vector<float> c = numbers(o.camera, "--camera");
+        if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]");
+        eye = {c[0], c[1], c[2]};
+        target = {c[3], c[4], c[5]};
+        if (c.size() == 7) fovy = glm::radians(c[6]);
+    }
+    render::HeadlessGl gl;
+    render::Renderer renderer(engine.state());
+    render::FrameDesc frame;
+    for (const interchange::Layer& l : engine.layers())
+        if (l.visible) frame.svos.push_back({l.svo, l.position, l.orientation, l.voxel_size});
+    render::OffscreenTarget image(w, h);
+    image.bind();
+    renderer.upload();
+    renderer.draw(render::look_at(eye, target, fovy, w, h), frame);
+    renderer.end_frame();
+    render::write_png_rgba8(o.png, image.width(), image.height(), image.read_rgba(), true);
+}
+
+}  // namespace
+
+bool is_stroke_script(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return false;
+    try {
+        const nlohmann::json j = nlohmann::json::parse(in);
+        return j.is_object() && j.contains("polyvox_replay");
+    } catch (const nlohmann::json::exception&) {
+        return false;
+    }
+}
+
+int run_script_replay(const ScriptReplayOptions& o) {
+    const interchange::ReplayScript script = interchange::load_replay(o.script);
+    cl::Runtime runtime = cl::Runtime::create(o.cl_device);
+    interchange::Engine engine(runtime, script.engine);
+    std::ostream& log = std::cerr;
+    const interchange::ReplaySummary s = interchange::replay(engine, script, log, !o.quiet);
+    std::cout << "polyvox replay: " << o.script << ": " << s.strokes << " strokes, " << s.segments << " segments in "
+              << s.seconds << " s (" << s.ms_per_segment() << " ms per segment), " << s.used_nodes
+              << " nodes used of " << engine.state().capacity() << ", " << engine.layers().size() << " layers"
+              << (s.failed ? ", " + std::to_string(s.failed) + " commands refused (see above)" : std::string()) << '\n';
+    if (!o.voxels.empty()) {
+        std::ofstream out(o.voxels);
+        if (!out) throw std::runtime_error("--voxels: cannot write " + o.voxels);
+        interchange::write_voxels_csv(engine, out);
+        if (!out) throw std::runtime_error("--voxels: writing " + o.voxels + " failed");
+        std::cout << "Wrote " << o.voxels << '\n';
+    }
+    if (!o.png.empty()) {
+        write_png(engine, o);
+        std::cout << "Wrote " << o.png << '\n';
+    }
+    if (!o.out.empty())
+        std::cout << "--out " << o.out
+                  << ": the scene file format arrives with the persistence issue; nothing was written\n";
+    return s.failed ? 2 : 0;
+}
+
+}  // namespace pv::app

@@ -1,0 +1,27 @@
+// script_replay.h — `polyvox replay SCRIPT.json` for stroke scripts (docs/replay.md): the
+// commands run headless through the Interchange's Engine; a summary on the console, and on
+// request every filled voxel as CSV and a PNG of the painting.
+#pragma once
+
+#include <string>
+
+namespace pv::app {
+
+struct ScriptReplayOptions {
+    std::string script;
+    std::string voxels;   // CSV path; empty: none
+    std::string png;      // PNG path; empty: none
+    std::string camera;   // EX,EY,EZ,TX,TY,TZ[,FOV]; empty: framed automatically
+    std::string size = "960x540";
+    std::string out;      // scene file: not available until the scene format exists
+    std::string cl_device;
+    bool quiet = false;
+};
+
+// Whether a JSON file is a stroke script (it has "polyvox_replay") rather than an input timeline.
+bool is_stroke_script(const std::string& path);
+
+// 0 when every command ran, 2 when some were refused (each reported), 1 on a fatal error (thrown).
+int run_script_replay(const ScriptReplayOptions& options);
+
+}  // namespace pv::app

@@ -1,0 +1,194 @@
+#include "polyvox/interchange/engine.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace pv::interchange {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+    using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+CommandResult failed(std::string why) {
+    CommandResult r;
+    r.ok = false;
+    r.error = std::move(why);
+    return r;
+}
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::quat q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+
+}  // namespace
+
+pv_stroke layer_stroke(const Layer& layer, const PaintSegment& segment) {
+    pv_stroke s{};
+    const glm::vec3 a = layer_from_world(layer, segment.p0), b = layer_from_world(layer, segment.p1);
+    const glm::vec3 extent = segment.brush.extent / layer.voxel_size;
+    const glm::quat q = layer_from_world(layer, segment.orientation);
+    for (int k = 0; k < 3; ++k) {
+        s.p0[k] = a[k];
+        s.p1[k] = b[k];
+        s.extent[k] = extent[k];
+        s.colour[k] = segment.brush.colour[k];
+    }
+    s.colour[3] = segment.brush.colour[3];
+    s.orientation[0] = q.w, s.orientation[1] = q.x, s.orientation[2] = q.y, s.orientation[3] = q.z;
+    for (int k = 0; k < 4; ++k) s.params[k] = segment.brush.params[k];
+    s.weight = segment.weight;
+    s.speed = segment.speed / layer.voxel_size;
+    s.phase = segment.phase;
+    s.shape = segment.brush.shape;
+    return s;
+}
+
+Engine::Engine(cl::Runtime& runtime, const EngineDesc& desc)
+    : state_(runtime, desc.voxel_state), executer_(state_), memory_(state_), policy_(desc.memory) {}
+
+Layer* Engine::find(uint32_t id) {
+    for (Layer& l : layers_)
+        if (l.id == id) return &l;
+    return nullptr;
+}
+
+const Layer* Engine::layer(uint32_t id) const {
+    for (const Layer& l : layers_)
+        if (l.id == id) return &l;
+    return nullptr;
+}
+
+CommandResult Engine::paint(const PaintSegment& segment) {
+    Layer* layer = find(segment.layer);
+    if (!layer) return failed("paint: there is no layer " + std::to_string(segment.layer));
+    if (!finite(segment.p0) || !finite(segment.p1) || !finite(segment.orientation) || !std::isfinite(segment.weight))
+        return failed("paint: the segment has a NaN or infinite position, orientation or weight (a lost pose?)");
+    CommandResult result;
+    std::vector<pv_stroke> strokes{layer_stroke(*layer, segment)};
+    if (layer->mirror) {
+        PaintSegment mirrored = segment;
+        // Reflect in the layer's frame: world -> layer, reflect, back.
+        const auto reflect_world = [&](glm::vec3 p) { return world_from_layer(*layer, reflect(*layer->mirror, layer_from_world(*layer, p))); };
+        mirrored.p0 = reflect_world(segment.p0);
+        mirrored.p1 = reflect_world(segment.p1);
+        mirrored.orientation =
+            glm::normalize(layer->orientation * reflect(*layer->mirror, layer_from_world(*layer, segment.orientation)));
+        strokes.push_back(layer_stroke(*layer, mirrored));
+    }
+    for (pv_stroke& s : strokes) {
+        PaintResult r;
+        try {
+            r = paint_segment(executer_, memory_, layer->svo, segment.brush.tool, s, policy_);
+        } catch (const StrokeError& e) {
+            return failed(std::string("paint: ") + e.what());
+        } catch (const ToolBuildError& e) {
+            return failed(e.what());
+        }
+        result.growths += static_cast<uint32_t>(r.growths.size());
+        result.culls += static_cast<uint32_t>(r.culls.size());
+        result.warnings.insert(result.warnings.end(), r.warnings.begin(), r.warnings.end());
+        // A cull made the layer's voxels larger: keep it where it was in the world, and express
+        // the rest of this command's strokes at the new depth.
+        if (!r.culls.empty()) {
+            layer->voxel_size *= std::ldexp(1.0f, static_cast<int>(r.culls.size()));
+            for (pv_stroke& later : strokes)
+                if (&later != &s) later = rescale_for_depth(later, static_cast<uint32_t>(r.culls.size()));
+        }
+        if (r.outcome == SegmentOutcome::kRefused) {
+            result.ok = false;
+            result.error = r.warnings.empty() ? "the segment was refused" : r.warnings.back();
+            ++totals_.refused;
+            return result;
+        }
+        if (r.outcome == SegmentOutcome::kApplied) ++result.segments_applied;
+    }
+    return result;
+}
+
+CommandResult Engine::run(const Command& command) {
+    const auto start = std::chrono::steady_clock::now();
+    ++totals_.commands;
+    CommandResult result = std::visit(
+        Overloaded{
+            [&](const PaintSegment& c) { return paint(c); },
+            [&](const CreateLayer& c) {
+                if (!(c.voxel_size > 0.0f) || !std::isfinite(c.voxel_size))
+                    return failed("new layer: the voxel size must be a positive number of metres");
+                if (!finite(c.position) || !finite(c.orientation)) return failed("new layer: a NaN position or orientation");
+                Layer l;
+                try {
+                    l.svo = state_.create_svo(c.depth);
+                } catch (const std::exception& e) {
+                    return failed(std::string("new layer: ") + e.what());
+                }
+                l.id = next_id_++;
+                l.name = c.name.empty() ? "Layer " + std::to_string(l.id + 1) : c.name;
+                l.position = c.position;
+                l.orientation = glm::normalize(c.orientation);
+                l.voxel_size = c.voxel_size;
+                layers_.push_back(l);
+                selected_ = l.id;
+                return CommandResult{};
+            },
+            [&](const DeleteLayer& c) {
+                Layer* l = find(c.layer);
+                if (!l) return failed("delete layer: there is no layer " + std::to_string(c.layer));
+                state_.delete_svo(l->svo);
+                std::erase_if(layers_, [&](const Layer& x) { return x.id == c.layer; });
+                if (selected_ == c.layer)
+                    selected_ = layers_.empty() ? std::nullopt : std::optional<uint32_t>(layers_.back().id);
+                return CommandResult{};
+            },
+            [&](const SelectLayer& c) {
+                if (!find(c.layer)) return failed("select layer: there is no layer " + std::to_string(c.layer));
+                selected_ = c.layer;
+                return CommandResult{};
+            },
+            [&](const TransformLayer& c) {
+                Layer* l = find(c.layer);
+                if (!l) return failed("move layer: there is no layer " + std::to_string(c.layer));
+                if (!finite(c.position) || !finite(c.orientation) || !(c.voxel_size > 0.0f) || !std::isfinite(c.voxel_size))
+                    return failed("move layer: a NaN or non-positive transform");
+                l->position = c.position;
+                l->orientation = glm::normalize(c.orientation);
+                l->voxel_size = c.voxel_size;
+                return CommandResult{};
+            },
+            [&](const SetLayerVisible& c) {
+                Layer* l = find(c.layer);
+                if (!l) return failed("show/hide layer: there is no layer " + std::to_string(c.layer));
+                l->visible = c.visible;
+                return CommandResult{};
+            },
+            [&](const SetMirror& c) {
+                Layer* l = find(c.layer);
+                if (!l) return failed("mirror: there is no layer " + std::to_string(c.layer));
+                if (c.plane && glm::length(c.plane->normal) < 1e-6f) return failed("mirror: the plane's normal is zero");
+                l->mirror = c.plane;
+                return CommandResult{};
+            },
+            [&](const SetBrush& c) {
+                if (!(c.brush.extent.x > 0.0f && c.brush.extent.y > 0.0f && c.brush.extent.z > 0.0f))
+                    return failed("brush: every extent must be positive");
+                brush_ = c.brush;
+                return CommandResult{};
+            },
+            [&](const Undo&) { return failed("undo is not available yet (it arrives with the undo/redo issue)"); },
+            [&](const Redo&) { return failed("redo is not available yet (it arrives with the undo/redo issue)"); },
+            [&](const Save&) { return failed("saving is not available yet (it arrives with the scene-file issue)"); },
+            [&](const Open&) { return failed("opening is not available yet (it arrives with the scene-file issue)"); },
+            [&](const Export&) { return failed("export is not available yet (it arrives with the scene-file issue)"); },
+        },
+        command);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (std::holds_alternative<PaintSegment>(command)) {
+        totals_.segments += result.segments_applied;
+        totals_.segment_seconds += result.seconds;
+    }
+    return result;
+}
+
+}  // namespace pv::interchange
