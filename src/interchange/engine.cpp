@@ -1,5 +1,6 @@
 #include "polyvox/interchange/engine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -59,6 +60,19 @@ const Layer* Engine::layer(uint32_t id) const {
     for (const Layer& l : layers_)
         if (l.id == id) return &l;
     return nullptr;
+}
+
+void Engine::replace_layers(std::vector<Layer> layers, std::optional<uint32_t> selected, const Brush& brush) {
+    next_id_ = 0;
+    for (const Layer& l : layers) {
+        state_.root(l.svo);  // throws for a slot without an SVO
+        next_id_ = std::max(next_id_, l.id + 1);
+    }
+    layers_ = std::move(layers);
+    selected_ = selected && layer(*selected) ? selected
+                : layers_.empty()          ? std::nullopt
+                                           : std::optional<uint32_t>(layers_.front().id);
+    brush_ = brush;
 }
 
 CommandResult Engine::paint(const PaintSegment& segment) {

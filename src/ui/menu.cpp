@@ -11,7 +11,7 @@ namespace pv::ui {
 
 namespace {
 
-constexpr const char* kIssue9 = "arrives with issue 9 (undo/redo, save and open)";
+constexpr const char* kIssue9 = "arrives with issue 9 (keeping the work)";
 constexpr float kMinExtent = 0.005f, kMaxExtent = 0.5f;
 constexpr float kMinVoxel = 0.0005f, kMaxVoxel = 0.05f;
 constexpr int kMinDepth = 4, kMaxDepth = 16;  // within PV_MIN_DEPTH..PV_MAX_DEPTH, and sensible

@@ -132,12 +132,20 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
 
     const bool active = menu.state() == MenuState::kActive;
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-    // Inactive: the panel's width, as tall as its three rows; active: the whole panel.
-    ImGui::SetNextWindowSize(ImVec2(float(width_), active ? float(height_) : 0.0f));
+    // Inactive: the panel's width, as tall as its rows; active: the whole panel. The height is
+    // worked out here, not auto-fitted, because ImGui hides an auto-fitted window's first frame.
+    float window_h = float(height_);
+    if (!active) {
+        const ImGuiStyle& style = ImGui::GetStyle();
+        window_h = style.WindowPadding.y * 2.0f + ImGui::GetTextLineHeightWithSpacing() + style.ItemSpacing.y + 1.0f;
+        for (const Element& e : menu.elements())
+            window_h += ImGui::GetFrameHeightWithSpacing() + (e.enabled ? 0.0f : ImGui::GetTextLineHeightWithSpacing());
+        window_h = std::min(window_h - style.ItemSpacing.y, float(height_));
+    }
+    ImGui::SetNextWindowSize(ImVec2(float(width_), window_h));
     ImGui::Begin("##polyvox_menu", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
-                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                     (active ? 0 : ImGuiWindowFlags_AlwaysAutoResize));
+                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
     ImGui::TextUnformatted(menu.title().c_str());
     ImGui::Separator();
 
@@ -194,7 +202,9 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
         rects_[size_t(i)] = glm::vec4(item_min.x, item_min.y, item_max.x, item_max.y);
         if (!e.enabled) {
             ImGui::EndDisabled();
-            ImGui::TextDisabled("  %s", e.note.c_str());
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+            ImGui::TextWrapped("%s", e.note.c_str());
+            ImGui::PopStyleColor();
         }
         if (i == focus) {
             // The trackpad's focus: a bright frame, kept in view.

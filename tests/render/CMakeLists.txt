@@ -41,3 +41,14 @@ set_tests_properties(polyvox_render_unknown_scene PROPERTIES LABELS render
 add_test(NAME polyvox_render_bad_size COMMAND polyvox render --size 64by48)
 set_tests_properties(polyvox_render_bad_size PROPERTIES LABELS render
   PASS_REGULAR_EXPRESSION "--size must be WxH")
+
+# The world-space menu (issue 7): its ImGui texture, laser clicks, the desktop path, and the panel
+# quad's depth against painted SVOs (PoCL paints the scene, llvmpipe draws it).
+polyvox_add_test(NAME render_ui_panel_tests LABEL render
+  SOURCES ui_panel_test.cpp render_fixture.cpp
+  LIBS polyvox_ui_gl polyvox_render_scenes polyvox_test_support)
+
+# The Interchange's frame end to end (input to image), headless.
+polyvox_add_test(NAME render_interchange_tests LABEL render
+  SOURCES interchange_frame_test.cpp
+  LIBS polyvox_interchange polyvox_renderer polyvox_test_support)

@@ -54,6 +54,10 @@ class Engine {
     const Brush& brush() const { return brush_; }
     const EngineTotals& totals() const { return totals_; }
 
+    // Replaces the layer table wholesale (opening a scene file): every layer's SVO must exist in
+    // state(); ids are kept, and new layers get ids above the largest.
+    void replace_layers(std::vector<Layer> layers, std::optional<uint32_t> selected, const Brush& brush);
+
     VoxelState& state() { return state_; }
     MemoryManager& memory() { return memory_; }
     ToolExecuter& executer() { return executer_; }

@@ -1,0 +1,47 @@
+// main_loop.h — one frame of the Interchange (design 4.5.2): input in, the pure control
+// function, the commands run on the engine (the memory flag loop inside), a report out. The
+// caller then renders (the frame's painting is already in the Voxel State, so a segment is
+// visible in the frame of its input) and submits.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "polyvox/interchange/controls.h"
+#include "polyvox/interchange/engine.h"
+
+namespace pv::interchange {
+
+struct FrameReport {
+    size_t commands = 0;
+    size_t segments = 0;               // applied, mirrored ones counted twice
+    bool stroke_began = false;         // for a haptic pulse
+    std::vector<std::string> warnings; // for the artist: toasts
+    std::vector<std::string> errors;   // commands refused, with the reason
+    double engine_ms = 0.0;
+};
+
+class MainLoop {
+  public:
+    explicit MainLoop(Engine& engine, ControlSettings settings = {});
+
+    // Runs the controls on this frame's input, then every command they (and `extra`, e.g. the
+    // menu's actions) produced, in order.
+    FrameReport step(const xr::InputFrame& input, const std::vector<Command>& extra = {});
+
+    // Where each hand's brush tip is now (for the preview), when tracked.
+    std::optional<xr::Pose> tip(xr::Hand hand) const;
+    const ControlSettings& settings() const { return settings_; }
+    void set_settings(const ControlSettings& s) { settings_ = s; }
+    Engine& engine() { return engine_; }
+
+  private:
+    ControlStep step_controls(const xr::InputFrame& input, const ControlContext& context);
+
+    Engine& engine_;
+    ControlSettings settings_;
+    ControlState state_;
+    xr::InputFrame last_input_;
+};
+
+}  // namespace pv::interchange

@@ -1,0 +1,45 @@
+#include "polyvox/interchange/main_loop.h"
+
+#include <chrono>
+
+namespace pv::interchange {
+
+MainLoop::MainLoop(Engine& engine, ControlSettings settings) : engine_(engine), settings_(settings) {}
+
+FrameReport MainLoop::step(const xr::InputFrame& input, const std::vector<Command>& extra) {
+    FrameReport report;
+    const auto start = std::chrono::steady_clock::now();
+    ControlContext context;
+    context.brush = engine_.brush();
+    context.settings = settings_;
+    if (const auto id = engine_.selected())
+        if (const Layer* l = engine_.layer(*id)) context.layer = *l;
+    ControlStep s = step_controls(input, context);
+    report.stroke_began = s.stroke_began;
+    std::vector<Command> commands = extra;
+    commands.insert(commands.end(), s.commands.begin(), s.commands.end());
+    for (const Command& c : commands) {
+        const CommandResult r = engine_.run(c);
+        ++report.commands;
+        report.segments += r.segments_applied;
+        report.warnings.insert(report.warnings.end(), r.warnings.begin(), r.warnings.end());
+        if (!r.ok) report.errors.push_back(describe(c) + ": " + r.error);
+    }
+    report.engine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    last_input_ = input;
+    return report;
+}
+
+ControlStep MainLoop::step_controls(const xr::InputFrame& input, const ControlContext& context) {
+    ControlStep s = interchange::step(state_, input, context);
+    state_ = s.state;
+    return s;
+}
+
+std::optional<xr::Pose> MainLoop::tip(xr::Hand hand) const {
+    const xr::HandInput& h = last_input_.hand(hand);
+    if (!h.aim_valid && !h.grip_valid) return std::nullopt;
+    return tip_pose(h, settings_.tip_offset);
+}
+
+}  // namespace pv::interchange
