@@ -39,3 +39,9 @@ endif()
 
 include(Glad)
 include(ImGui)
+
+# Scene files and export (docs/scene-format.md, docs/export.md): xxHash section checksums, zstd
+# section compression, Assimp's glTF/OBJ/PLY writers and readers.
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+find_package(assimp 5 REQUIRED CONFIG)

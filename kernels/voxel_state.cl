@@ -8,6 +8,7 @@
  *                      of that set's list (Data Buffer growth)
  *   svo_create      — allocates the root of a new SVO into a Head Buffer slot (one work item)
  *   svo_delete      — frees an SVO's whole subtree and clears its slot (one work item)
+ *   nodes_gather    — copies the nodes at a list of indices into a packed array (for history)
  */
 #include "heap.clh"
 
@@ -133,4 +134,10 @@ kernel void svo_delete(global pv_node* nodes, global pv_heap_set* heap, global u
         next_set = next_set + 1u == sets ? 0u : next_set + 1u;
     }
     heads[slot] = PV_NONE;
+}
+
+kernel void nodes_gather(global const pv_node* nodes, global const uint* indices, uint count, global pv_node* out) {
+    const uint i = get_global_id(0);
+    if (i >= count) return;
+    out[i] = nodes[indices[i]];
 }

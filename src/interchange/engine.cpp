@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "polyvox/voxel_state/free_lists.h"
+
 namespace pv::interchange {
 namespace {
 
@@ -48,7 +50,75 @@ pv_stroke layer_stroke(const Layer& layer, const PaintSegment& segment) {
 }
 
 Engine::Engine(cl::Runtime& runtime, const EngineDesc& desc)
-    : state_(runtime, desc.voxel_state), executer_(state_), memory_(state_), policy_(desc.memory) {}
+    : state_(runtime, desc.voxel_state),
+      executer_(state_),
+      memory_(state_),
+      policy_(desc.memory),
+      history_(desc.history_bytes) {}
+
+void Engine::finish_stroke() {
+    if (!history_.stroke_open()) return;
+    history_.end_stroke(state_.read_nodes(history_.touched()));
+}
+
+void Engine::record_layer_change(const Layer& before, const Layer& after) {
+    history_.push(LayerChangeRecord{before, after});
+}
+
+void Engine::apply_entry(const HistoryEntry& entry, bool forwards) {
+    VoxelStateSnapshot s = state_.snapshot();
+    const auto write = [&](const std::vector<NodeImage>& images) {
+        for (const NodeImage& i : images) s.nodes[i.index] = i.node;
+    };
+    if (const auto* stroke = std::get_if<StrokeRecord>(&entry)) {
+        write(forwards ? stroke->after : stroke->before);
+    } else if (const auto* layer = std::get_if<LayerRecord>(&entry)) {
+        // Forwards for a creation, or backwards for a deletion: the layer is (back) in the scene.
+        const bool present = layer->created == forwards;
+        if (present) {
+            write(layer->tree);
+            s.heads[layer->layer.svo.slot] = layer->root;
+        } else {
+            s.heads[layer->layer.svo.slot] = PV_NONE;
+        }
+    }
+    if (!std::holds_alternative<LayerChangeRecord>(entry)) {
+        rebuild_free_lists(s);
+        state_.restore(s);
+    }
+    if (const auto* layer = std::get_if<LayerRecord>(&entry)) {
+        const bool present = layer->created == forwards;
+        std::erase_if(layers_, [&](const Layer& l) { return l.id == layer->layer.id; });
+        if (present) {
+            state_.set_depth(layer->layer.svo, layer->depth);
+            layers_.push_back(layer->layer);
+            std::sort(layers_.begin(), layers_.end(), [](const Layer& a, const Layer& b) { return a.id < b.id; });
+            selected_ = layer->layer.id;
+        } else if (selected_ == layer->layer.id) {
+            selected_ = layers_.empty() ? std::nullopt : std::optional<uint32_t>(layers_.back().id);
+        }
+    } else if (const auto* change = std::get_if<LayerChangeRecord>(&entry)) {
+        if (Layer* l = find(change->after.id)) *l = forwards ? change->after : change->before;
+    }
+}
+
+CommandResult Engine::undo() {
+    finish_stroke();
+    std::optional<HistoryEntry> entry = history_.take_undo();
+    if (!entry) return failed("nothing to undo");
+    apply_entry(*entry, false);
+    history_.push_redo(std::move(*entry));
+    return CommandResult{};
+}
+
+CommandResult Engine::redo() {
+    finish_stroke();
+    std::optional<HistoryEntry> entry = history_.take_redo();
+    if (!entry) return failed("nothing to redo");
+    apply_entry(*entry, true);
+    history_.push_undone(std::move(*entry));
+    return CommandResult{};
+}
 
 Layer* Engine::find(uint32_t id) {
     for (Layer& l : layers_)
@@ -92,6 +162,10 @@ CommandResult Engine::paint(const PaintSegment& segment) {
             glm::normalize(layer->orientation * reflect(*layer->mirror, layer_from_world(*layer, segment.orientation)));
         strokes.push_back(layer_stroke(*layer, mirrored));
     }
+    if (segment.phase == PV_PHASE_BEGIN || !history_.stroke_open()) {
+        finish_stroke();
+        history_.begin_stroke();
+    }
     for (pv_stroke& s : strokes) {
         PaintResult r;
         try {
@@ -117,14 +191,28 @@ CommandResult Engine::paint(const PaintSegment& segment) {
             ++totals_.refused;
             return result;
         }
-        if (r.outcome == SegmentOutcome::kApplied) ++result.segments_applied;
+        if (r.outcome == SegmentOutcome::kApplied) {
+            ++result.segments_applied;
+            history_.add_segment(executer_.last_journal());
+        }
+        if (!r.culls.empty()) {
+            // Culled nodes are not in any journal: the records before this point no longer match.
+            history_.clear();
+            history_.begin_stroke();
+            result.warnings.push_back("the undo history was cleared: memory ran out and detail was culled");
+        }
     }
+    if (segment.phase == PV_PHASE_END) finish_stroke();
     return result;
 }
 
 CommandResult Engine::run(const Command& command) {
     const auto start = std::chrono::steady_clock::now();
     ++totals_.commands;
+    const bool is_paint = std::holds_alternative<PaintSegment>(command);
+    if (!is_paint) finish_stroke();
+    const TransformLayer* move = std::get_if<TransformLayer>(&command);
+    if (!move || last_moved_ != move->layer) last_moved_.reset();
     CommandResult result = std::visit(
         Overloaded{
             [&](const PaintSegment& c) { return paint(c); },
@@ -145,11 +233,25 @@ CommandResult Engine::run(const Command& command) {
                 l.voxel_size = c.voxel_size;
                 layers_.push_back(l);
                 selected_ = l.id;
+                const uint32_t root = state_.root(l.svo);
+                history_.push(LayerRecord{true, l, c.depth, root, {{root, state_.read_nodes({root}).front()}}});
                 return CommandResult{};
             },
             [&](const DeleteLayer& c) {
                 Layer* l = find(c.layer);
                 if (!l) return failed("delete layer: there is no layer " + std::to_string(c.layer));
+                // Keep the whole tree, so that undo brings the layer back as it was.
+                LayerRecord record{false, *l, state_.depth(l->svo), state_.root(l->svo), {}};
+                const VoxelStateSnapshot s = state_.snapshot();
+                std::vector<uint32_t> stack{record.root};
+                while (!stack.empty()) {
+                    const uint32_t n = stack.back();
+                    stack.pop_back();
+                    record.tree.push_back({n, s.nodes[n]});
+                    for (uint32_t child : s.nodes[n].child)
+                        if (child != PV_NONE) stack.push_back(child);
+                }
+                history_.push(std::move(record));
                 state_.delete_svo(l->svo);
                 std::erase_if(layers_, [&](const Layer& x) { return x.id == c.layer; });
                 if (selected_ == c.layer)
@@ -166,22 +268,30 @@ CommandResult Engine::run(const Command& command) {
                 if (!l) return failed("move layer: there is no layer " + std::to_string(c.layer));
                 if (!finite(c.position) || !finite(c.orientation) || !(c.voxel_size > 0.0f) || !std::isfinite(c.voxel_size))
                     return failed("move layer: a NaN or non-positive transform");
+                const Layer before = *l;
                 l->position = c.position;
                 l->orientation = glm::normalize(c.orientation);
                 l->voxel_size = c.voxel_size;
+                if (last_moved_ == c.layer && history_.merge_layer_change(*l)) return CommandResult{};
+                record_layer_change(before, *l);
+                last_moved_ = c.layer;
                 return CommandResult{};
             },
             [&](const SetLayerVisible& c) {
                 Layer* l = find(c.layer);
                 if (!l) return failed("show/hide layer: there is no layer " + std::to_string(c.layer));
+                const Layer before = *l;
                 l->visible = c.visible;
+                record_layer_change(before, *l);
                 return CommandResult{};
             },
             [&](const SetMirror& c) {
                 Layer* l = find(c.layer);
                 if (!l) return failed("mirror: there is no layer " + std::to_string(c.layer));
                 if (c.plane && glm::length(c.plane->normal) < 1e-6f) return failed("mirror: the plane's normal is zero");
+                const Layer before = *l;
                 l->mirror = c.plane;
+                record_layer_change(before, *l);
                 return CommandResult{};
             },
             [&](const SetBrush& c) {
@@ -190,8 +300,8 @@ CommandResult Engine::run(const Command& command) {
                 brush_ = c.brush;
                 return CommandResult{};
             },
-            [&](const Undo&) { return failed("undo is not available yet (it arrives with the undo/redo issue)"); },
-            [&](const Redo&) { return failed("redo is not available yet (it arrives with the undo/redo issue)"); },
+            [&](const Undo&) { return undo(); },
+            [&](const Redo&) { return redo(); },
             [&](const Save&) { return failed("saving is not available yet (it arrives with the scene-file issue)"); },
             [&](const Open&) { return failed("opening is not available yet (it arrives with the scene-file issue)"); },
             [&](const Export&) { return failed("export is not available yet (it arrives with the scene-file issue)"); },

@@ -41,6 +41,7 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
     append_runs_ = runtime.kernel(program, "heap_append_runs");
     svo_create_ = runtime.kernel(program, "svo_create");
     svo_delete_ = runtime.kernel(program, "svo_delete");
+    gather_ = runtime.kernel(program, "nodes_gather");
     dirty_pages_ = runtime.buffer(dirty_page_count(capacity_), "dirty pages");
     runtime.zero(dirty_pages_.get(), 0, dirty_page_count(capacity_));
 
@@ -116,6 +117,21 @@ uint64_t VoxelState::free_nodes() const {
     runtime_.read(heap_.get(), 0, sizeof(pv_heap_set) * heap.size(), heap.data());
     return std::accumulate(heap.begin(), heap.end(), uint64_t{0},
                            [](uint64_t sum, const pv_heap_set& s) { return sum + s.length; });
+}
+
+std::vector<pv_node> VoxelState::read_nodes(const std::vector<uint32_t>& indices) const {
+    std::vector<pv_node> out(indices.size());
+    if (indices.empty()) return out;
+    for (uint32_t n : indices)
+        if (n >= capacity_) throw std::out_of_range("read_nodes: node " + std::to_string(n) + " is past the capacity");
+    const auto count = static_cast<uint32_t>(indices.size());
+    cl::Buffer in = runtime_.buffer(sizeof(uint32_t) * indices.size(), "gather indices");
+    cl::Buffer packed = runtime_.buffer(sizeof(pv_node) * indices.size(), "gathered nodes");
+    runtime_.write(in.get(), 0, sizeof(uint32_t) * indices.size(), indices.data());
+    cl::set_args(gather_.get(), data_, in, count, packed);
+    runtime_.run(gather_.get(), count, "nodes_gather");
+    runtime_.read(packed.get(), 0, sizeof(pv_node) * out.size(), out.data());
+    return out;
 }
 
 VoxelStateSnapshot VoxelState::snapshot() const {

@@ -10,3 +10,5 @@ polyvox_add_test(NAME controls_test LABEL unit SOURCES controls_test.cpp LIBS po
 polyvox_add_test(NAME ui_menu_test LABEL unit SOURCES ui_menu_test.cpp LIBS polyvox_ui)
 polyvox_add_test(NAME ui_placement_test LABEL unit SOURCES ui_placement_test.cpp LIBS polyvox_ui)
 polyvox_add_test(NAME ui_settings_test LABEL unit SOURCES ui_settings_test.cpp LIBS polyvox_ui)
+polyvox_add_test(NAME scene_file_test LABEL unit SOURCES scene_file_test.cpp LIBS polyvox_scene PkgConfig::XXHASH)
+polyvox_add_test(NAME scene_export_test LABEL unit SOURCES scene_export_test.cpp LIBS polyvox_scene assimp::assimp)

@@ -37,6 +37,11 @@ grep -v '^\s*$' "$out/polyvox.log" | grep -E '^\[xr\]|^polyvox' | sed 's/^/  | /
 
 # Nothing of the run may be left behind.
 if grep -q " $root/build/xr-runtime/rootfs" /proc/self/mountinfo; then fail "mounts under the chroot were left behind"; fi
+left=""
+for p in /proc/[0-9]*; do
+    [[ "$(readlink "$p/root" 2>/dev/null)" == "$root/build/xr-runtime/rootfs" ]] && left+=" ${p#/proc/}"
+done
+[[ -z "$left" ]] || fail "processes still running in the chroot after the run (PIDs$left)"
 
 "$build/tests/xr/polyvox_xr_e2e_check" --timeline "$timeline" --input-log "$out/input.jsonl" \
     --app-log "$out/polyvox.log" --eye-shots "$out/eye" || fail "the run did not show what it should (above)"

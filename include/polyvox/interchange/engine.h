@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "polyvox/interchange/commands.h"
+#include "polyvox/interchange/history.h"
 #include "polyvox/interchange/paint_segment.h"
 #include "polyvox/voxel_state/voxel_state.h"
 #include "polyvox/yggdrasil/memory_manager.h"
@@ -20,6 +21,7 @@ namespace pv::interchange {
 struct EngineDesc {
     VoxelStateDesc voxel_state;
     MemoryPolicy memory;
+    size_t history_bytes = kDefaultHistoryBytes;
 };
 
 // What one command did. `ok` false: it was refused or failed, `error` says why; nothing painted
@@ -53,6 +55,7 @@ class Engine {
     std::optional<uint32_t> selected() const { return selected_; }
     const Brush& brush() const { return brush_; }
     const EngineTotals& totals() const { return totals_; }
+    const History& history() const { return history_; }
 
     // Replaces the layer table wholesale (opening a scene file): every layer's SVO must exist in
     // state(); ids are kept, and new layers get ids above the largest.
@@ -64,6 +67,13 @@ class Engine {
 
   private:
     CommandResult paint(const PaintSegment& segment);
+    CommandResult undo();
+    CommandResult redo();
+    // Applies one history entry backwards (undo) or forwards (redo) on a host snapshot, rebuilds
+    // the free lists, and puts the result on the device.
+    void apply_entry(const HistoryEntry& entry, bool forwards);
+    void finish_stroke();
+    void record_layer_change(const Layer& before, const Layer& after);
     Layer* find(uint32_t id);
 
     VoxelState state_;
@@ -75,6 +85,8 @@ class Engine {
     uint32_t next_id_ = 0;
     Brush brush_;
     EngineTotals totals_;
+    History history_;
+    std::optional<uint32_t> last_moved_;  // consecutive moves of one layer (a grab) are one entry
 };
 
 // The segment in the layer's leaf-voxel coordinates, as the Tool Executer takes it.

@@ -95,6 +95,9 @@ class VoxelState {
     cl_mem dirty_pages() const { return dirty_pages_.get(); }
     void pages_marked() { device_pages_marked_ = true; }
 
+    // The nodes at these indices as they are now (one gather on the device, one read).
+    std::vector<pv_node> read_nodes(const std::vector<uint32_t>& indices) const;
+
     VoxelStateSnapshot snapshot() const;
     // Overwrites all three buffers; the snapshot must have this state's sizes.
     void restore(const VoxelStateSnapshot& snapshot);
@@ -115,6 +118,7 @@ class VoxelState {
     cl::Kernel append_runs_;
     cl::Kernel svo_create_;
     cl::Kernel svo_delete_;
+    cl::Kernel gather_;
     std::vector<uint32_t> head_mirror_;  // host copy of the Head Buffer, kept in step by this class
     std::vector<uint32_t> depths_;       // per slot; the SVO's maximum depth
     std::vector<NodeRange> changed_;     // since the last take_changed_ranges

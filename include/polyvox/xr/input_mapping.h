@@ -18,7 +18,8 @@ struct TriggerDesc {
 
 class TriggerButton {
 public:
-    explicit TriggerButton(const TriggerDesc& desc = {});
+    TriggerButton() : TriggerButton(TriggerDesc{}) {}
+    explicit TriggerButton(const TriggerDesc& desc);
     // Feeds this frame's value; returns whether the trigger counts as pressed now.
     bool update(float value);
     bool pressed() const { return pressed_; }

@@ -1,0 +1,56 @@
+// mesh_export.h — the painted surfaces as triangle meshes with vertex colours (docs/export.md):
+// surface nets over each layer's leaf voxels, vertices placed on the stored surface planes, in
+// world coordinates; written through Assimp as glTF 2.0 binary (.glb), OBJ or PLY.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "polyvox/interchange/layer.h"
+#include "polyvox/interchange/scene_file.h"
+#include "polyvox/voxel_state/leaf_voxels.h"
+
+namespace pv::interchange {
+
+// \brief One layer's surface: an indexed triangle list, counter-clockwise seen from outside.
+struct Mesh {
+    std::string name;
+    std::vector<glm::vec3> positions;  // world metres
+    std::vector<glm::vec3> normals;    // unit, outward
+    std::vector<glm::vec4> colours;    // linear RGBA, 0..1
+    std::vector<uint32_t> indices;     // three per triangle
+    size_t triangles() const { return indices.size() / 3; }
+};
+
+class MeshExportError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Surface nets over filled leaf voxels (any order): one vertex per voxel corner on the boundary,
+// one quad (two triangles) per face between a filled and an empty voxel. A vertex starts at its
+// corner and moves to the mean of its projections onto the surface planes of the filled voxels
+// around it (a voxel's stored normal and offset, or, for a voxel without surface bytes, its exposed
+// faces), clamped to the corner's dual cell; its colour is the mean of those voxels' colours.
+// Positions are in the layer's leaf-voxel coordinates when `layer` is null, else world metres.
+Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer);
+
+// One mesh per layer (hidden layers too when `include_hidden`), empty layers left out.
+// `progress(done, total)` is called after each layer when set.
+std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden = false,
+                               const std::function<void(size_t, size_t)>& progress = {});
+
+// The Assimp exporter id for a path's extension: .glb -> "glb2", .obj -> "obj", .ply -> "ply" (ASCII: Assimp 5.2 misreads its own binary PLY colours).
+// Throws MeshExportError for any other extension.
+std::string mesh_format_for(const std::string& path);
+
+// Writes the meshes (one node each, a shared default material) to `path` in the format its
+// extension names. Throws MeshExportError with Assimp's message when writing fails.
+void write_meshes(const std::string& path, const std::vector<Mesh>& meshes);
+
+}  // namespace pv::interchange

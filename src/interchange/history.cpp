@@ -1,0 +1,89 @@
+#include "polyvox/interchange/history.h"
+
+namespace pv::interchange {
+
+size_t entry_bytes(const HistoryEntry& entry) {
+    if (const auto* s = std::get_if<StrokeRecord>(&entry))
+        return sizeof(StrokeRecord) + sizeof(NodeImage) * (s->before.size() + s->after.size());
+    if (const auto* l = std::get_if<LayerRecord>(&entry)) return sizeof(LayerRecord) + sizeof(NodeImage) * l->tree.size();
+    return sizeof(LayerChangeRecord);
+}
+
+void History::begin_stroke() {
+    open_.emplace();
+    redo_.clear();  // painting anew forgets what was undone
+}
+
+void History::add_segment(const JournalRecord& journal) {
+    if (!open_) begin_stroke();
+    for (const pv_journal_entry& e : journal.entries)
+        if (open_->first.emplace(e.node, e.before).second) open_->order.push_back(e.node);
+}
+
+std::vector<uint32_t> History::touched() const { return open_ ? open_->order : std::vector<uint32_t>{}; }
+
+void History::end_stroke(const std::vector<pv_node>& after_images) {
+    if (!open_) return;
+    StrokeRecord record;
+    for (size_t i = 0; i < open_->order.size(); ++i) {
+        const uint32_t n = open_->order[i];
+        const pv_node& before = open_->first.at(n);
+        if (before.meta != PV_META_FREE) record.before.push_back({n, before});
+        if (i < after_images.size() && after_images[i].meta != PV_META_FREE) record.after.push_back({n, after_images[i]});
+    }
+    open_.reset();
+    if (!record.before.empty() || !record.after.empty()) push(std::move(record));
+}
+
+void History::push(HistoryEntry entry) {
+    redo_.clear();
+    bytes_ += entry_bytes(entry);
+    undo_.push_back(std::move(entry));
+    trim();
+}
+
+bool History::merge_layer_change(const Layer& after) {
+    if (undo_.empty()) return false;
+    auto* change = std::get_if<LayerChangeRecord>(&undo_.back());
+    if (!change || change->after.id != after.id) return false;
+    change->after = after;
+    return true;
+}
+
+void History::push_undone(HistoryEntry entry) {
+    bytes_ += entry_bytes(entry);
+    undo_.push_back(std::move(entry));
+    trim();
+}
+
+std::optional<HistoryEntry> History::take_undo() {
+    if (undo_.empty()) return std::nullopt;
+    HistoryEntry e = std::move(undo_.back());
+    undo_.pop_back();
+    bytes_ -= entry_bytes(e);
+    return e;
+}
+
+std::optional<HistoryEntry> History::take_redo() {
+    if (redo_.empty()) return std::nullopt;
+    HistoryEntry e = std::move(redo_.back());
+    redo_.pop_back();
+    return e;
+}
+
+void History::clear() {
+    undo_.clear();
+    redo_.clear();
+    open_.reset();
+    bytes_ = 0;
+}
+
+void History::trim() {
+    while (bytes_ > max_bytes_ && undo_.size() > 1) {
+        bytes_ -= entry_bytes(undo_.front());
+        undo_.pop_front();
+        ++dropped_;
+    }
+}
+
+}  // namespace pv::interchange

@@ -1,0 +1,225 @@
+// mesh_export.cpp — surface nets over leaf voxels, and writing meshes through Assimp.
+//
+// Sections:
+//   1. Surface nets (extract_surface)
+//   2. Scenes to meshes
+//   3. Assimp writers
+#include "polyvox/interchange/mesh_export.h"
+
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <unordered_map>
+
+#include "polyvox/gpu/surface.h"
+
+namespace pv::interchange {
+namespace {
+
+// Voxel and corner coordinates are in 0..2^20; neighbours reach -1. 21 bits each, offset by one.
+uint64_t key(int64_t i, int64_t j, int64_t k) { return uint64_t(i + 1) | uint64_t(j + 1) << 21 | uint64_t(k + 1) << 42; }
+
+struct Plane {
+    glm::vec3 point, normal;
+};
+
+}  // namespace
+
+// ---- 1. Surface nets ----------------------------------------------------------------------------
+
+Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
+    std::unordered_map<uint64_t, uint32_t> filled;
+    filled.reserve(voxels.size() * 2);
+    for (uint32_t v = 0; v < voxels.size(); ++v) filled.emplace(key(voxels[v].i, voxels[v].j, voxels[v].k), v);
+    const auto is_filled = [&](int64_t i, int64_t j, int64_t k) { return filled.count(key(i, j, k)) != 0; };
+
+    // Exposed faces: bit 2a is the -a face, bit 2a + 1 the +a face.
+    std::vector<uint8_t> exposed(voxels.size(), 0);
+    std::unordered_map<uint64_t, uint32_t> corner_vertex;
+    std::vector<glm::ivec3> corners;
+    std::vector<std::array<uint32_t, 4>> quads;
+    const auto vertex = [&](glm::ivec3 c) {
+        const auto [it, fresh] = corner_vertex.emplace(key(c.x, c.y, c.z), uint32_t(corners.size()));
+        if (fresh) corners.push_back(c);
+        return it->second;
+    };
+    for (uint32_t v = 0; v < voxels.size(); ++v) {
+        const glm::ivec3 p(int(voxels[v].i), int(voxels[v].j), int(voxels[v].k));
+        for (int a = 0; a < 3; ++a) {
+            for (int side = 0; side < 2; ++side) {
+                glm::ivec3 n = p;
+                n[a] += side ? 1 : -1;
+                if (is_filled(n.x, n.y, n.z)) continue;
+                exposed[v] |= uint8_t(1u << (2 * a + side));
+                // The face's corners counter-clockwise seen from outside: (u, v) = (a + 1, a + 2) in
+                // the order (0,0) (1,0) (1,1) (0,1) faces +a (e_u x e_v = e_a); reversed for -a.
+                const int u = (a + 1) % 3, w = (a + 2) % 3;
+                std::array<uint32_t, 4> q{};
+                const int du[4] = {0, 1, 1, 0}, dw[4] = {0, 0, 1, 1};
+                for (int c = 0; c < 4; ++c) {
+                    glm::ivec3 corner = p;
+                    corner[a] += side;
+                    corner[u] += du[c];
+                    corner[w] += dw[c];
+                    q[side ? c : 3 - c] = vertex(corner);
+                }
+                quads.push_back(q);
+            }
+        }
+    }
+
+    Mesh mesh;
+    mesh.positions.resize(corners.size());
+    mesh.normals.resize(corners.size());
+    mesh.colours.resize(corners.size());
+    for (size_t c = 0; c < corners.size(); ++c) {
+        const glm::vec3 corner(corners[c]);
+        glm::vec3 sum(0.0f), normal_sum(0.0f), face_normals(0.0f);
+        glm::vec4 colour(0.0f);
+        int planes = 0, around = 0;
+        for (int d = 0; d < 8; ++d) {
+            const glm::ivec3 p = corners[c] - glm::ivec3(1 - (d & 1), 1 - ((d >> 1) & 1), 1 - ((d >> 2) & 1));
+            const auto it = filled.find(key(p.x, p.y, p.z));
+            if (it == filled.end()) continue;
+            const LeafVoxel& vox = voxels[it->second];
+            for (int k = 0; k < 4; ++k) colour[k] += pv_rgba8_channel(vox.rgba, k);
+            ++around;
+            const auto project = [&](const Plane& pl) {
+                sum += corner - pl.normal * glm::dot(corner - pl.point, pl.normal);
+                normal_sum += pl.normal;
+                ++planes;
+            };
+            for (int a = 0; a < 3; ++a) {
+                // The voxel's faces that touch this corner: -a when the corner is on its low side.
+                const int side = corners[c][a] == p[a] ? 0 : 1;
+                if (exposed[it->second] & (1u << (2 * a + side))) {
+                    glm::vec3 n(0.0f);
+                    n[a] = side ? 1.0f : -1.0f;
+                    face_normals += n;
+                }
+            }
+            float n[3], offset = 0.0f;
+            if (pv_surface_decode(vox.surface, n, &offset)) {
+                const glm::vec3 normal(n[0], n[1], n[2]);
+                project({glm::vec3(p) + 0.5f + normal * offset, normal});
+            } else {
+                for (int a = 0; a < 3; ++a) {
+                    const int side = corners[c][a] == p[a] ? 0 : 1;
+                    if (!(exposed[it->second] & (1u << (2 * a + side)))) continue;
+                    glm::vec3 normal(0.0f);
+                    normal[a] = side ? 1.0f : -1.0f;
+                    project({glm::vec3(p) + 0.5f + 0.5f * normal, normal});
+                }
+            }
+        }
+        glm::vec3 pos = planes ? sum / float(planes) : corner;
+        pos = glm::clamp(pos, corner - 0.5f, corner + 0.5f);
+        glm::vec3 normal = glm::dot(normal_sum, normal_sum) > 1e-12f ? normal_sum : face_normals;
+        normal = glm::dot(normal, normal) > 1e-12f ? glm::normalize(normal) : glm::vec3(0.0f, 1.0f, 0.0f);
+        mesh.positions[c] = pos;
+        mesh.normals[c] = normal;
+        mesh.colours[c] = around ? colour / float(around) : glm::vec4(1.0f);
+    }
+
+    mesh.indices.reserve(quads.size() * 6);
+    for (const auto& q : quads) {
+        const glm::vec3 *a = &mesh.positions[q[0]], *b = &mesh.positions[q[1]], *c = &mesh.positions[q[2]],
+                        *d = &mesh.positions[q[3]];
+        // The shorter diagonal gives the better-shaped pair of triangles.
+        if (glm::dot(*a - *c, *a - *c) <= glm::dot(*b - *d, *b - *d))
+            mesh.indices.insert(mesh.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+        else
+            mesh.indices.insert(mesh.indices.end(), {q[0], q[1], q[3], q[1], q[2], q[3]});
+    }
+
+    if (layer) {
+        for (glm::vec3& p : mesh.positions) p = world_from_layer(*layer, p);
+        const glm::quat q = glm::normalize(layer->orientation);
+        for (glm::vec3& n : mesh.normals) n = q * n;
+        mesh.name = layer->name;
+    }
+    return mesh;
+}
+
+// ---- 2. Scenes to meshes -------------------------------------------------------------------------
+
+std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden,
+                               const std::function<void(size_t, size_t)>& progress) {
+    std::vector<Mesh> out;
+    for (size_t i = 0; i < scene.layers.size(); ++i) {
+        const SceneLayer& sl = scene.layers[i];
+        if (sl.layer.visible || include_hidden) {
+            VoxelStateSnapshot s;
+            s.nodes = sl.nodes;
+            Mesh m = extract_surface(leaf_voxels(s, 0, sl.depth), &sl.layer);
+            if (m.name.empty()) m.name = "layer " + std::to_string(sl.layer.id);
+            if (!m.indices.empty()) out.push_back(std::move(m));
+        }
+        if (progress) progress(i + 1, scene.layers.size());
+    }
+    return out;
+}
+
+// ---- 3. Assimp writers ---------------------------------------------------------------------------
+
+std::string mesh_format_for(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".glb") return "glb2";
+    if (ext == ".obj") return "obj";
+    if (ext == ".ply") return "ply";
+    throw MeshExportError(path + ": unknown mesh format \"" + ext + "\" (use .glb, .obj or .ply)");
+}
+
+void write_meshes(const std::string& path, const std::vector<Mesh>& meshes) {
+    const std::string format = mesh_format_for(path);
+    // aiScene's destructor frees everything below with delete / delete[].
+    auto scene = std::make_unique<aiScene>();
+    scene->mRootNode = new aiNode("PolyVox");
+    scene->mNumMaterials = 1;
+    scene->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+    const aiString material_name("painted");
+    scene->mMaterials[0]->AddProperty(&material_name, AI_MATKEY_NAME);
+    const aiColor4D white(1.0f, 1.0f, 1.0f, 1.0f);
+    scene->mMaterials[0]->AddProperty(&white, 1, AI_MATKEY_COLOR_DIFFUSE);
+    scene->mNumMeshes = uint32_t(meshes.size());
+    scene->mMeshes = new aiMesh*[meshes.size()];
+    scene->mRootNode->mNumMeshes = uint32_t(meshes.size());
+    scene->mRootNode->mMeshes = new unsigned[meshes.size()];
+    for (size_t m = 0; m < meshes.size(); ++m) {
+        const Mesh& src = meshes[m];
+        aiMesh* dst = new aiMesh();
+        scene->mMeshes[m] = dst;
+        scene->mRootNode->mMeshes[m] = uint32_t(m);
+        dst->mName = aiString(src.name);
+        dst->mMaterialIndex = 0;
+        dst->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+        const auto nv = uint32_t(src.positions.size());
+        dst->mNumVertices = nv;
+        dst->mVertices = new aiVector3D[nv];
+        dst->mNormals = new aiVector3D[nv];
+        dst->mColors[0] = new aiColor4D[nv];
+        for (uint32_t v = 0; v < nv; ++v) {
+            dst->mVertices[v] = aiVector3D(src.positions[v].x, src.positions[v].y, src.positions[v].z);
+            dst->mNormals[v] = aiVector3D(src.normals[v].x, src.normals[v].y, src.normals[v].z);
+            const glm::vec4 c = src.colours[v];
+            dst->mColors[0][v] = aiColor4D(c.r, c.g, c.b, c.a);
+        }
+        const auto nf = uint32_t(src.triangles());
+        dst->mNumFaces = nf;
+        dst->mFaces = new aiFace[nf];
+        for (uint32_t f = 0; f < nf; ++f) {
+            dst->mFaces[f].mNumIndices = 3;
+            dst->mFaces[f].mIndices = new unsigned[3]{src.indices[3 * f], src.indices[3 * f + 1], src.indices[3 * f + 2]};
+        }
+    }
+    Assimp::Exporter exporter;
+    if (exporter.Export(scene.get(), format, path) != aiReturn_SUCCESS)
+        throw MeshExportError(path + ": Assimp could not write it: " + exporter.GetErrorString());
+}
+
+}  // namespace pv::interchange
