@@ -27,6 +27,9 @@ add_subdirectory(xr)
 if(POLYVOX_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")  # libFuzzer targets (label fuzz); gcc builds skip them
+  add_subdirectory(fuzz)
+endif()
 
 # `polyvox --info` (what scripts/run shows): the device report names the choice, the heap sets and
 # the OpenXR answer; with no runtime that answer is a normal line, not a crash.

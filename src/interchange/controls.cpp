@@ -72,7 +72,8 @@ ControlStep step(ControlState state, const xr::InputFrame& input, const ControlC
     xr::HandMapping& mapping = state.hands[static_cast<int>(settings.painting_hand)];
     const xr::StrokeEvent event = mapping.update(hand, input.focused);
     const xr::Pose tip = tip_pose(hand, settings.tip_offset);
-    const float weight = std::clamp(hand.trigger, 0.0f, 1.0f);
+    const float trigger = std::clamp(hand.trigger, 0.0f, 1.0f);
+    const float weight = settings.trigger_to_weight ? settings.trigger_to_weight(trigger, settings.weight_user) : trigger;
     const float smallest = std::min({context.brush.extent.x, context.brush.extent.y, context.brush.extent.z});
     const float max_length = settings.max_segment_share * smallest;
 

@@ -139,6 +139,8 @@ void Engine::replace_layers(std::vector<Layer> layers, std::optional<uint32_t> s
         next_id_ = std::max(next_id_, l.id + 1);
     }
     layers_ = std::move(layers);
+    history_.clear();  // the records name nodes of the painting that was replaced
+    last_moved_.reset();
     selected_ = selected && layer(*selected) ? selected
                 : layers_.empty()          ? std::nullopt
                                            : std::optional<uint32_t>(layers_.front().id);
@@ -302,9 +304,10 @@ CommandResult Engine::run(const Command& command) {
             },
             [&](const Undo&) { return undo(); },
             [&](const Redo&) { return redo(); },
-            [&](const Save&) { return failed("saving is not available yet (it arrives with the scene-file issue)"); },
-            [&](const Open&) { return failed("opening is not available yet (it arrives with the scene-file issue)"); },
-            [&](const Export&) { return failed("export is not available yet (it arrives with the scene-file issue)"); },
+            // Files belong to the application (polyvox_scene sits above the Engine: scene_io.h).
+            [&](const Save&) { return failed("saving is not available here: the application saves scenes (scene_io.h)"); },
+            [&](const Open&) { return failed("opening is not available here: the application opens scenes (scene_io.h)"); },
+            [&](const Export&) { return failed("export is not available here: the application exports meshes (mesh_export.h)"); },
         },
         command);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -312,8 +312,12 @@ std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint6
         throw Fail(what + " says it holds " + std::to_string(stored_size) + " bytes but only " + std::to_string(in.left()) +
                    " are left (truncated)");
     const uint8_t* stored = in.take(size_t(stored_size), what.c_str());
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // lets fuzzers' mutations reach what lies behind
     if (section_checksum(header, stored, size_t(stored_size)) != checksum)
         throw Fail(what + ": checksum mismatch (the file is damaged)");
+#else
+    (void)checksum;
+#endif
     if (got_tag != tag) throw Fail(what + ": found a section tagged \"" + tag_name(got_tag) + "\" instead");
     if (flags & ~kSectionZstd) throw Fail(what + ": unknown section flags " + std::to_string(flags));
     if (raw_size > max_raw || (expect_raw && raw_size != *expect_raw))
@@ -406,7 +410,11 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
     const uint32_t version = h.u32("version"), flags = h.u32("flags"), sections = h.u32("section count"),
                    reserved = h.u32("reserved");
     const uint64_t checksum = h.u64("checksum");
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
     if (XXH3_64bits(header, 24) != checksum) throw Fail("the file header's checksum does not match (the file is damaged)");
+#else
+    (void)checksum;
+#endif
     if (version > kSceneFormatVersion)
         throw Fail("format version " + std::to_string(version) + " is newer than this PolyVox reads (" +
                    std::to_string(kSceneOldestVersion) + ".." + std::to_string(kSceneFormatVersion) + "); update PolyVox");

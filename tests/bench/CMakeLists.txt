@@ -18,3 +18,7 @@ polyvox_add_bench(bench_renderer bench_renderer.cpp)
 target_link_libraries(bench_renderer PRIVATE polyvox_render_scenes)
 polyvox_add_bench(bench_interchange bench_interchange.cpp)
 target_link_libraries(bench_interchange PRIVATE polyvox_interchange polyvox_renderer)
+
+# Scene files and export: save/open time and size per million nodes, export of the demo painting.
+polyvox_add_bench(bench_scene_file bench_scene_file.cpp)
+target_link_libraries(bench_scene_file PRIVATE polyvox_scene)

@@ -162,7 +162,7 @@ TEST(Interchange, BadCommandsAreRefusedWithAReasonAndPaintNothing) {
     r = engine.run(unknown);
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.error.find("unknown tool"), std::string::npos) << r.error;
-    EXPECT_NE(engine.run(Save{"x.pvox"}).error.find("not available yet"), std::string::npos);
+    EXPECT_NE(engine.run(Save{"x.pvox"}).error.find("the application saves"), std::string::npos);
     EXPECT_TRUE(leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(0)->svo), 6).empty());
     PV_EXPECT_VALID(engine.state());
 }

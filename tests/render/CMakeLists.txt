@@ -52,3 +52,8 @@ polyvox_add_test(NAME render_ui_panel_tests LABEL render
 polyvox_add_test(NAME render_interchange_tests LABEL render
   SOURCES interchange_frame_test.cpp
   LIBS polyvox_interchange polyvox_renderer polyvox_test_support)
+
+# The painting session every mode runs: strokes, undo, save and recovery, headless.
+polyvox_add_test(NAME render_session_tests LABEL render
+  SOURCES painting_session_test.cpp
+  LIBS polyvox_session polyvox_test_support)

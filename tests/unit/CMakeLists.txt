@@ -12,3 +12,8 @@ polyvox_add_test(NAME ui_placement_test LABEL unit SOURCES ui_placement_test.cpp
 polyvox_add_test(NAME ui_settings_test LABEL unit SOURCES ui_settings_test.cpp LIBS polyvox_ui)
 polyvox_add_test(NAME scene_file_test LABEL unit SOURCES scene_file_test.cpp LIBS polyvox_scene PkgConfig::XXHASH)
 polyvox_add_test(NAME scene_export_test LABEL unit SOURCES scene_export_test.cpp LIBS polyvox_scene assimp::assimp)
+# `polyvox export`: src/app/scene_commands.cpp compiled into the test (src/app builds only the binary).
+find_package(CLI11 CONFIG REQUIRED)
+polyvox_add_test(NAME scene_commands_test LABEL unit SOURCES scene_commands_test.cpp ${PROJECT_SOURCE_DIR}/src/app/scene_commands.cpp
+                 LIBS polyvox_scene assimp::assimp CLI11::CLI11)
+target_include_directories(scene_commands_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app)

@@ -121,11 +121,9 @@ TEST(SceneExport, AssimpReadsBackEveryFormat) {
         for (unsigned i = 0; i < scene->mNumMeshes; ++i) faces += scene->mMeshes[i]->mNumFaces;
         EXPECT_EQ(faces, m.triangles()) << name;
         const aiMesh* mesh = scene->mMeshes[0];
-        if (std::string(name) != "sphere.obj") {  // Assimp's OBJ reader drops the colours it wrote
-            ASSERT_TRUE(mesh->HasVertexColors(0)) << name;
-            EXPECT_NEAR(mesh->mColors[0][0].r, m.colours[0].r, 1e-3f) << name;
-            EXPECT_NEAR(mesh->mColors[0][0].b, m.colours[0].b, 1e-3f) << name;
-        }
+        ASSERT_TRUE(mesh->HasVertexColors(0)) << name;  // OBJ: "v x y z r g b", which Assimp reads too
+        EXPECT_NEAR(mesh->mColors[0][0].r, m.colours[0].r, 1e-3f) << name;
+        EXPECT_NEAR(mesh->mColors[0][0].b, m.colours[0].b, 1e-3f) << name;
     }
     EXPECT_THROW(write_meshes((dir / "sphere.xyz").string(), {m}), MeshExportError);
     std::filesystem::remove_all(dir);

@@ -81,10 +81,18 @@ TEST(Bindings, ActionKindsFitTheirComponents) {
     for (const auto& profile : pv::xr::interaction_profiles()) {
         for (const auto& b : profile.bindings) {
             const auto kind = pv::xr::action_info(b.action).kind;
-            if (kind == pv::xr::ActionKind::kPose) EXPECT_TRUE(b.path.ends_with("/pose")) << b.path;
-            if (kind == pv::xr::ActionKind::kVibration) EXPECT_TRUE(b.path.ends_with("/output/haptic")) << b.path;
-            if (b.path.ends_with("/pose")) EXPECT_EQ(kind, pv::xr::ActionKind::kPose) << b.path;
-            if (b.path.ends_with("/x") || b.path.ends_with("/y")) EXPECT_EQ(kind, pv::xr::ActionKind::kFloat) << b.path;
+            if (kind == pv::xr::ActionKind::kPose) {
+                EXPECT_TRUE(b.path.ends_with("/pose")) << b.path;
+            }
+            if (kind == pv::xr::ActionKind::kVibration) {
+                EXPECT_TRUE(b.path.ends_with("/output/haptic")) << b.path;
+            }
+            if (b.path.ends_with("/pose")) {
+                EXPECT_EQ(kind, pv::xr::ActionKind::kPose) << b.path;
+            }
+            if (b.path.ends_with("/x") || b.path.ends_with("/y")) {
+                EXPECT_EQ(kind, pv::xr::ActionKind::kFloat) << b.path;
+            }
         }
     }
 }

@@ -23,6 +23,9 @@ namespace pv::interchange {
 
 struct ControlSettings {
     xr::Hand painting_hand = xr::Hand::kRight;
+    // The stroke's weight for a trigger value (the brush's weight response); default: the value.
+    float (*trigger_to_weight)(float trigger, const void* user) = nullptr;
+    const void* weight_user = nullptr;
     float tip_offset = 0.06f;         // metres ahead of the aim pose along its -z
     float max_segment_share = 0.5f;   // longest segment, as a share of the tip's smallest extent
 };

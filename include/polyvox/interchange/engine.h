@@ -58,7 +58,8 @@ class Engine {
     const History& history() const { return history_; }
 
     // Replaces the layer table wholesale (opening a scene file): every layer's SVO must exist in
-    // state(); ids are kept, and new layers get ids above the largest.
+    // state(); ids are kept, and new layers get ids above the largest. The undo history is
+    // cleared (its records name the nodes of the painting that was replaced).
     void replace_layers(std::vector<Layer> layers, std::optional<uint32_t> selected, const Brush& brush);
 
     VoxelState& state() { return state_; }
