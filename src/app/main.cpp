@@ -1,22 +1,26 @@
 // polyvox — the application's entry point: the session (OpenXR, else the desktop simulator),
-// `--info` (the device report), `render` and `replay`.
+// `--info` (the device report), `render`, `replay`, `export`; the headless demo when neither a
+// headset nor a display is there.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
-#include "polyvox/xr/runtime_probe.h"
-
 #include "device_report.h"
+#include "polyvox/xr/runtime_probe.h"
+#include "polyvox/yggdrasil/cl_runtime.h"
 #include "render_command.h"
+#include "scene_commands.h"
+#include "script_replay.h"
 #include "xr_command.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"PolyVox: paint solid, coloured 3D geometry into sparse voxel octrees"};
     pv::app::InfoOptions info;
     bool show_info = false;
-    app.add_flag("--info", show_info, "Print the OpenCL devices, the chosen one, the heap-set count and the OpenXR runtime");
-    app.add_option("--cl-device", info.cl_device,
-                   "Use the OpenCL device whose platform or device name contains this text (also POLYVOX_CL_DEVICE)");
+    app.add_flag("--info", show_info,
+                 "Print the OpenCL devices, the chosen one, the heap-set count and the OpenXR runtime");
+    app.add_option(
+        "--cl-device", info.cl_device,
+        "Use the OpenCL device whose platform or device name contains this text (also POLYVOX_CL_DEVICE)");
     app.add_option("--heap-sets", info.heap_sets, "Number of heap sets (default: derived from the device)")
         ->check(CLI::PositiveNumber);
     pv::app::RenderOptions render;
@@ -27,12 +31,15 @@ int main(int argc, char** argv) {
     app.add_flag("--probe-xr", probe_xr, "Say whether an OpenXR runtime is active; exit 0 if so, 3 if not");
     pv::app::ReplayOptions replay;
     CLI::App* replay_cmd = pv::app::add_replay_command(app, replay);
+    pv::app::SceneCommandOptions scene_options;
+    const pv::app::SceneCommands scene_cmds = pv::app::add_scene_commands(app, scene_options);
     CLI11_PARSE(app, argc, argv);
     session.cl_device = info.cl_device;
     static pv::app::InfoOptions fallback_info;
     fallback_info = info;
 
     try {
+        if (auto rc = pv::app::run_scene_commands(scene_cmds, scene_options)) return *rc;
         if (render_cmd->parsed()) return pv::app::run_render_command(render);
         if (replay_cmd->parsed()) {
             if (replay.cl_device.empty()) replay.cl_device = info.cl_device;
@@ -45,11 +52,14 @@ int main(int argc, char** argv) {
             return probe.present ? 0 : 3;
         }
         // No mode named: OpenXR when a runtime is active, else the desktop simulator when there is a
-        // display, else the device report (until the Interchange's headless demo exists).
+        // display, else the headless demo: the demo painting replayed into demo.png.
         return pv::app::run_session(session, [] {
-            std::cout << "PolyVox " << POLYVOX_VERSION
-                      << ": no headset and no display; `polyvox --info` reports the devices.\n";
-            return pv::app::print_device_report(std::cout, fallback_info);
+            pv::app::ScriptReplayOptions demo;
+            demo.script = pv::cl::data_root() + "/assets/strokes/demo.json";
+            demo.png = "demo.png";
+            demo.cl_device = fallback_info.cl_device;
+            std::cout << "PolyVox " << POLYVOX_VERSION << ": no headset and no display; replaying the demo painting\n";
+            return pv::app::run_script_replay(demo);
         });
     } catch (const std::exception& e) {
         std::cerr << "polyvox: " << e.what() << '\n';

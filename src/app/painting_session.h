@@ -57,6 +57,7 @@ class PaintingSession {
     render::Renderer& renderer() { return renderer_; }
     ui::Menu& menu() { return menu_; }
     const ui::PanelPose& panel_pose() const { return panel_pose_; }
+    xr::Hand painting_hand() const { return settings_.dominant_hand; }
 
   private:
     std::vector<interchange::Command> carry_out(const std::vector<ui::Action>& actions, const xr::InputFrame& input);

@@ -3,19 +3,24 @@
 // 5. replay.
 #include "xr_command.h"
 
+#include "script_replay.h"
+
 #include <glad/gl.h>
+// glad's header first: GLFW_INCLUDE_NONE keeps GLFW from pulling in the system GL header.
 #include <GLFW/glfw3.h>
 
 #include <chrono>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 
-#include <glm/gtc/matrix_transform.hpp>
-
+#include "painting_session.h"
+#include "polyvox/interchange/replay.h"
+#include "polyvox/interchange/scene_io.h"
 #include "polyvox/render/builtin_scenes.h"
 #include "polyvox/render/gl_handle.h"
 #include "polyvox/render/headless_gl.h"
@@ -55,22 +60,6 @@ private:
     std::optional<std::ofstream> out_;
 };
 
-// Where a stroke from this hand would paint: a little ahead of the aim pose.
-std::vector<render::BrushPreview> brushes_for(const xr::InputFrame& f) {
-    std::vector<render::BrushPreview> out;
-    for (int h = 0; h < xr::kHandCount; ++h) {
-        const xr::HandInput& hand = f.hands[h];
-        if (!hand.aim_valid) continue;
-        render::BrushPreview b;
-        b.position = hand.aim.position + hand.aim.orientation * glm::vec3(0.0f, 0.0f, -0.06f);
-        b.orientation = hand.aim.orientation;
-        b.extent = glm::vec3(0.03f);
-        b.colour = h == 0 ? glm::vec4(0.3f, 0.6f, 1.0f, 1.0f) : glm::vec4(1.0f, 0.5f, 0.2f, 1.0f);
-        out.push_back(b);
-    }
-    return out;
-}
-
 render::View head_view(const xr::InputFrame& f, glm::vec3 fallback_eye, glm::vec3 target, int w, int h) {
     if (!f.head_valid) return render::look_at(fallback_eye, target, 1.0f, w, h);
     render::View v;
@@ -93,31 +82,37 @@ std::vector<uint8_t> read_framebuffer(GLuint fbo, int w, int h) {
     return rgba;
 }
 
-struct World {
-    std::unique_ptr<cl::Runtime> runtime;
-    std::unique_ptr<VoxelState> state;
-    std::unique_ptr<ToolExecuter> executer;
-    render::Scene scene;
-    std::unique_ptr<render::Renderer> renderer;
-    render::FrameDesc frame;
+// The painting session, made with the GL context current. It lives outside any XR session, so
+// rebuilding a lost session keeps the painting. `scene`: a stroke script, a .pvox, or empty.
+std::unique_ptr<PaintingSession> make_session(const std::string& scene, const std::string& cl_device, bool recover) {
+    if (scene.rfind("builtin:", 0) == 0)
+        throw std::invalid_argument("--scene " + scene +
+                                    ": built-in scenes are for `polyvox render`; a session starts from a stroke script "
+                                    "(e.g. assets/strokes/sphere.json), a .pvox file, or an empty canvas");
+    PaintingSessionDesc desc;
+    desc.cl_device = cl_device;
+    desc.script = scene;
+    desc.recover = recover;
+    return std::make_unique<PaintingSession>(desc);
+}
 
-    // Needs the GL context current. The painting lives here, outside any XR session, so rebuilding
-    // a lost session keeps it.
-    World(const std::string& scene_spec, const std::string& cl_device) {
-        runtime = std::make_unique<cl::Runtime>(cl::Runtime::create(cl_device));
-        state = std::make_unique<VoxelState>(*runtime);
-        executer = std::make_unique<ToolExecuter>(*state);
-        scene = render::load_scene(scene_spec, *state, *executer);
-        renderer = std::make_unique<render::Renderer>(*state);
-        frame.svos = scene.svos;
-    }
-};
+void write_voxels(PaintingSession& session, const std::string& path) {
+    if (path.empty()) return;
+    std::ofstream out(path);
+    interchange::write_voxels_csv(session.engine(), out);
+    if (!out) throw std::runtime_error("--voxels: cannot write " + path);
+    std::cout << "polyvox: wrote " << path << std::endl;
+}
 
 void say(const std::string& line) { std::cout << line << std::endl; }
 
+// Where the desktop and replay views look from when the input has no head pose.
+const glm::vec3 kFallbackEye{0.0f, 1.6f, 0.6f};
+const glm::vec3 kFallbackTarget{0.0f, 1.0f, -0.6f};
+
 // ---- 2. XR ---------------------------------------------------------------------------------------
 
-int run_xr(const SessionOptions& o, render::WindowGl& window, World& world) {
+int run_xr(const SessionOptions& o, render::WindowGl& window, PaintingSession& world) {
     glfwSwapInterval(0);  // the runtime paces frames; the mirror must not add a vsync wait
     const xr::GlxContext glx = xr::glx_context_from_glfw(window.handle(), 4, 5);
     InputLog log(o.input_log);
@@ -135,6 +130,7 @@ int run_xr(const SessionOptions& o, render::WindowGl& window, World& world) {
     int frames_done = 0;
     bool quit = false;
     int builds = 0;
+    auto last_frame = Clock::now();
 
     while (true) {
         xr::XrSessionDesc desc;
@@ -158,7 +154,8 @@ int run_xr(const SessionOptions& o, render::WindowGl& window, World& world) {
             if (xr->exit_pending() || xr->rebuild_pending()) break;
             const auto now = Clock::now();
             if (t_quit && now - *t_quit > std::chrono::seconds(15))
-                throw std::runtime_error("the OpenXR runtime did not end the session within 15 s of the exit request");
+                throw std::runtime_error(
+                    "the OpenXR runtime did not end the session within 15 s of the exit request");
             if (!xr->running()) {
                 if (!t_quit && frames_done == 0 && now - t_start > std::chrono::seconds(60))
                     throw std::runtime_error("the OpenXR session did not become READY within 60 s");
@@ -190,8 +187,17 @@ int run_xr(const SessionOptions& o, render::WindowGl& window, World& world) {
                 view.projection = eye.projection;
                 view.width = eye.width;
                 view.height = eye.height;
-                if (eye.eye == 0) world.renderer->upload();
-                world.renderer->draw(view, world.frame);
+                if (eye.eye == 0) {
+                    // This frame's input is in: paint first, so a segment shows in its own frame.
+                    const auto now_frame = Clock::now();
+                    const float dt = std::chrono::duration<float>(now_frame - last_frame).count();
+                    last_frame = now_frame;
+                    const interchange::FrameReport report = world.frame(input, dt);
+                    if (report.stroke_began) xr->haptic_pulse(world.painting_hand(), 0.5f, 0.05f);
+                    for (const std::string& e : report.errors) say("polyvox: " + e);
+                    world.upload();
+                }
+                world.draw_eye(view);
                 if (!o.eye_shots.empty()) {
                     shots[eye.eye] = read_framebuffer(fbo.get(), eye.width, eye.height);
                     shot_w = eye.width;
@@ -205,14 +211,11 @@ int run_xr(const SessionOptions& o, render::WindowGl& window, World& world) {
                                            GL_COLOR_BUFFER_BIT, GL_LINEAR);
                 }
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                if (eye.eye == 1) world.renderer->end_frame();
+                if (eye.eye == 1) world.end_frame();
             });
             if (!info.ran) continue;
             if (info.rendered) window.swap_buffers();
             update_mappings(mappings, input);
-            for (int h = 0; h < xr::kHandCount; ++h)
-                if (mappings[h].event == xr::StrokeEvent::kBegin) xr->haptic_pulse(static_cast<xr::Hand>(h), 0.5f, 0.05f);
-            world.frame.brushes = brushes_for(input);
             log.write(input, xr::state_name(xr->state().state()), mappings);
             ++frames_done;
             if (o.frames > 0 && frames_done >= o.frames && !quit) {
@@ -244,7 +247,7 @@ int run_xr(const SessionOptions& o, render::WindowGl& window, World& world) {
 
 // ---- 3. desktop ----------------------------------------------------------------------------------
 
-int run_desktop(const SessionOptions& o, render::WindowGl& window, World& world) {
+int run_desktop(const SessionOptions& o, render::WindowGl& window, PaintingSession& world) {
     InputLog log(o.input_log);
     xr::DesktopSimulator sim;
     std::array<xr::HandMapping, 2> mappings{};
@@ -252,7 +255,8 @@ int run_desktop(const SessionOptions& o, render::WindowGl& window, World& world)
     int frames_done = 0;
     std::vector<uint8_t> shot;
     int shot_w = 0, shot_h = 0;
-    say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space trackpad, "
+    say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space "
+        "trackpad, "
         "G grip, M menu, Esc quits");
     while (!window.should_close() && (o.frames == 0 || frames_done < o.frames)) {
         window.poll_events();
@@ -262,14 +266,15 @@ int run_desktop(const SessionOptions& o, render::WindowGl& window, World& world)
         last = now;
         const xr::InputFrame input = sim.update(xr::read_glfw_controls(window.handle()), dt);
         update_mappings(mappings, input);
-        world.frame.brushes = brushes_for(input);
+        const interchange::FrameReport report = world.frame(input, float(dt));
+        for (const std::string& e : report.errors) say("polyvox: " + e);
         int w = 0, h = 0;
         window.framebuffer_size(w, h);
         if (w > 0 && h > 0) {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            world.renderer->upload();
-            world.renderer->draw(head_view(input, world.scene.eye, world.scene.target, w, h), world.frame);
-            world.renderer->end_frame();
+            world.upload();
+            world.draw_eye(head_view(input, kFallbackEye, kFallbackTarget, w, h));
+            world.end_frame();
             if (!o.eye_shots.empty()) {
                 shot = read_framebuffer(0, w, h);
                 shot_w = w;
@@ -299,16 +304,24 @@ bool has_display() {
 }  // namespace
 
 void add_session_options(CLI::App& app, SessionOptions& o) {
-    app.add_option("--frames", o.frames, "Run this many frames, then end the session cleanly")->check(CLI::NonNegativeNumber);
-    app.add_option("--input-log", o.input_log, "Write each frame's input (JSON, one line a frame) to this file");
-    auto* desktop = app.add_flag_callback("--desktop", [&o] { o.mode = SessionMode::kDesktop; },
-                                          "Use the desktop simulator (mouse and keyboard) even when OpenXR is available");
-    app.add_flag_callback("--xr", [&o] { o.mode = SessionMode::kXr; },
-                          "Use OpenXR and fail when no runtime is active (default: fall back to the desktop)")
+    app.add_option("--frames", o.frames, "Run this many frames, then end the session cleanly")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--input-log", o.input_log,
+                   "Write each frame's input (JSON, one line a frame) to this file");
+    auto* desktop = app.add_flag_callback(
+        "--desktop", [&o] { o.mode = SessionMode::kDesktop; },
+        "Use the desktop simulator (mouse and keyboard) even when OpenXR is available");
+    app.add_flag_callback(
+           "--xr", [&o] { o.mode = SessionMode::kXr; },
+           "Use OpenXR and fail when no runtime is active (default: fall back to the desktop)")
         ->excludes(desktop);
-    app.add_option("--eye-shots", o.eye_shots, "Write the last frame's eye images to PREFIX-left.png and PREFIX-right.png");
-    app.add_option("--scene", o.scene, "Scene to show: builtin:NAME or a stroke script")->capture_default_str();
-    app.add_option("--eye-width", o.eye_width, "XR: cap each eye's swapchain width in pixels")->check(CLI::NonNegativeNumber);
+    app.add_option("--eye-shots", o.eye_shots,
+                   "Write the last frame's eye images to PREFIX-left.png and PREFIX-right.png");
+    app.add_option("--scene", o.scene, "Start from a stroke script (.json) or a scene file (.pvox)");
+    app.add_option("--voxels", o.voxels, "On exit, write every filled voxel as CSV (layer,i,j,k,r,g,b,a)");
+    app.add_flag("--recover", o.recover, "Start from the autosaved painting (~/PolyVox/recovery.pvox)");
+    app.add_option("--eye-width", o.eye_width, "XR: cap each eye's swapchain width in pixels")
+        ->check(CLI::NonNegativeNumber);
 }
 
 bool session_options_given(const SessionOptions& o) {
@@ -331,64 +344,95 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
             say("polyvox: OpenXR not used (" + why_not_xr + ") and no display for the desktop simulator");
             return fallback();
         }
-        throw std::runtime_error("the desktop simulator needs a display (DISPLAY or WAYLAND_DISPLAY); OpenXR not used: " +
-                                 why_not_xr);
+        throw std::runtime_error(
+            "the desktop simulator needs a display (DISPLAY or WAYLAND_DISPLAY); OpenXR not used: " +
+            why_not_xr);
     }
     if (!use_xr) say("polyvox: OpenXR not used (" + why_not_xr + "); using the desktop simulator");
 
-    render::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720, use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
-    World world(o.scene, o.cl_device);
-    if (!use_xr) return run_desktop(o, window, world);
-    try {
-        return run_xr(o, window, world);
-    } catch (const xr::XrError& e) {
-        if (o.mode == SessionMode::kAuto && xr::means_no_runtime(e.result())) {
+    render::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720,
+                            use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
+    const std::unique_ptr<PaintingSession> world = make_session(o.scene, o.cl_device, o.recover);
+    int rc = 0;
+    if (!use_xr) {
+        rc = run_desktop(o, window, *world);
+    } else {
+        try {
+            rc = run_xr(o, window, *world);
+        } catch (const xr::XrError& e) {
+            if (o.mode != SessionMode::kAuto || !xr::means_no_runtime(e.result())) throw;
             say(std::string("polyvox: OpenXR not used (") + e.what() + "); using the desktop simulator");
-            return run_desktop(o, window, world);
+            rc = run_desktop(o, window, *world);
         }
-        throw;
     }
+    write_voxels(*world, o.voxels);
+    return rc;
 }
 
 // ---- 5. replay -----------------------------------------------------------------------------------
 
 CLI::App* add_replay_command(CLI::App& app, ReplayOptions& o) {
-    CLI::App* cmd = app.add_subcommand("replay", "Replay scripted input (an input timeline, JSON) headless");
-    cmd->add_option("timeline", o.timeline, "Input timeline file (docs/xr.md)")->required();
-    cmd->add_option("--frames", o.frames, "Frames to run (default: the timeline's length)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--fps", o.fps, "Frames per second of timeline time")->capture_default_str()->check(CLI::PositiveNumber);
-    cmd->add_option("--input-log", o.input_log, "Write each frame's input (JSON lines) to this file");
-    cmd->add_option("--out", o.out, "PNG of the last frame, seen from the scripted head")->capture_default_str();
-    cmd->add_option("--scene", o.scene, "builtin:NAME or a stroke script")->capture_default_str();
+    CLI::App* cmd = app.add_subcommand(
+        "replay", "Replay a stroke script (docs/replay.md) or an input timeline (docs/xr.md) headless");
+    cmd->add_option("script", o.timeline, "Stroke script or input timeline (JSON)")->required();
+    cmd->add_option("--frames", o.frames, "Timeline: frames to run (default: its length)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--fps", o.fps, "Timeline: frames per second of timeline time")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--input-log", o.input_log, "Timeline: write each frame's input (JSON lines) to this file");
+    cmd->add_option("--png", o.png, "Write a PNG of the painting (a timeline: seen from the scripted head)");
+    cmd->add_option("--camera", o.camera, "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES] for --png (default: framed)");
+    cmd->add_option("--voxels", o.voxels, "Write every filled voxel as CSV (layer,i,j,k,r,g,b,a)");
+    cmd->add_option("--out", o.out, "Save the painting as a scene file (.pvox)");
+    cmd->add_option("--scene", o.scene, "Timeline: the stroke script or .pvox to start from (default: an empty canvas)");
     cmd->add_option("--size", o.size, "Image size WxH")->capture_default_str();
     cmd->add_option("--cl-device", o.cl_device, "OpenCL device (as for --info)");
     return cmd;
 }
 
 int run_replay_command(const ReplayOptions& o) {
+    if (is_stroke_script(o.timeline)) {
+        ScriptReplayOptions s;
+        s.script = o.timeline;
+        s.voxels = o.voxels;
+        s.png = o.png;
+        s.camera = o.camera;
+        s.size = o.size;
+        s.out = o.out;
+        s.cl_device = o.cl_device;
+        return run_script_replay(s);
+    }
     const xr::InputTimeline timeline = xr::InputTimeline::load(o.timeline);
     int w = 640, h = 480;
     if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 8192 || h > 8192)
         throw std::invalid_argument("--size must be WxH, not \"" + o.size + "\"");
     render::HeadlessGl gl;
-    World world(o.scene, o.cl_device);
+    const std::unique_ptr<PaintingSession> world = make_session(o.scene, o.cl_device, false);
     render::OffscreenTarget target(w, h);
     InputLog log(o.input_log);
     std::array<xr::HandMapping, 2> mappings{};
     const int frames = o.frames > 0 ? o.frames : int(timeline.duration() * o.fps) + 1;
+    size_t segments = 0;
     for (int i = 0; i < frames; ++i) {
         xr::InputFrame input = timeline.sample(i / o.fps);
         input.frame = static_cast<uint64_t>(i);
+        input.time_ns = static_cast<int64_t>(1e9 * i / o.fps);
         update_mappings(mappings, input);
-        world.frame.brushes = brushes_for(input);
+        const interchange::FrameReport report = world->frame(input, float(1.0 / o.fps));
+        segments += report.segments;
+        for (const std::string& e : report.errors) say("polyvox: " + e);
         target.bind();
-        world.renderer->upload();
-        world.renderer->draw(head_view(input, world.scene.eye, world.scene.target, w, h), world.frame);
-        world.renderer->end_frame();
+        world->upload();
+        world->draw_eye(head_view(input, kFallbackEye, kFallbackTarget, w, h));
+        world->end_frame();
         log.write(input, "scripted", mappings);
     }
-    render::write_png_rgba8(o.out, w, h, target.read_rgba(), true);
-    say("polyvox: replayed " + std::to_string(frames) + " frames of " + o.timeline + "; wrote " + o.out);
+    if (!o.png.empty()) render::write_png_rgba8(o.png, w, h, target.read_rgba(), true);
+    write_voxels(*world, o.voxels);
+    if (!o.out.empty()) interchange::save_engine_scene(world->engine(), o.out);
+    say("polyvox: replayed " + std::to_string(frames) + " frames of " + o.timeline + " (" + std::to_string(segments) +
+        " segments painted)" + (o.png.empty() ? "" : "; wrote " + o.png));
     return 0;
 }
 

@@ -19,27 +19,38 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {ActionId::kHaptic, "haptic", "Haptic pulse", ActionKind::kVibration},
 }};
 
-#define PV_BOTH(action, component)                                 \
-    Binding{ActionId::action, "/user/hand/left" component}, \
-        Binding{ActionId::action, "/user/hand/right" component}
+#define PV_BOTH(action, component)                                    \
+    Binding{ActionId::action, "/user/hand/left" component}, Binding { \
+        ActionId::action, "/user/hand/right" component                \
+    }
 
 // The reference controller: every action has its own component.
 constexpr Binding kVive[] = {
-    PV_BOTH(kTrigger, "/input/trigger/value"),       PV_BOTH(kTrackpadX, "/input/trackpad/x"),
-    PV_BOTH(kTrackpadY, "/input/trackpad/y"),        PV_BOTH(kTrackpadClick, "/input/trackpad/click"),
-    PV_BOTH(kTrackpadTouch, "/input/trackpad/touch"), PV_BOTH(kGripClick, "/input/squeeze/click"),
-    PV_BOTH(kMenuClick, "/input/menu/click"),        PV_BOTH(kGripPose, "/input/grip/pose"),
-    PV_BOTH(kAimPose, "/input/aim/pose"),            PV_BOTH(kHaptic, "/output/haptic"),
+    PV_BOTH(kTrigger, "/input/trigger/value"),
+    PV_BOTH(kTrackpadX, "/input/trackpad/x"),
+    PV_BOTH(kTrackpadY, "/input/trackpad/y"),
+    PV_BOTH(kTrackpadClick, "/input/trackpad/click"),
+    PV_BOTH(kTrackpadTouch, "/input/trackpad/touch"),
+    PV_BOTH(kGripClick, "/input/squeeze/click"),
+    PV_BOTH(kMenuClick, "/input/menu/click"),
+    PV_BOTH(kGripPose, "/input/grip/pose"),
+    PV_BOTH(kAimPose, "/input/aim/pose"),
+    PV_BOTH(kHaptic, "/output/haptic"),
 };
 
 // Index: no trackpad click (its force, a float the runtime thresholds, stands in), squeeze is a value,
 // and B is the menu button (system/click belongs to the runtime).
 constexpr Binding kIndex[] = {
-    PV_BOTH(kTrigger, "/input/trigger/value"),        PV_BOTH(kTrackpadX, "/input/trackpad/x"),
-    PV_BOTH(kTrackpadY, "/input/trackpad/y"),         PV_BOTH(kTrackpadClick, "/input/trackpad/force"),
-    PV_BOTH(kTrackpadTouch, "/input/trackpad/touch"), PV_BOTH(kGripClick, "/input/squeeze/value"),
-    PV_BOTH(kMenuClick, "/input/b/click"),            PV_BOTH(kGripPose, "/input/grip/pose"),
-    PV_BOTH(kAimPose, "/input/aim/pose"),             PV_BOTH(kHaptic, "/output/haptic"),
+    PV_BOTH(kTrigger, "/input/trigger/value"),
+    PV_BOTH(kTrackpadX, "/input/trackpad/x"),
+    PV_BOTH(kTrackpadY, "/input/trackpad/y"),
+    PV_BOTH(kTrackpadClick, "/input/trackpad/force"),
+    PV_BOTH(kTrackpadTouch, "/input/trackpad/touch"),
+    PV_BOTH(kGripClick, "/input/squeeze/value"),
+    PV_BOTH(kMenuClick, "/input/b/click"),
+    PV_BOTH(kGripPose, "/input/grip/pose"),
+    PV_BOTH(kAimPose, "/input/aim/pose"),
+    PV_BOTH(kHaptic, "/output/haptic"),
 };
 
 // Touch: the thumbstick plays the trackpad; menu is on the left only, B on the right.
@@ -94,23 +105,27 @@ std::vector<std::string_view> spec_components(std::string_view profile, std::str
     // OpenXR 1.0, section 6.4 "Interaction Profile Paths".
     const bool left = hand == "left";
     if (profile == "/interaction_profiles/khr/simple_controller")
-        return {"/input/select/click", "/input/menu/click", "/input/grip/pose", "/input/aim/pose", "/output/haptic"};
+        return {"/input/select/click", "/input/menu/click", "/input/grip/pose", "/input/aim/pose",
+                "/output/haptic"};
     if (profile == "/interaction_profiles/htc/vive_controller")
-        return {"/input/system/click", "/input/squeeze/click", "/input/menu/click", "/input/trigger/click",
-                "/input/trigger/value", "/input/trackpad/x", "/input/trackpad/y", "/input/trackpad/click",
-                "/input/trackpad/touch", "/input/grip/pose", "/input/aim/pose", "/output/haptic"};
+        return {"/input/system/click",   "/input/squeeze/click", "/input/menu/click", "/input/trigger/click",
+                "/input/trigger/value",  "/input/trackpad/x",    "/input/trackpad/y", "/input/trackpad/click",
+                "/input/trackpad/touch", "/input/grip/pose",     "/input/aim/pose",   "/output/haptic"};
     if (profile == "/interaction_profiles/valve/index_controller")
-        return {"/input/system/click", "/input/system/touch", "/input/a/click", "/input/a/touch",
-                "/input/b/click", "/input/b/touch", "/input/squeeze/value", "/input/squeeze/force",
-                "/input/trigger/click", "/input/trigger/value", "/input/trigger/touch", "/input/thumbstick/x",
-                "/input/thumbstick/y", "/input/thumbstick/click", "/input/thumbstick/touch",
-                "/input/trackpad/x", "/input/trackpad/y", "/input/trackpad/force", "/input/trackpad/touch",
-                "/input/grip/pose", "/input/aim/pose", "/output/haptic"};
+        return {"/input/system/click",   "/input/system/touch",     "/input/a/click",
+                "/input/a/touch",        "/input/b/click",          "/input/b/touch",
+                "/input/squeeze/value",  "/input/squeeze/force",    "/input/trigger/click",
+                "/input/trigger/value",  "/input/trigger/touch",    "/input/thumbstick/x",
+                "/input/thumbstick/y",   "/input/thumbstick/click", "/input/thumbstick/touch",
+                "/input/trackpad/x",     "/input/trackpad/y",       "/input/trackpad/force",
+                "/input/trackpad/touch", "/input/grip/pose",        "/input/aim/pose",
+                "/output/haptic"};
     if (profile == "/interaction_profiles/oculus/touch_controller") {
-        std::vector<std::string_view> c = {"/input/squeeze/value", "/input/trigger/value", "/input/trigger/touch",
-                                           "/input/thumbstick/x", "/input/thumbstick/y", "/input/thumbstick/click",
-                                           "/input/thumbstick/touch", "/input/thumbrest/touch", "/input/grip/pose",
-                                           "/input/aim/pose", "/output/haptic"};
+        std::vector<std::string_view> c = {
+            "/input/squeeze/value",    "/input/trigger/value",   "/input/trigger/touch",
+            "/input/thumbstick/x",     "/input/thumbstick/y",    "/input/thumbstick/click",
+            "/input/thumbstick/touch", "/input/thumbrest/touch", "/input/grip/pose",
+            "/input/aim/pose",         "/output/haptic"};
         const std::vector<std::string_view> side =
             left ? std::vector<std::string_view>{"/input/x/click", "/input/x/touch", "/input/y/click",
                                                  "/input/y/touch", "/input/menu/click"}

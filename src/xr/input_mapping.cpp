@@ -7,35 +7,52 @@ namespace pv::xr {
 
 const char* to_string(PadDirection direction) {
     switch (direction) {
-        case PadDirection::kNone: return "none";
-        case PadDirection::kCentre: return "centre";
-        case PadDirection::kUp: return "up";
-        case PadDirection::kDown: return "down";
-        case PadDirection::kLeft: return "left";
-        case PadDirection::kRight: return "right";
+        case PadDirection::kNone:
+            return "none";
+        case PadDirection::kCentre:
+            return "centre";
+        case PadDirection::kUp:
+            return "up";
+        case PadDirection::kDown:
+            return "down";
+        case PadDirection::kLeft:
+            return "left";
+        case PadDirection::kRight:
+            return "right";
     }
     return "?";
 }
 
 const char* to_string(InputSource source) {
     switch (source) {
-        case InputSource::kNone: return "none";
-        case InputSource::kOpenXr: return "openxr";
-        case InputSource::kDesktop: return "desktop";
-        case InputSource::kScripted: return "scripted";
+        case InputSource::kNone:
+            return "none";
+        case InputSource::kOpenXr:
+            return "openxr";
+        case InputSource::kDesktop:
+            return "desktop";
+        case InputSource::kScripted:
+            return "scripted";
     }
     return "?";
 }
 
 const char* to_string(StrokeEvent event) {
     switch (event) {
-        case StrokeEvent::kIdle: return "idle";
-        case StrokeEvent::kBegin: return "begin";
-        case StrokeEvent::kContinue: return "continue";
-        case StrokeEvent::kPause: return "pause";
-        case StrokeEvent::kPaused: return "paused";
-        case StrokeEvent::kResume: return "resume";
-        case StrokeEvent::kEnd: return "end";
+        case StrokeEvent::kIdle:
+            return "idle";
+        case StrokeEvent::kBegin:
+            return "begin";
+        case StrokeEvent::kContinue:
+            return "continue";
+        case StrokeEvent::kPause:
+            return "pause";
+        case StrokeEvent::kPaused:
+            return "paused";
+        case StrokeEvent::kResume:
+            return "resume";
+        case StrokeEvent::kEnd:
+            return "end";
     }
     return "?";
 }
@@ -96,7 +113,8 @@ StrokeEvent StrokeGate::update(bool trigger_pressed, bool pose_valid) {
 
 StrokeEvent HandMapping::update(const HandInput& hand, bool focused) {
     const bool pressed = trigger.update(focused ? hand.trigger : 0.0f);
-    pad = focused ? pad_direction(hand.trackpad, hand.trackpad_touch || hand.trackpad_click) : PadDirection::kNone;
+    pad = focused ? pad_direction(hand.trackpad, hand.trackpad_touch || hand.trackpad_click)
+                  : PadDirection::kNone;
     event = stroke.update(pressed, hand.grip_valid);
     return event;
 }

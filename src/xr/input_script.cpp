@@ -1,9 +1,8 @@
 #include "polyvox/xr/input_script.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -34,11 +33,16 @@ void read_pose(const json& j, Pose& p, const std::string& where) {
 }
 
 json hand_json(const HandInput& h) {
-    return {{"grip_valid", h.grip_valid},         {"aim_valid", h.aim_valid},
-            {"grip", pose_json(h.grip)},          {"aim", pose_json(h.aim)},
-            {"trigger", h.trigger},               {"trackpad", {h.trackpad.x, h.trackpad.y}},
-            {"trackpad_click", h.trackpad_click}, {"trackpad_touch", h.trackpad_touch},
-            {"grip_click", h.grip_click},         {"menu_click", h.menu_click},
+    return {{"grip_valid", h.grip_valid},
+            {"aim_valid", h.aim_valid},
+            {"grip", pose_json(h.grip)},
+            {"aim", pose_json(h.aim)},
+            {"trigger", h.trigger},
+            {"trackpad", {h.trackpad.x, h.trackpad.y}},
+            {"trackpad_click", h.trackpad_click},
+            {"trackpad_touch", h.trackpad_touch},
+            {"grip_click", h.grip_click},
+            {"menu_click", h.menu_click},
             {"active", h.active}};
 }
 
@@ -106,14 +110,16 @@ InputTimeline InputTimeline::parse(const std::string& text, const std::string& o
             throw std::invalid_argument("needs a non-empty \"keys\" array");
         const std::string interpolation = j.value("interpolation", std::string("linear"));
         if (interpolation != "linear" && interpolation != "step")
-            throw std::invalid_argument("\"interpolation\" must be \"linear\" or \"step\", not \"" + interpolation + "\"");
+            throw std::invalid_argument("\"interpolation\" must be \"linear\" or \"step\", not \"" +
+                                        interpolation + "\"");
         out.step_ = interpolation == "step";
         InputFrame state = initial_state();
         double last_t = -1.0;
         int index = 0;
         for (const json& key : j.at("keys")) {
             const std::string where = "keys[" + std::to_string(index++) + "]";
-            if (!key.is_object() || !key.contains("t")) throw std::invalid_argument(where + " needs \"t\" (seconds)");
+            if (!key.is_object() || !key.contains("t"))
+                throw std::invalid_argument(where + " needs \"t\" (seconds)");
             const double t = key.at("t").get<double>();
             if (!(t > last_t)) throw std::invalid_argument(where + ".t must be greater than the key before");
             last_t = t;
@@ -142,7 +148,8 @@ InputTimeline InputTimeline::load(const std::string& path) {
 
 InputFrame InputTimeline::sample(double t) const {
     if (keys_.empty()) return initial_state();
-    auto after = std::upper_bound(keys_.begin(), keys_.end(), t, [](double v, const TimelineKey& k) { return v < k.t; });
+    auto after = std::upper_bound(keys_.begin(), keys_.end(), t,
+                                  [](double v, const TimelineKey& k) { return v < k.t; });
     if (after == keys_.begin()) return keys_.front().state;
     const TimelineKey& a = *(after - 1);
     InputFrame out = a.state;
@@ -162,8 +169,8 @@ InputFrame InputTimeline::sample(double t) const {
     return out;
 }
 
-std::string input_log_line(const InputFrame& f, const std::string& session_state, const std::string& left_event,
-                           const std::string& right_event) {
+std::string input_log_line(const InputFrame& f, const std::string& session_state,
+                           const std::string& left_event, const std::string& right_event) {
     json j = {{"frame", f.frame},
               {"t_ns", f.time_ns},
               {"source", to_string(f.source)},
@@ -188,8 +195,8 @@ InputLogEntry parse_input_log_line(const std::string& line) {
         e.frame.head_valid = j.at("head_valid").get<bool>();
         e.state = j.at("state").get<std::string>();
         const std::string source = j.at("source").get<std::string>();
-        e.frame.source = source == "openxr"    ? InputSource::kOpenXr
-                         : source == "desktop" ? InputSource::kDesktop
+        e.frame.source = source == "openxr"     ? InputSource::kOpenXr
+                         : source == "desktop"  ? InputSource::kDesktop
                          : source == "scripted" ? InputSource::kScripted
                                                 : InputSource::kNone;
         read_pose(j.at("head"), e.frame.head, "head");

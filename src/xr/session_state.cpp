@@ -4,27 +4,43 @@ namespace pv::xr {
 
 const char* state_name(XrSessionState state) {
     switch (state) {
-        case XR_SESSION_STATE_UNKNOWN: return "UNKNOWN";
-        case XR_SESSION_STATE_IDLE: return "IDLE";
-        case XR_SESSION_STATE_READY: return "READY";
-        case XR_SESSION_STATE_SYNCHRONIZED: return "SYNCHRONIZED";
-        case XR_SESSION_STATE_VISIBLE: return "VISIBLE";
-        case XR_SESSION_STATE_FOCUSED: return "FOCUSED";
-        case XR_SESSION_STATE_STOPPING: return "STOPPING";
-        case XR_SESSION_STATE_LOSS_PENDING: return "LOSS_PENDING";
-        case XR_SESSION_STATE_EXITING: return "EXITING";
-        default: return "XrSessionState(?)";
+        case XR_SESSION_STATE_UNKNOWN:
+            return "UNKNOWN";
+        case XR_SESSION_STATE_IDLE:
+            return "IDLE";
+        case XR_SESSION_STATE_READY:
+            return "READY";
+        case XR_SESSION_STATE_SYNCHRONIZED:
+            return "SYNCHRONIZED";
+        case XR_SESSION_STATE_VISIBLE:
+            return "VISIBLE";
+        case XR_SESSION_STATE_FOCUSED:
+            return "FOCUSED";
+        case XR_SESSION_STATE_STOPPING:
+            return "STOPPING";
+        case XR_SESSION_STATE_LOSS_PENDING:
+            return "LOSS_PENDING";
+        case XR_SESSION_STATE_EXITING:
+            return "EXITING";
+        default:
+            return "XrSessionState(?)";
     }
 }
 
 const char* to_string(SessionAction action) {
     switch (action) {
-        case SessionAction::kNone: return "none";
-        case SessionAction::kBegin: return "begin";
-        case SessionAction::kEnd: return "end";
-        case SessionAction::kRequestExit: return "request-exit";
-        case SessionAction::kRebuild: return "rebuild";
-        case SessionAction::kExit: return "exit";
+        case SessionAction::kNone:
+            return "none";
+        case SessionAction::kBegin:
+            return "begin";
+        case SessionAction::kEnd:
+            return "end";
+        case SessionAction::kRequestExit:
+            return "request-exit";
+        case SessionAction::kRebuild:
+            return "rebuild";
+        case SessionAction::kExit:
+            return "exit";
     }
     return "?";
 }
@@ -48,7 +64,8 @@ SessionAction SessionStateMachine::on_state_changed(XrSessionState next) {
             return SessionAction::kBegin;
         case XR_SESSION_STATE_IDLE:
             // Stopped by the runtime while a quit was pending that it never heard of: nothing to wait for.
-            if (quit_requested_ && !exit_requested_ && !running_ && history_.find("STOPPING") != std::string::npos) {
+            if (quit_requested_ && !exit_requested_ && !running_ &&
+                history_.find("STOPPING") != std::string::npos) {
                 exit_ = true;
                 return SessionAction::kExit;
             }

@@ -39,8 +39,8 @@ std::string result_text(XrInstance instance, XrResult result) {
 
 XrResult check_xr(XrInstance instance, XrResult result, const char* call_text, const char* file, int line) {
     if (XR_FAILED(result)) {
-        throw XrError(result, std::string(call_text) + " failed with " + result_text(instance, result) + " at " +
-                                  file + ":" + std::to_string(line));
+        throw XrError(result, std::string(call_text) + " failed with " + result_text(instance, result) +
+                                  " at " + file + ":" + std::to_string(line));
     }
     return result;
 }

@@ -59,7 +59,8 @@ glm::mat4 projection_from_fov(const XrFovf& fov, float near, float far) {
 }
 
 bool pose_valid(XrSpaceLocationFlags flags) {
-    const XrSpaceLocationFlags need = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT;
+    const XrSpaceLocationFlags need =
+        XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT;
     return (flags & need) == need;
 }
 

@@ -7,9 +7,9 @@
 #include "polyvox/xr/xr_session.h"
 
 // X11 and GLX first: openxr_platform.h's Xlib binding names their types.
-#include <X11/Xlib.h>
 #include <GL/glx.h>
 #include <GLFW/glfw3.h>
+#include <X11/Xlib.h>
 // GLFW's native accessors (glfw3native.h would also want the XRandR headers, which nothing else needs).
 extern "C" {
 Display* glfwGetX11Display(void);
@@ -62,7 +62,8 @@ GlxContext glx_context_from_glfw(GLFWwindow* window, int gl_major, int gl_minor)
     GLXContext context = glfwGetGLXContext(window);
     const GLXWindow drawable = glfwGetGLXWindow(window);
     if (display == nullptr || context == nullptr || drawable == 0)
-        throw std::runtime_error("the GLFW window has no X11 display or GLX context (XR_KHR_opengl_enable needs GLX)");
+        throw std::runtime_error(
+            "the GLFW window has no X11 display or GLX context (XR_KHR_opengl_enable needs GLX)");
     int fbconfig_id = 0;
     if (glXQueryContext(display, context, GLX_FBCONFIG_ID, &fbconfig_id) != Success)
         throw std::runtime_error("glXQueryContext(GLX_FBCONFIG_ID) failed");
@@ -70,7 +71,8 @@ GlxContext glx_context_from_glfw(GLFWwindow* window, int gl_major, int gl_minor)
     int count = 0;
     GLXFBConfig* configs = glXChooseFBConfig(display, DefaultScreen(display), attributes, &count);
     if (configs == nullptr || count < 1)
-        throw std::runtime_error("glXChooseFBConfig found no FBConfig with the context's id " + std::to_string(fbconfig_id));
+        throw std::runtime_error("glXChooseFBConfig found no FBConfig with the context's id " +
+                                 std::to_string(fbconfig_id));
     out.fbconfig = configs[0];
     XFree(configs);
     XVisualInfo* visual = glXGetVisualFromFBConfig(display, static_cast<GLXFBConfig>(out.fbconfig));
@@ -147,16 +149,19 @@ struct XrSessionRunner::Impl {
         uint32_t count = 0;
         // The first call fails with RUNTIME_UNAVAILABLE when no runtime is installed; report that as such.
         PV_CHECK_XR(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr));
-        std::vector<XrExtensionProperties> extensions(count, xr_struct<XrExtensionProperties>(XR_TYPE_EXTENSION_PROPERTIES));
+        std::vector<XrExtensionProperties> extensions(
+            count, xr_struct<XrExtensionProperties>(XR_TYPE_EXTENSION_PROPERTIES));
         PV_CHECK_XR(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, extensions.data()));
         bool has_gl = false;
         for (const auto& e : extensions) {
             if (std::strcmp(e.extensionName, XR_KHR_OPENGL_ENABLE_EXTENSION_NAME) == 0) has_gl = true;
-            if (std::strcmp(e.extensionName, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) == 0) has_depth_extension = true;
+            if (std::strcmp(e.extensionName, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) == 0)
+                has_depth_extension = true;
         }
         if (!has_gl)
             throw XrError(XR_ERROR_EXTENSION_NOT_PRESENT,
-                          "the OpenXR runtime does not offer " XR_KHR_OPENGL_ENABLE_EXTENSION_NAME ", which PolyVox renders with");
+                          "the OpenXR runtime does not offer " XR_KHR_OPENGL_ENABLE_EXTENSION_NAME
+                          ", which PolyVox renders with");
         std::vector<const char*> enabled = {XR_KHR_OPENGL_ENABLE_EXTENSION_NAME};
         if (has_depth_extension) enabled.push_back(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME);
 
@@ -193,16 +198,19 @@ struct XrSessionRunner::Impl {
         PV_XR(get_requirements(instance, system, &req));
         const XrVersion have = XR_MAKE_VERSION(gl.gl_major, gl.gl_minor, 0);
         if (have < req.minApiVersionSupported)
-            throw std::runtime_error("the OpenXR runtime needs OpenGL " + version_text(req.minApiVersionSupported) +
-                                     " or newer; the context is " + version_text(have));
-        log("system " + std::string(props.systemName) + "; OpenGL " + version_text(have) + " meets the runtime's " +
-            version_text(req.minApiVersionSupported) + ".." + version_text(req.maxApiVersionSupported));
+            throw std::runtime_error("the OpenXR runtime needs OpenGL " +
+                                     version_text(req.minApiVersionSupported) + " or newer; the context is " +
+                                     version_text(have));
+        log("system " + std::string(props.systemName) + "; OpenGL " + version_text(have) +
+            " meets the runtime's " + version_text(req.minApiVersionSupported) + ".." +
+            version_text(req.maxApiVersionSupported));
 
         uint32_t count = 0;
         PV_XR(xrEnumerateViewConfigurations(instance, system, 0, &count, nullptr));
         std::vector<XrViewConfigurationType> configs(count);
         PV_XR(xrEnumerateViewConfigurations(instance, system, count, &count, configs.data()));
-        if (std::find(configs.begin(), configs.end(), XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) == configs.end())
+        if (std::find(configs.begin(), configs.end(), XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) ==
+            configs.end())
             throw std::runtime_error("the OpenXR system has no primary stereo view configuration");
     }
 
@@ -233,21 +241,26 @@ struct XrSessionRunner::Impl {
         T_world_space = world_from_space(stage, floor);
         info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
         PV_XR(xrCreateReferenceSpace(session, &info, &view_space));
-        summary += stage ? ", STAGE space" : ", LOCAL space (no STAGE; floor " + std::to_string(floor) + " m below)";
-        log(stage ? "reference space STAGE" : "reference space LOCAL: the runtime has no STAGE; floor offset " +
-                                                  std::to_string(floor) + " m");
+        summary +=
+            stage ? ", STAGE space" : ", LOCAL space (no STAGE; floor " + std::to_string(floor) + " m below)";
+        log(stage ? "reference space STAGE"
+                  : "reference space LOCAL: the runtime has no STAGE; floor offset " + std::to_string(floor) +
+                        " m");
     }
 
-    int64_t pick_format(const std::vector<int64_t>& offered, std::initializer_list<int64_t> wanted, const char* what) const {
+    int64_t pick_format(const std::vector<int64_t>& offered, std::initializer_list<int64_t> wanted,
+                        const char* what) const {
         for (int64_t w : wanted)
             if (std::find(offered.begin(), offered.end(), w) != offered.end()) return w;
-        throw std::runtime_error(std::string("the OpenXR runtime offers no ") + what + " swapchain format PolyVox can use");
+        throw std::runtime_error(std::string("the OpenXR runtime offers no ") + what +
+                                 " swapchain format PolyVox can use");
     }
 
     std::vector<XrSwapchainImageOpenGLKHR> images_of(XrSwapchain chain) const {
         uint32_t count = 0;
         PV_XR(xrEnumerateSwapchainImages(chain, 0, &count, nullptr));
-        std::vector<XrSwapchainImageOpenGLKHR> images(count, xr_struct<XrSwapchainImageOpenGLKHR>(XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_KHR));
+        std::vector<XrSwapchainImageOpenGLKHR> images(
+            count, xr_struct<XrSwapchainImageOpenGLKHR>(XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_KHR));
         PV_XR(xrEnumerateSwapchainImages(chain, count, &count,
                                          reinterpret_cast<XrSwapchainImageBaseHeader*>(images.data())));
         return images;
@@ -255,11 +268,14 @@ struct XrSessionRunner::Impl {
 
     void create_swapchains() {
         uint32_t count = 0;
-        PV_XR(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &count, nullptr));
-        std::vector<XrViewConfigurationView> config_views(count, xr_struct<XrViewConfigurationView>(XR_TYPE_VIEW_CONFIGURATION_VIEW));
-        PV_XR(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, count, &count,
-                                                config_views.data()));
-        if (count != 2) throw std::runtime_error("primary stereo has " + std::to_string(count) + " views, not 2");
+        PV_XR(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO,
+                                                0, &count, nullptr));
+        std::vector<XrViewConfigurationView> config_views(
+            count, xr_struct<XrViewConfigurationView>(XR_TYPE_VIEW_CONFIGURATION_VIEW));
+        PV_XR(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO,
+                                                count, &count, config_views.data()));
+        if (count != 2)
+            throw std::runtime_error("primary stereo has " + std::to_string(count) + " views, not 2");
         views.assign(count, xr_struct<XrView>(XR_TYPE_VIEW));
 
         PV_XR(xrEnumerateSwapchainFormats(session, 0, &count, nullptr));
@@ -267,11 +283,13 @@ struct XrSessionRunner::Impl {
         PV_XR(xrEnumerateSwapchainFormats(session, count, &count, formats.data()));
         // sRGB: the renderer writes display-ready (gamma-encoded) colour, as into its PNGs.
         colour_format = pick_format(formats, {kGlSrgb8Alpha8, kGlRgba8}, "RGBA8 colour");
-        const bool depth_ok = has_depth_extension &&
-                              std::any_of(formats.begin(), formats.end(), [](int64_t f) {
-                                  return f == kGlDepth32f || f == kGlDepth24 || f == kGlDepth24Stencil8 || f == kGlDepth16;
-                              });
-        if (depth_ok) depth_format = pick_format(formats, {kGlDepth32f, kGlDepth24, kGlDepth24Stencil8, kGlDepth16}, "depth");
+        const bool depth_ok =
+            has_depth_extension && std::any_of(formats.begin(), formats.end(), [](int64_t f) {
+                return f == kGlDepth32f || f == kGlDepth24 || f == kGlDepth24Stencil8 || f == kGlDepth16;
+            });
+        if (depth_ok)
+            depth_format =
+                pick_format(formats, {kGlDepth32f, kGlDepth24, kGlDepth24Stencil8, kGlDepth16}, "depth");
 
         for (int e = 0; e < 2; ++e) {
             Eye& eye = eyes[e];
@@ -303,27 +321,43 @@ struct XrSessionRunner::Impl {
         summary += ", 2 views " + std::to_string(eyes[0].width) + "x" + std::to_string(eyes[0].height) +
                    (depth_format ? ", depth swapchains" : ", no depth swapchains");
         log("swapchains: 2 x " + std::to_string(eyes[0].width) + "x" + std::to_string(eyes[0].height) +
-            " colour format 0x" + [&] { char b[16]; std::snprintf(b, sizeof b, "%llX", static_cast<unsigned long long>(colour_format)); return std::string(b); }() +
+            " colour format 0x" +
+            [&] {
+                char b[16];
+                std::snprintf(b, sizeof b, "%llX", static_cast<unsigned long long>(colour_format));
+                return std::string(b);
+            }() +
             (depth_format ? ", depth swapchains too" : ", no depth swapchains"));
     }
 
     void create_actions() {
         auto set_info = xr_struct<XrActionSetCreateInfo>(XR_TYPE_ACTION_SET_CREATE_INFO);
-        std::strncpy(set_info.actionSetName, std::string(kActionSetName).c_str(), XR_MAX_ACTION_SET_NAME_SIZE - 1);
-        std::strncpy(set_info.localizedActionSetName, "PolyVox painting", XR_MAX_LOCALIZED_ACTION_SET_NAME_SIZE - 1);
+        std::strncpy(set_info.actionSetName, std::string(kActionSetName).c_str(),
+                     XR_MAX_ACTION_SET_NAME_SIZE - 1);
+        std::strncpy(set_info.localizedActionSetName, "PolyVox painting",
+                     XR_MAX_LOCALIZED_ACTION_SET_NAME_SIZE - 1);
         PV_XR(xrCreateActionSet(instance, &set_info, &action_set));
         hand_paths = {path(kLeftHandPath), path(kRightHandPath)};
 
         for (const ActionInfo& a : action_table()) {
             auto info = xr_struct<XrActionCreateInfo>(XR_TYPE_ACTION_CREATE_INFO);
             switch (a.kind) {
-                case ActionKind::kFloat: info.actionType = XR_ACTION_TYPE_FLOAT_INPUT; break;
-                case ActionKind::kBoolean: info.actionType = XR_ACTION_TYPE_BOOLEAN_INPUT; break;
-                case ActionKind::kPose: info.actionType = XR_ACTION_TYPE_POSE_INPUT; break;
-                case ActionKind::kVibration: info.actionType = XR_ACTION_TYPE_VIBRATION_OUTPUT; break;
+                case ActionKind::kFloat:
+                    info.actionType = XR_ACTION_TYPE_FLOAT_INPUT;
+                    break;
+                case ActionKind::kBoolean:
+                    info.actionType = XR_ACTION_TYPE_BOOLEAN_INPUT;
+                    break;
+                case ActionKind::kPose:
+                    info.actionType = XR_ACTION_TYPE_POSE_INPUT;
+                    break;
+                case ActionKind::kVibration:
+                    info.actionType = XR_ACTION_TYPE_VIBRATION_OUTPUT;
+                    break;
             }
             std::strncpy(info.actionName, std::string(a.name).c_str(), XR_MAX_ACTION_NAME_SIZE - 1);
-            std::strncpy(info.localizedActionName, std::string(a.localized).c_str(), XR_MAX_LOCALIZED_ACTION_NAME_SIZE - 1);
+            std::strncpy(info.localizedActionName, std::string(a.localized).c_str(),
+                         XR_MAX_LOCALIZED_ACTION_NAME_SIZE - 1);
             info.countSubactionPaths = kHandCount;
             info.subactionPaths = hand_paths.data();
             PV_XR(xrCreateAction(action_set, &info, &actions[static_cast<int>(a.id)]));
@@ -333,7 +367,8 @@ struct XrSessionRunner::Impl {
             std::vector<XrActionSuggestedBinding> suggested;
             for (const Binding& b : profile.bindings)
                 suggested.push_back({actions[static_cast<int>(b.action)], path(b.path)});
-            auto info = xr_struct<XrInteractionProfileSuggestedBinding>(XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING);
+            auto info = xr_struct<XrInteractionProfileSuggestedBinding>(
+                XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING);
             info.interactionProfile = path(profile.path);
             info.countSuggestedBindings = static_cast<uint32_t>(suggested.size());
             info.suggestedBindings = suggested.data();
@@ -380,9 +415,14 @@ struct XrSessionRunner::Impl {
                 PV_XR(xrRequestExitSession(session));
                 log("exit requested from the runtime");
                 break;
-            case SessionAction::kRebuild: log("the session is lost; it will be built again"); break;
-            case SessionAction::kExit: log("leaving the frame loop"); break;
-            case SessionAction::kNone: break;
+            case SessionAction::kRebuild:
+                log("the session is lost; it will be built again");
+                break;
+            case SessionAction::kExit:
+                log("leaving the frame loop");
+                break;
+            case SessionAction::kNone:
+                break;
         }
     }
 
@@ -391,7 +431,8 @@ struct XrSessionRunner::Impl {
             auto state = xr_struct<XrInteractionProfileState>(XR_TYPE_INTERACTION_PROFILE_STATE);
             PV_XR(xrGetCurrentInteractionProfile(session, hand_paths[h], &state));
             const std::string now = path_text(state.interactionProfile);
-            if (now != profiles[h]) log(std::string(to_string(static_cast<Hand>(h))) + " hand profile: " + now);
+            if (now != profiles[h])
+                log(std::string(to_string(static_cast<Hand>(h))) + " hand profile: " + now);
             profiles[h] = now;
         }
     }
@@ -506,7 +547,8 @@ struct XrSessionRunner::Impl {
             locate_info.space = app_space;
             auto view_state = xr_struct<XrViewState>(XR_TYPE_VIEW_STATE);
             uint32_t count = 0;
-            PV_XR(xrLocateViews(session, &locate_info, &view_state, static_cast<uint32_t>(views.size()), &count, views.data()));
+            PV_XR(xrLocateViews(session, &locate_info, &view_state, static_cast<uint32_t>(views.size()),
+                                &count, views.data()));
             submit = pose_valid(view_state.viewStateFlags);
             const float near = desc.near > 0.0f ? desc.near : 0.05f;
             const float far = desc.far > 0.0f ? desc.far : 100.0f;
@@ -559,7 +601,8 @@ struct XrSessionRunner::Impl {
             }
             info.rendered = submit;
         }
-        const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
+        const XrCompositionLayerBaseHeader* layers[] = {
+            reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
         layer.space = app_space;
         layer.viewCount = 2;
         layer.views = layer_views.data();
@@ -601,7 +644,8 @@ struct XrSessionRunner::Impl {
 #undef PV_XR
 };
 
-XrSessionRunner::XrSessionRunner(const GlxContext& gl, const XrSessionDesc& desc) : impl_(std::make_unique<Impl>(desc)) {
+XrSessionRunner::XrSessionRunner(const GlxContext& gl, const XrSessionDesc& desc)
+    : impl_(std::make_unique<Impl>(desc)) {
     impl_->create_instance();
     impl_->create_system(gl);
     impl_->create_session(gl);
@@ -621,7 +665,9 @@ FrameInfo XrSessionRunner::frame(InputFrame& input, const std::function<void(con
 
 void XrSessionRunner::request_quit() { impl_->act(impl_->machine.request_quit()); }
 
-void XrSessionRunner::haptic_pulse(Hand hand, float amplitude, float seconds) { impl_->haptic_pulse(hand, amplitude, seconds); }
+void XrSessionRunner::haptic_pulse(Hand hand, float amplitude, float seconds) {
+    impl_->haptic_pulse(hand, amplitude, seconds);
+}
 
 const SessionStateMachine& XrSessionRunner::state() const { return impl_->machine; }
 const std::string& XrSessionRunner::summary() const { return impl_->summary; }

@@ -57,3 +57,10 @@ polyvox_add_test(NAME render_interchange_tests LABEL render
 polyvox_add_test(NAME render_session_tests LABEL render
   SOURCES painting_session_test.cpp
   LIBS polyvox_session polyvox_test_support)
+
+# No headset, no display: the bare binary runs the headless demo and writes demo.png.
+polyvox_add_test(NAME render_headless_demo_tests LABEL render
+  SOURCES headless_demo_test.cpp
+  LIBS polyvox_gl)
+target_compile_definitions(render_headless_demo_tests PRIVATE POLYVOX_BINARY="$<TARGET_FILE:polyvox>")
+add_dependencies(render_headless_demo_tests polyvox)

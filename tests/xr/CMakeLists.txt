@@ -33,7 +33,7 @@ if(TARGET polyvox)
   # Scripted input, headless: the same struct from a timeline file.
   add_test(NAME xr_replay_timeline
     COMMAND $<TARGET_FILE:polyvox> replay ${PROJECT_SOURCE_DIR}/assets/input/xr-e2e.json --fps 20
-            --input-log ${CMAKE_CURRENT_BINARY_DIR}/replay-input.jsonl --out ${CMAKE_CURRENT_BINARY_DIR}/replay.png
+            --input-log ${CMAKE_CURRENT_BINARY_DIR}/replay-input.jsonl --png ${CMAKE_CURRENT_BINARY_DIR}/replay.png
             --size 160x120)
   set_tests_properties(xr_replay_timeline PROPERTIES LABELS xr ENVIRONMENT "${_pocl}"
     PASS_REGULAR_EXPRESSION "replayed 61 frames of .*xr-e2e.json")

@@ -21,7 +21,8 @@ TEST(Bindings, ActionTableIsInIdOrderWithValidNames) {
     ASSERT_EQ(actions.size(), size_t(pv::xr::kActionCount));
     for (size_t i = 0; i < actions.size(); ++i) {
         EXPECT_EQ(int(actions[i].id), int(i));
-        for (char c : actions[i].name) EXPECT_TRUE((c >= 'a' && c <= 'z') || c == '_' || (c >= '0' && c <= '9')) << actions[i].name;
+        for (char c : actions[i].name)
+            EXPECT_TRUE((c >= 'a' && c <= 'z') || c == '_' || (c >= '0' && c <= '9')) << actions[i].name;
     }
 }
 
@@ -55,11 +56,12 @@ TEST(Bindings, EveryPathIsInTheSpecificationsComponentList) {
 
 TEST(Bindings, PosesTriggerMenuAndHapticsOnBothHandsOfEveryProfile) {
     for (const auto& profile : pv::xr::interaction_profiles()) {
-        for (ActionId a : {ActionId::kGripPose, ActionId::kAimPose, ActionId::kTrigger, ActionId::kMenuClick, ActionId::kHaptic}) {
+        for (ActionId a : {ActionId::kGripPose, ActionId::kAimPose, ActionId::kTrigger, ActionId::kMenuClick,
+                           ActionId::kHaptic}) {
             for (const char* hand : {"left", "right"}) {
-                const bool bound = std::any_of(profile.bindings.begin(), profile.bindings.end(), [&](const auto& b) {
-                    return b.action == a && hand_of(b.path) == hand;
-                });
+                const bool bound =
+                    std::any_of(profile.bindings.begin(), profile.bindings.end(),
+                                [&](const auto& b) { return b.action == a && hand_of(b.path) == hand; });
                 EXPECT_TRUE(bound) << profile.path << " " << hand << " lacks " << pv::xr::action_info(a).name;
             }
         }

@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "polyvox/render/png_writer.h"
 #include "polyvox/xr/input_script.h"
@@ -37,9 +38,11 @@ float angle_degrees(const glm::quat& a, const glm::quat& b) {
 // Empty when `got` matches `want`, else what differs first.
 std::string pose_mismatch(const Pose& want, const Pose& got, const char* what) {
     const float dp = glm::distance(want.position, got.position);
-    if (dp > kPositionTolerance) return std::string(what) + " position off by " + std::to_string(dp * 1000) + " mm";
+    if (dp > kPositionTolerance)
+        return std::string(what) + " position off by " + std::to_string(dp * 1000) + " mm";
     const float da = angle_degrees(want.orientation, got.orientation);
-    if (da > kAngleTolerance) return std::string(what) + " orientation off by " + std::to_string(da) + " degrees";
+    if (da > kAngleTolerance)
+        return std::string(what) + " orientation off by " + std::to_string(da) + " degrees";
     return "";
 }
 
@@ -49,7 +52,8 @@ std::string hand_mismatch(const HandInput& want, const HandInput& got, const std
     if (std::fabs(want.trigger - got.trigger) > kValueTolerance)
         return hand + " trigger " + std::to_string(got.trigger) + " not " + std::to_string(want.trigger);
     if (glm::distance(want.trackpad, got.trackpad) > kValueTolerance)
-        return hand + " trackpad (" + std::to_string(got.trackpad.x) + ", " + std::to_string(got.trackpad.y) + ")";
+        return hand + " trackpad (" + std::to_string(got.trackpad.x) + ", " + std::to_string(got.trackpad.y) +
+               ")";
     if (want.trackpad_touch != got.trackpad_touch) return hand + " trackpad touch";
     if (want.trackpad_click != got.trackpad_click) return hand + " trackpad click";
     if (want.grip_click != got.grip_click) return hand + " grip click";
@@ -57,12 +61,18 @@ std::string hand_mismatch(const HandInput& want, const HandInput& got, const std
     return "";
 }
 
-std::string frame_mismatch(const InputFrame& want, const InputFrame& got) {
-    if (!got.focused) return "not focused";
-    if (!got.head_valid) return "head not valid";
-    if (auto m = pose_mismatch(want.head, got.head, "head"); !m.empty()) return m;
-    if (auto m = hand_mismatch(want.hands[0], got.hands[0], "left"); !m.empty()) return m;
-    return hand_mismatch(want.hands[1], got.hands[1], "right");
+// What differs between the scripted state and a logged frame: head, left and right judged apart, so
+// the nearest frame can be reported by how few parts differ.
+std::vector<std::string> frame_mismatches(const InputFrame& want, const InputFrame& got) {
+    if (!got.focused) return {"not focused"};
+    std::vector<std::string> out;
+    if (!got.head_valid)
+        out.push_back("head not valid");
+    else if (auto m = pose_mismatch(want.head, got.head, "head"); !m.empty())
+        out.push_back(m);
+    if (auto m = hand_mismatch(want.hands[0], got.hands[0], "left"); !m.empty()) out.push_back(m);
+    if (auto m = hand_mismatch(want.hands[1], got.hands[1], "right"); !m.empty()) out.push_back(m);
+    return out;
 }
 
 bool check_log(const std::string& path) {
@@ -80,7 +90,8 @@ bool check_log(const std::string& path) {
         std::cout << (found ? "ok   " : "FAIL ") << "app log has \"" << want << "\"\n";
         ok = ok && found;
     }
-    const size_t focused = log.find("-> FOCUSED"), stopping = log.find("-> STOPPING"), exiting = log.find("-> EXITING");
+    const size_t focused = log.find("-> FOCUSED"), stopping = log.find("-> STOPPING"),
+                 exiting = log.find("-> EXITING");
     if (ok && !(focused < stopping && stopping < exiting)) {
         std::cout << "FAIL the states came out of order (FOCUSED, STOPPING, EXITING expected)\n";
         ok = false;
@@ -113,8 +124,8 @@ bool check_eyes(const std::string& prefix) {
         const size_t total = image.rgba.size() / 4;
         const double other = total ? 1.0 - double(top) / double(total) : 0.0;
         const bool eye_ok = total > 0 && other > 0.05 && counts.size() > 50;
-        std::cout << (eye_ok ? "ok   " : "FAIL ") << path << ": " << image.width << "x" << image.height << ", "
-                  << counts.size() << " colours, " << int(other * 100) << " % not background\n";
+        std::cout << (eye_ok ? "ok   " : "FAIL ") << path << ": " << image.width << "x" << image.height
+                  << ", " << counts.size() << " colours, " << int(other * 100) << " % not background\n";
         ok = ok && eye_ok;
         eyes[e] = std::move(image.rgba);
     }
@@ -132,7 +143,8 @@ int main(int argc, char** argv) {
     for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
     for (const char* need : {"--timeline", "--input-log", "--app-log", "--eye-shots"})
         if (!args.count(need)) {
-            std::cerr << "usage: polyvox_xr_e2e_check --timeline F --input-log F --app-log F --eye-shots PREFIX\n";
+            std::cerr
+                << "usage: polyvox_xr_e2e_check --timeline F --input-log F --app-log F --eye-shots PREFIX\n";
             return 2;
         }
     bool ok = check_log(args["--app-log"]);
@@ -144,15 +156,20 @@ int main(int argc, char** argv) {
         std::cout << "input log: " << log.size() << " frames, " << focused << " focused\n";
         int index = 0;
         for (const auto& key : timeline.keys()) {
-            size_t matches = 0;
-            std::string closest;
+            size_t matches = 0, fewest = 99;
+            std::string nearest = "no focused frame";
             for (const auto& e : log) {
-                const std::string m = frame_mismatch(key.state, e.frame);
-                if (m.empty()) ++matches;
-                else if (e.frame.focused && closest.empty()) closest = m;
+                const auto m = frame_mismatches(key.state, e.frame);
+                if (m.empty()) {
+                    ++matches;
+                } else if (e.frame.focused && m.size() < fewest) {
+                    fewest = m.size();
+                    nearest = "frame " + std::to_string(e.frame.frame) + ":";
+                    for (const auto& part : m) nearest += " " + part + ";";
+                }
             }
-            std::cout << (matches ? "ok   " : "FAIL ") << "key " << index << " (t " << key.t << " s) seen in " << matches
-                      << " frames" << (matches ? "" : "; e.g. " + closest) << '\n';
+            std::cout << (matches ? "ok   " : "FAIL ") << "key " << index << " (t " << key.t << " s) seen in "
+                      << matches << " frames" << (matches ? "" : "; nearest " + nearest) << '\n';
             ok = ok && matches > 0;
             ++index;
         }

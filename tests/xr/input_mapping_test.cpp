@@ -60,13 +60,14 @@ TEST(PadDirection, MapsTheFourAxesCentreAndUntouched) {
 
 TEST(StrokeGate, TrackingLossPausesInsteadOfPainting) {
     pv::xr::StrokeGate g;
-    const std::vector<std::pair<bool, bool>> in = {
-        {false, true}, {true, true}, {true, true}, {true, false}, {true, false}, {true, true}, {false, true}};
-    const std::vector<StrokeEvent> want = {StrokeEvent::kIdle,   StrokeEvent::kBegin,  StrokeEvent::kContinue,
-                                           StrokeEvent::kPause,  StrokeEvent::kPaused, StrokeEvent::kResume,
+    const std::vector<std::pair<bool, bool>> in = {{false, true}, {true, true}, {true, true}, {true, false},
+                                                   {true, false}, {true, true}, {false, true}};
+    const std::vector<StrokeEvent> want = {StrokeEvent::kIdle,  StrokeEvent::kBegin,  StrokeEvent::kContinue,
+                                           StrokeEvent::kPause, StrokeEvent::kPaused, StrokeEvent::kResume,
                                            StrokeEvent::kEnd};
     for (size_t i = 0; i < in.size(); ++i)
-        EXPECT_EQ(g.update(in[i].first, in[i].second), want[i]) << "step " << i << " got " << to_string(g.update(in[i].first, in[i].second));
+        EXPECT_EQ(g.update(in[i].first, in[i].second), want[i])
+            << "step " << i << " got " << to_string(g.update(in[i].first, in[i].second));
 }
 
 TEST(StrokeGate, NoStrokeBeginsWhileUntracked) {

@@ -75,9 +75,12 @@ int main(int argc, char** argv) {
     double period = 0.0, seconds = 0.0;
     for (int i = 2; i + 1 < argc; i += 2) {
         const std::string opt = argv[i];
-        if (opt == "--port") port = std::atoi(argv[i + 1]);
-        else if (opt == "--period") period = std::atof(argv[i + 1]);
-        else if (opt == "--seconds") seconds = std::atof(argv[i + 1]);
+        if (opt == "--port")
+            port = std::atoi(argv[i + 1]);
+        else if (opt == "--period")
+            period = std::atof(argv[i + 1]);
+        else if (opt == "--seconds")
+            seconds = std::atof(argv[i + 1]);
         else {
             std::cerr << "polyvox_xr_remote_client: unknown option " << opt << '\n';
             return 2;
@@ -88,25 +91,28 @@ int main(int argc, char** argv) {
         if (period <= 0.0) period = timeline.duration() + 1.0;
         const int fd = connect_with_retry(port, 30.0);
         if (fd < 0) {
-            std::cerr << "polyvox_xr_remote_client: nothing listens on 127.0.0.1:" << port << " (is monado-service up with "
+            std::cerr << "polyvox_xr_remote_client: nothing listens on 127.0.0.1:" << port
+                      << " (is monado-service up with "
                       << "P_OVERRIDE_ACTIVE_CONFIG=remote?)\n";
             return 1;
         }
         // The service opens with its current state; it is the template (field of view and all).
         pv::xr::remote::Packet base{};
         if (!read_full(fd, &base, sizeof base)) {
-            std::cerr << "polyvox_xr_remote_client: the service closed the connection before sending its state\n";
+            std::cerr
+                << "polyvox_xr_remote_client: the service closed the connection before sending its state\n";
             return 1;
         }
-        std::cout << "connected to 127.0.0.1:" << port << "; streaming " << argv[1] << " every " << period << " s"
-                  << std::endl;
+        std::cout << "connected to 127.0.0.1:" << port << "; streaming " << argv[1] << " every " << period
+                  << " s" << std::endl;
         const auto t0 = std::chrono::steady_clock::now();
         auto next = t0;
         uint64_t sent = 0;
         for (;;) {
             const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             if (seconds > 0.0 && t > seconds) break;
-            const pv::xr::remote::Packet packet = pv::xr::remote::packet_for(timeline.sample(std::fmod(t, period)), base);
+            const pv::xr::remote::Packet packet =
+                pv::xr::remote::packet_for(timeline.sample(std::fmod(t, period)), base);
             if (!write_full(fd, &packet, sizeof packet)) {
                 std::cout << "the service closed the connection after " << sent << " packets" << std::endl;
                 break;

@@ -13,11 +13,11 @@
 namespace pv::xr::remote {
 
 #pragma pack(push, 1)
-struct PoseData {        // 28 bytes
-    float q[4];          // x, y, z, w
-    float p[3];          // metres
+struct PoseData {  // 28 bytes
+    float q[4];    // x, y, z, w
+    float p[3];    // metres
 };
-struct ViewData {        // 48 bytes
+struct ViewData {  // 48 bytes
     float fov[4];
     PoseData pose;
     uint8_t pad[4];
@@ -34,8 +34,8 @@ struct ControllerData {  // 120 bytes
     uint8_t hand_tracking_active, active, system_click, system_touch, a_click, a_touch, b_click, b_touch,
         trigger_click, trigger_touch, thumbstick_click, thumbstick_touch, trackpad_touch, pad[3];
 };
-struct Packet {          // 376 bytes
-    uint64_t header;     // "mndrmt3\0", not checked by the service
+struct Packet {       // 376 bytes
+    uint64_t header;  // "mndrmt3\0", not checked by the service
     ViewData views[2];
     PoseData centre;
     uint8_t per_view_valid, pad[3];
@@ -50,7 +50,8 @@ static_assert(offsetof(Packet, left) == 136);
 static_assert(sizeof(Packet) == 376);
 
 inline PoseData pose_data(const Pose& p) {
-    return {{p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w}, {p.position.x, p.position.y, p.position.z}};
+    return {{p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w},
+            {p.position.x, p.position.y, p.position.z}};
 }
 
 // The scripted state on top of `base` (the service's own packet: keeps its field of view).

@@ -11,6 +11,7 @@ build="$(cd "${1:?usage: runtime_e2e.sh BUILD_DIR}" && pwd)"
 frames="${POLYVOX_XR_E2E_FRAMES:-120}"   # the null compositor paces 20 frames a second: about 6 s
 timeline="$root/assets/input/xr-e2e.json"
 out="$build/tests/xr/e2e"
+rootfs="${POLYVOX_XR_RUNTIME_DIR:-$root/build/xr-runtime}/rootfs"
 fail() { echo "xr_runtime_e2e: FAIL: $*" >&2; exit 1; }
 
 [[ $(id -u) -eq 0 ]] || fail "needs root (debootstrap, chroot, mount); CI runs as root. Not skipped: run as root."
@@ -28,7 +29,7 @@ mkdir -p "$out"
 t1=$SECONDS
 "$root/scripts/xr-runtime" run --logs "$out" \
     --client "'$build/tests/xr/polyvox_xr_remote_client' '$timeline' --seconds 120" -- \
-    "$build/src/app/polyvox" --xr --frames "$frames" --eye-width 320 --scene builtin:sphere \
+    "$build/src/app/polyvox" --xr --frames "$frames" --eye-width 320 --scene "$root/assets/strokes/sphere.json" \
     --input-log "$out/input.jsonl" --eye-shots "$out/eye" >"$out/polyvox.log" 2>&1
 rc=$?
 t_run=$((SECONDS - t1))
@@ -36,10 +37,10 @@ grep -v '^\s*$' "$out/polyvox.log" | grep -E '^\[xr\]|^polyvox' | sed 's/^/  | /
 ((rc == 0)) || fail "polyvox exited with $rc; its log: $out/polyvox.log; runtime log: $out/monado.log; client: $out/client.log"
 
 # Nothing of the run may be left behind.
-if grep -q " $root/build/xr-runtime/rootfs" /proc/self/mountinfo; then fail "mounts under the chroot were left behind"; fi
+if grep -q " $rootfs" /proc/self/mountinfo; then fail "mounts under the chroot were left behind"; fi
 left=""
 for p in /proc/[0-9]*; do
-    [[ "$(readlink "$p/root" 2>/dev/null)" == "$root/build/xr-runtime/rootfs" ]] && left+=" ${p#/proc/}"
+    [[ "$(readlink "$p/root" 2>/dev/null)" == "$rootfs" ]] && left+=" ${p#/proc/}"
 done
 [[ -z "$left" ]] || fail "processes still running in the chroot after the run (PIDs$left)"
 

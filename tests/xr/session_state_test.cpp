@@ -39,7 +39,8 @@ TEST(SessionState, NormalLifecycleBeginsRunsAndExitsCleanly) {
     EXPECT_EQ(m.on_state_changed(XR_SESSION_STATE_EXITING), SessionAction::kExit);
     EXPECT_TRUE(m.exit_pending());
     EXPECT_FALSE(m.rebuild_pending());
-    EXPECT_EQ(m.history(), "IDLE READY SYNCHRONIZED VISIBLE FOCUSED VISIBLE SYNCHRONIZED STOPPING IDLE EXITING");
+    EXPECT_EQ(m.history(),
+              "IDLE READY SYNCHRONIZED VISIBLE FOCUSED VISIBLE SYNCHRONIZED STOPPING IDLE EXITING");
 }
 
 TEST(SessionState, EveryTransitionIsLoggedOldToNew) {

@@ -28,8 +28,8 @@ enum class ActionKind { kFloat, kBoolean, kPose, kVibration };
 
 struct ActionInfo {
     ActionId id;
-    std::string_view name;           // XrActionCreateInfo::actionName (lower case, '_' allowed)
-    std::string_view localized;      // shown by runtimes in their binding UIs
+    std::string_view name;       // XrActionCreateInfo::actionName (lower case, '_' allowed)
+    std::string_view localized;  // shown by runtimes in their binding UIs
     ActionKind kind;
 };
 // Every action, in ActionId order.
@@ -42,7 +42,7 @@ struct Binding {
 };
 
 struct InteractionProfile {
-    std::string_view path;               // "/interaction_profiles/htc/vive_controller"
+    std::string_view path;  // "/interaction_profiles/htc/vive_controller"
     std::span<const Binding> bindings;
 };
 // Vive first: runtimes that offer several pick by their own rules, but the reference comes first.

@@ -19,9 +19,9 @@ namespace pv::xr {
 
 struct DesktopControls {
     bool forward = false, back = false, left = false, right = false, down = false, up = false;
-    bool look = false;           // right mouse button held
+    bool look = false;  // right mouse button held
     double cursor_x = 0.0, cursor_y = 0.0;
-    bool trigger = false;        // left mouse button
+    bool trigger = false;  // left mouse button
     bool pad_up = false, pad_down = false, pad_left = false, pad_right = false, pad_click = false;
     bool grip = false, menu = false;
 };
@@ -38,7 +38,7 @@ public:
     float pitch() const { return pitch_; }
     glm::vec3 position() const { return position_; }
 
-    static constexpr float kSpeed = 1.5f;          // metres per second
+    static constexpr float kSpeed = 1.5f;           // metres per second
     static constexpr float kLookPerPixel = 0.004f;  // radians per pixel of mouse drag
 
 private:

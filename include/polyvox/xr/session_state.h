@@ -44,8 +44,8 @@ public:
     SessionAction request_quit();
 
     XrSessionState state() const { return state_; }
-    bool running() const { return running_; }             // between xrBeginSession and xrEndSession
-    bool frames_allowed() const { return running_; }      // xrWaitFrame/BeginFrame/EndFrame may run
+    bool running() const { return running_; }         // between xrBeginSession and xrEndSession
+    bool frames_allowed() const { return running_; }  // xrWaitFrame/BeginFrame/EndFrame may run
     bool input_allowed() const { return state_ == XR_SESSION_STATE_FOCUSED; }
     bool quit_requested() const { return quit_requested_; }
     bool exit_pending() const { return exit_; }

@@ -8,10 +8,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
-
-#include <glm/glm.hpp>
 
 #include "polyvox/xr/input_frame.h"
 #include "polyvox/xr/session_state.h"
@@ -36,30 +35,30 @@ struct GlxContext {
 GlxContext glx_context_from_glfw(GLFWwindow* window, int gl_major, int gl_minor);
 
 struct XrSessionDesc {
-    std::string app_name;        // empty: "PolyVox"
-    float floor_offset = 0.0f;   // LOCAL only: eye height lifted to world y; 0: 1.6 m
-    float near = 0.0f;           // 0: 0.05 m
-    float far = 0.0f;            // 0: 100 m
-    int max_eye_width = 0;       // 0: the runtime's recommended size; else scaled down to this width
+    std::string app_name;       // empty: "PolyVox"
+    float floor_offset = 0.0f;  // LOCAL only: eye height lifted to world y; 0: 1.6 m
+    float near = 0.0f;          // 0: 0.05 m
+    float far = 0.0f;           // 0: 100 m
+    int max_eye_width = 0;      // 0: the runtime's recommended size; else scaled down to this width
     std::function<void(const std::string&)> log;  // each line of the lifecycle; empty: stderr
 };
 
 // One eye's image this frame: render into it with the given view, then return.
 struct EyeImage {
-    int eye = 0;                   // 0 left, 1 right
-    uint32_t colour_texture = 0;   // GL_TEXTURE_2D from the colour swapchain
-    uint32_t depth_texture = 0;    // from the depth swapchain; 0: none, bring your own
-    int64_t colour_format = 0;     // GL internal format of colour_texture
+    int eye = 0;                  // 0 left, 1 right
+    uint32_t colour_texture = 0;  // GL_TEXTURE_2D from the colour swapchain
+    uint32_t depth_texture = 0;   // from the depth swapchain; 0: none, bring your own
+    int64_t colour_format = 0;    // GL internal format of colour_texture
     int64_t depth_format = 0;
     int width = 0, height = 0;
-    Pose pose;                     // T_world_eye
-    glm::mat4 view{1.0f};          // T_eye_world
-    glm::mat4 projection{1.0f};    // GL clip from eye (near, far as in the desc)
+    Pose pose;                   // T_world_eye
+    glm::mat4 view{1.0f};        // T_eye_world
+    glm::mat4 projection{1.0f};  // GL clip from eye (near, far as in the desc)
 };
 
 struct FrameInfo {
-    bool ran = false;          // xrWaitFrame..xrEndFrame ran (session running)
-    bool rendered = false;     // shouldRender was set and both eyes were drawn
+    bool ran = false;       // xrWaitFrame..xrEndFrame ran (session running)
+    bool rendered = false;  // shouldRender was set and both eyes were drawn
     int64_t display_time_ns = 0;
 };
 
