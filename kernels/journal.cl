@@ -10,11 +10,12 @@
 
 kernel void journal_rollback(global pv_node* nodes, global const pv_journal_entry* entries, uint count) {
     if (get_global_id(0) != 0) return;
-    for (uint i = count; i-- > 0u;) nodes[entries[i].node] = entries[i].before;
+    for (uint i = count; i-- > 0u;)
+        if (entries[i].node != PV_NONE) nodes[entries[i].node] = entries[i].before; /* PV_NONE: a hole */
 }
 
 kernel void journal_mark_pages(global const pv_journal_entry* entries, uint count, global uchar* pages) {
     const uint i = get_global_id(0);
     if (i >= count) return;
-    pages[entries[i].node >> PV_DIRTY_PAGE_SHIFT] = 1;
+    if (entries[i].node != PV_NONE) pages[entries[i].node >> PV_DIRTY_PAGE_SHIFT] = 1;
 }

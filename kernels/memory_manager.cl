@@ -22,7 +22,7 @@
 /* Swaps the links after a's middle with those after b's. The middle links stay where they were
  * (each keeps its head..middle run); an empty list keeps nothing and takes the other's tail,
  * with that tail's first link as its middle. 0 when the journal is full (nothing changed). */
-PV_INLINE int pv_swap_tails(global pv_node* nodes, global pv_heap_set* a, global pv_heap_set* b, const pv_journal* j) {
+PV_INLINE int pv_swap_tails(global pv_node* nodes, global pv_heap_set* a, global pv_heap_set* b, pv_journal* j) {
     const uint a_tail = a->length ? nodes[a->middle].child[PV_LINK_TAILWARD] : PV_NONE;
     const uint b_tail = b->length ? nodes[b->middle].child[PV_LINK_TAILWARD] : PV_NONE;
     const uint a_after = a->length ? a->after_middle : 0u;
@@ -77,7 +77,7 @@ kernel void mm_balance(global pv_node* nodes, global pv_heap_set* heap, uint set
                        global pv_journal_entry* journal, uint journal_capacity, volatile global uint* counters) {
     const uint s = get_global_id(0);
     if (s >= sets || pv_operation_failed(counters)) return;
-    const pv_journal j = pv_operation_journal(journal, journal_capacity, counters);
+    pv_journal j = pv_operation_journal(journal, journal_capacity, counters);
     const uint t = s + 1u;
     const uint depth = 31u - clz(t);
     if ((depth & 1u) != parity) return;
@@ -156,7 +156,7 @@ kernel void mm_cull_aggregate(global pv_node* nodes, global pv_heap_set* heap, g
                               uint items) {
     const uint g = get_global_id(0);
     if (g >= items) return;
-    const pv_journal none = pv_no_journal();
+    pv_journal none = pv_no_journal();
     for (uint i = g; i < count; i += items) {
         pv_node node = nodes[list[i]];
         if (pv_has_children(&node)) pv_aggregate_node(nodes, heap, g, list[i], &none);

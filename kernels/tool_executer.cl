@@ -58,7 +58,7 @@ PV_INLINE pv_cube pv_child_cube(const pv_cube* parent, uint c) {
 
 /* A childless node stands for its whole cube; copies of it make eight children with the same state.
  * 0 when the set or the journal ran out (the caller raises the status and stops). */
-PV_INLINE int pv_split(global pv_node* nodes, global pv_heap_set* heap, uint set, pv_node* node, const pv_journal* j) {
+PV_INLINE int pv_split(global pv_node* nodes, global pv_heap_set* heap, uint set, pv_node* node, pv_journal* j) {
     uint made[8];
     for (int c = 0; c < 8; ++c) {
         made[c] = pv_heap_alloc_journalled(nodes, heap, set, j);
@@ -82,7 +82,7 @@ kernel void te_descend(global pv_node* nodes, global pv_heap_set* heap, global c
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
     const uint set = (g + set_base) % sets;
-    const pv_journal j = PV_SEGMENT_JOURNAL;
+    pv_journal j = PV_SEGMENT_JOURNAL;
     const pv_stroke s = *stroke;
     for (uint i = g; i < in_count; i += items) {
         const pv_cube_ref e = level_in[i];
@@ -152,7 +152,7 @@ kernel void te_leaf(global const pv_node* nodes, global const pv_stroke* stroke,
 /* Frees every node below `node` into heap set `set` (depth-first, bounded by the SVO's depth);
  * `node` itself must already be journalled. 0 when the journal filled up on the way. */
 PV_INLINE int pv_free_subtree(global pv_node* nodes, global pv_heap_set* heap, uint set, uint node,
-                              const pv_journal* j) {
+                              pv_journal* j) {
     uint stack[8 * PV_MAX_DEPTH + 8];
     int top = 0;
     for (int c = 0; c < 8; ++c)
@@ -173,7 +173,7 @@ kernel void te_commit(global pv_node* nodes, global pv_heap_set* heap, global co
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
     const uint set = (g + set_base) % sets;
-    const pv_journal j = PV_SEGMENT_JOURNAL;
+    pv_journal j = PV_SEGMENT_JOURNAL;
     for (uint i = g; i < count; i += items) {
         const uint index = apply_list[i].node;
         pv_node result = results[i];
@@ -192,7 +192,7 @@ kernel void te_aggregate(global pv_node* nodes, global pv_heap_set* heap, global
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
     const uint set = (g + set_base) % sets;
-    const pv_journal j = PV_SEGMENT_JOURNAL;
+    pv_journal j = PV_SEGMENT_JOURNAL;
     for (uint i = g; i < count; i += items) {
         if (decisions[i] != PV_DESCEND) continue;
         if (!pv_aggregate_node(nodes, heap, set, level_list[i].node, &j)) return;

@@ -11,10 +11,11 @@ void undo_on_host(VoxelStateSnapshot& after, const JournalRecord& record) {
         throw std::invalid_argument("undo: the record holds " + std::to_string(record.heap_before.size()) +
                                     " heap sets, the state " + std::to_string(after.heap.size()));
     for (const pv_journal_entry& e : record.entries)
-        if (e.node >= after.nodes.size())
+        if (e.node != PV_NONE && e.node >= after.nodes.size())
             throw std::invalid_argument("undo: the record names node " + std::to_string(e.node) +
                                         ", past the state's " + std::to_string(after.nodes.size()) + " nodes");
-    for (auto e = record.entries.rbegin(); e != record.entries.rend(); ++e) after.nodes[e->node] = e->before;
+    for (auto e = record.entries.rbegin(); e != record.entries.rend(); ++e)
+        if (e->node != PV_NONE) after.nodes[e->node] = e->before;
     after.heap = record.heap_before;
 }
 
@@ -60,6 +61,7 @@ JournalRecord Journal::download(uint32_t count) const {
     record.entries.resize(count);
     record.heap_before.resize(state_.heap_sets());
     state_.runtime().read(entries_.get(), 0, sizeof(pv_journal_entry) * count, record.entries.data());
+    std::erase_if(record.entries, [](const pv_journal_entry& e) { return e.node == PV_NONE; });  // holes
     state_.runtime().read(heap_before_.get(), 0, sizeof(pv_heap_set) * record.heap_before.size(),
                           record.heap_before.data());
     return record;

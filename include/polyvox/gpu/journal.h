@@ -7,7 +7,8 @@
  * for byte (a node written twice has two entries; the earlier one, replayed last, wins). The Heap
  * Buffer entries a segment may change are saved beside the journal by the host.
  *
- *   pv_journal_entry (52 bytes): node index, then the node as it was.
+ *   pv_journal_entry (52 bytes): node index, then the node as it was. An index of PV_NONE is a
+ *   hole (a slot reserved but not used) and is skipped.
  */
 #ifndef POLYVOX_GPU_JOURNAL_H
 #define POLYVOX_GPU_JOURNAL_H
