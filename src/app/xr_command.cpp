@@ -102,6 +102,16 @@ void write_voxels(PaintingSession& session, const std::string& path) {
     interchange::write_voxels_csv(session.engine(), out);
     if (!out) throw std::runtime_error("--voxels: cannot write " + path);
     std::cout << "polyvox: wrote " << path << std::endl;
+    // Where each layer is now, so a reader can put the voxels in the world (world = position +
+    // orientation * voxel_size * (i + 0.5, ...)).
+    for (const interchange::Layer& l : session.engine().layers()) {
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "polyvox: layer %u position %.6f %.6f %.6f orientation %.6f %.6f %.6f %.6f voxel_size %.6f", l.id,
+                      l.position.x, l.position.y, l.position.z, l.orientation.w, l.orientation.x, l.orientation.y,
+                      l.orientation.z, l.voxel_size);
+        std::cout << line << std::endl;
+    }
 }
 
 void say(const std::string& line) { std::cout << line << std::endl; }

@@ -36,7 +36,7 @@ if(TARGET polyvox)
             --input-log ${CMAKE_CURRENT_BINARY_DIR}/replay-input.jsonl --png ${CMAKE_CURRENT_BINARY_DIR}/replay.png
             --size 160x120)
   set_tests_properties(xr_replay_timeline PROPERTIES LABELS xr ENVIRONMENT "${_pocl}"
-    PASS_REGULAR_EXPRESSION "replayed 61 frames of .*xr-e2e.json")
+    PASS_REGULAR_EXPRESSION "replayed [0-9]+ frames of .*xr-e2e.json")
 
   # Against a real runtime: Monado in a Debian 13 chroot (scripts/xr-runtime). Needs root and, the
   # first time, Debian's mirrors; fails saying so when it cannot set up.

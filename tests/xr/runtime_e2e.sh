@@ -30,7 +30,7 @@ t1=$SECONDS
 "$root/scripts/xr-runtime" run --logs "$out" \
     --client "'$build/tests/xr/polyvox_xr_remote_client' '$timeline' --seconds 120" -- \
     "$build/src/app/polyvox" --xr --frames "$frames" --eye-width 320 --scene "$root/assets/strokes/sphere.json" \
-    --input-log "$out/input.jsonl" --eye-shots "$out/eye" >"$out/polyvox.log" 2>&1
+    --input-log "$out/input.jsonl" --eye-shots "$out/eye" --voxels "$out/voxels.csv" >"$out/polyvox.log" 2>&1
 rc=$?
 t_run=$((SECONDS - t1))
 grep -v '^\s*$' "$out/polyvox.log" | grep -E '^\[xr\]|^polyvox' | sed 's/^/  | /'
@@ -46,4 +46,7 @@ done
 
 "$build/tests/xr/polyvox_xr_e2e_check" --timeline "$timeline" --input-log "$out/input.jsonl" \
     --app-log "$out/polyvox.log" --eye-shots "$out/eye" || fail "the run did not show what it should (above)"
+# The painting: what the right controller painted lies along its path.
+/usr/bin/python3 "$root/tests/xr/e2e_paint_check.py" "$out/input.jsonl" "$out/voxels.csv" "$out/polyvox.log" ||
+    fail "the painting did not follow the scripted controller (above)"
 echo "xr_runtime_e2e: set-up ${t_setup} s, run ${t_run} s ($frames frames)"
