@@ -2,7 +2,7 @@ find_package(CLI11 CONFIG REQUIRED)  # command-line parsing, Debian libcli11-dev
 
 # The painting session every mode runs (Interchange + menu + renderer), as a library so that the
 # render tests drive it headless.
-add_library(polyvox_session STATIC painting_session.cpp)
+add_library(polyvox_session STATIC painting_session.cpp cli_numbers.cpp)
 target_include_directories(polyvox_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyvox_session PUBLIC polyvox_interchange polyvox_scene polyvox_ui_gl polyvox_renderer
                                       PRIVATE polyvox_warnings)

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "polyvox/util/overloaded.h"
 #include "polyvox/interchange/mesh_export.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
@@ -53,13 +54,6 @@ interchange::Brush to_engine(const ui::Brush& b, const std::string& tool) {
 }
 
 float weight_of(float trigger, const void* brush) { return ui::brush_weight(*static_cast<const ui::Brush*>(brush), trigger); }
-
-template <class... Ts>
-struct Overloaded : Ts... {
-    using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "cli_numbers.h"
 #include "polyvox/render/builtin_scenes.h"
 #include "polyvox/render/headless_gl.h"
 #include "polyvox/render/offscreen_target.h"
@@ -21,22 +22,6 @@
 
 namespace pv::app {
 namespace {
-
-std::vector<float> numbers(const std::string& text, const char* what) {
-    std::vector<float> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        try {
-            size_t used = 0;
-            out.push_back(std::stof(item, &used));
-            if (used != item.size()) throw std::invalid_argument(item);
-        } catch (const std::exception&) {
-            throw std::invalid_argument(std::string(what) + ": \"" + item + "\" is not a number");
-        }
-    }
-    return out;
-}
 
 void parse_size(const std::string& text, int& w, int& h) {
     const size_t x = text.find('x');
@@ -144,7 +129,7 @@ int run_render_command(const RenderOptions& o) {
 
     Camera cam{scene.eye, scene.target, scene.fovy};
     if (!o.camera.empty()) {
-        const std::vector<float> c = numbers(o.camera, "--camera");
+        const std::vector<float> c = parse_numbers(o.camera, "--camera");
         if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs 6 or 7 numbers: EX,EY,EZ,TX,TY,TZ[,FOV]");
         cam.eye = {c[0], c[1], c[2]};
         cam.target = {c[3], c[4], c[5]};
@@ -156,7 +141,7 @@ int run_render_command(const RenderOptions& o) {
     frame.selected = o.selected;
     frame.output = o.visits ? PV_OUTPUT_VISITS : PV_OUTPUT_SHADED;
     if (!o.brush.empty()) {
-        const std::vector<float> b = numbers(o.brush, "--brush");
+        const std::vector<float> b = parse_numbers(o.brush, "--brush");
         if (b.size() != 4 && b.size() != 7) throw std::invalid_argument("--brush needs X,Y,Z,DIAMETER[,R,G,B]");
         render::BrushPreview p;
         p.position = {b[0], b[1], b[2]};

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_numbers.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/render/headless_gl.h"
 #include "polyvox/render/offscreen_target.h"
@@ -14,23 +15,6 @@
 
 namespace pv::app {
 namespace {
-
-std::vector<float> numbers(const std::string& text, const char* what) {
-    std::vector<float> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        size_t used = 0;
-        try {
-            out.push_back(std::stof(item, &used));
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size())
-            throw std::invalid_argument(std::string(what) + ": \"" + item + "\" is not a number");
-    }
-    return out;
-}
 
 // A camera that frames every filled voxel of the visible layers: from the front, a little above.
 void frame_painting(interchange::Engine& engine, glm::vec3& eye, glm::vec3& target) {
@@ -59,7 +43,7 @@ void write_png(interchange::Engine& engine, const ScriptReplayOptions& o) {
     if (o.camera.empty()) {
         frame_painting(engine, eye, target);
     } else {
-        const std::vector<float> c = numbers(o.camera, "--camera");
+        const std::vector<float> c = parse_numbers(o.camera, "--camera");
         if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]");
         eye = {c[0], c[1], c[2]};
         target = {c[3], c[4], c[5]};

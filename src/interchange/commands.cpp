@@ -1,4 +1,5 @@
 #include "polyvox/interchange/commands.h"
+#include "polyvox/util/overloaded.h"
 
 #include <cstdio>
 
@@ -10,13 +11,6 @@ std::string vec(glm::vec3 v) {
     std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
     return text;
 }
-
-template <class... Ts>
-struct Overloaded : Ts... {
-    using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 }  // namespace
 

@@ -5,16 +5,10 @@
 #include <cmath>
 
 #include "polyvox/voxel_state/free_lists.h"
+#include "polyvox/util/overloaded.h"
 
 namespace pv::interchange {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-    using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 CommandResult failed(std::string why) {
     CommandResult r;

@@ -5,6 +5,25 @@
 
 namespace pv {
 
+void thread_free_list(VoxelStateSnapshot& s, uint32_t set, const uint32_t* nodes, size_t length) {
+    pv_heap_set& h = s.heap[set];
+    h = {PV_NONE, PV_NONE, static_cast<uint32_t>(length), 0};
+    for (size_t i = 0; i < length; ++i) {
+        pv_node& node = s.nodes[nodes[i]];
+        node = {};
+        node.meta = PV_META_FREE;
+        for (uint32_t& c : node.child) c = PV_NONE;
+        node.child[PV_LINK_HEADWARD] = i == 0 ? PV_NONE : nodes[i - 1];
+        node.child[PV_LINK_TAILWARD] = i + 1 == length ? PV_NONE : nodes[i + 1];
+    }
+    if (length) {
+        const size_t before = (length - 1) / 2;
+        h.head = nodes[0];
+        h.middle = nodes[before];
+        h.after_middle = static_cast<uint32_t>(length - 1 - before);
+    }
+}
+
 uint64_t rebuild_free_lists(VoxelStateSnapshot& s) {
     const size_t capacity = s.nodes.size();
     std::vector<uint8_t> used(capacity, 0);
@@ -31,22 +50,7 @@ uint64_t rebuild_free_lists(VoxelStateSnapshot& s) {
     for (size_t set = 0; set < sets; ++set) {
         // The first (free % sets) sets get one node more, as heap_init_sets does.
         const size_t length = free.size() / sets + (set < free.size() % sets ? 1 : 0);
-        pv_heap_set& h = s.heap[set];
-        h = {PV_NONE, PV_NONE, static_cast<uint32_t>(length), 0};
-        for (size_t i = 0; i < length; ++i) {
-            pv_node& node = s.nodes[free[next + i]];
-            node = {};
-            node.meta = PV_META_FREE;
-            for (uint32_t& c : node.child) c = PV_NONE;
-            node.child[PV_LINK_HEADWARD] = i == 0 ? PV_NONE : free[next + i - 1];
-            node.child[PV_LINK_TAILWARD] = i + 1 == length ? PV_NONE : free[next + i + 1];
-        }
-        if (length) {
-            const size_t before = (length - 1) / 2;
-            h.head = free[next];
-            h.middle = free[next + before];
-            h.after_middle = static_cast<uint32_t>(length - 1 - before);
-        }
+        thread_free_list(s, static_cast<uint32_t>(set), free.data() + next, length);
         next += length;
     }
     return free.size();

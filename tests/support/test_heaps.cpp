@@ -1,5 +1,7 @@
 #include "support/test_heaps.h"
 
+#include "polyvox/voxel_state/free_lists.h"
+
 #include <algorithm>
 #include <numeric>
 #include <random>
@@ -32,22 +34,7 @@ void set_free_lists(VoxelState& state, const std::vector<uint32_t>& lengths, uin
     size_t next = 0;
     for (size_t set = 0; set < lengths.size(); ++set) {
         const uint32_t length = lengths[set];
-        pv_heap_set& h = s.heap[set];
-        h = {PV_NONE, PV_NONE, length, 0};
-        for (uint32_t i = 0; i < length; ++i) {
-            pv_node& node = s.nodes[order[next + i]];
-            node = {};
-            node.meta = PV_META_FREE;
-            for (uint32_t& c : node.child) c = PV_NONE;
-            node.child[PV_LINK_HEADWARD] = i == 0 ? PV_NONE : order[next + i - 1];
-            node.child[PV_LINK_TAILWARD] = i + 1 == length ? PV_NONE : order[next + i + 1];
-        }
-        if (length) {
-            const uint32_t before = (length - 1) / 2;
-            h.head = order[next];
-            h.middle = order[next + before];
-            h.after_middle = length - 1 - before;
-        }
+        thread_free_list(s, static_cast<uint32_t>(set), order.data() + next, length);
         next += length;
     }
     for (uint32_t& head : s.heads) head = PV_NONE;

@@ -8,6 +8,10 @@
 
 namespace pv {
 
+// Makes `nodes[0..count)` heap set `set`'s whole list, in that order, each node cleared to FREE
+// and the middle link at the halfway point ((length - 1) / 2 from the head).
+void thread_free_list(VoxelStateSnapshot& snapshot, uint32_t set, const uint32_t* nodes, size_t count);
+
 // Returns the number of free nodes. Throws std::invalid_argument when a tree is malformed (a child
 // out of range, a node reached twice).
 uint64_t rebuild_free_lists(VoxelStateSnapshot& snapshot);
