@@ -107,7 +107,7 @@ TEST(Interchange, ATinyFirstBufferGivesTheSamePaintingThroughTheFlagLoop) {
 }
 
 TEST(Interchange, AStrokeInARotatedScaledLayerLandsWhereTheTipWasInTheWorld) {
-    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}});
+    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
     const glm::quat turn = glm::angleAxis(glm::radians(35.0f), glm::normalize(glm::vec3(1, 2, 0.5f)));
     ASSERT_TRUE(engine.run(CreateLayer{"turned", {0.4f, -0.2f, 0.1f}, turn, 0.004f, 8}).ok);
     PaintSegment dab;
@@ -129,7 +129,7 @@ TEST(Interchange, AStrokeInARotatedScaledLayerLandsWhereTheTipWasInTheWorld) {
 }
 
 TEST(Interchange, AMirroredLayerPaintsEachSegmentTwice) {
-    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}});
+    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
     ASSERT_TRUE(engine.run(CreateLayer{"m", {0, 0, 0}, {1, 0, 0, 0}, 0.01f, 7}).ok);
     ASSERT_TRUE(engine.run(SetMirror{0, MirrorPlane{{64, 0, 0}, {1, 0, 0}}}).ok);
     PaintSegment s;
@@ -147,7 +147,7 @@ TEST(Interchange, AMirroredLayerPaintsEachSegmentTwice) {
 }
 
 TEST(Interchange, BadCommandsAreRefusedWithAReasonAndPaintNothing) {
-    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 16}});
+    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 16}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
     ASSERT_TRUE(engine.run(CreateLayer{"a", {0, 0, 0}, {1, 0, 0, 0}, 0.01f, 6}).ok);
     PaintSegment nan;
     nan.p0 = {std::nanf(""), 0, 0};

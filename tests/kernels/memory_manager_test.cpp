@@ -101,11 +101,11 @@ INSTANTIATE_TEST_SUITE_P(Heaps, BalancingBound,
                          ::testing::Values(all_in_one(64, 64 * 40), all_in_one(100, 100 * 30), one_empty(64, 500, 17),
                                            one_empty(37, 800, 0), random_lengths(128, 1000, 11),
                                            random_lengths(77, 500, 5)),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                             std::string name = info.param.name;
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                             std::string name = param.param.name;
                              for (char& ch : name)
                                  if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return name + "_" + std::to_string(info.param.sets) + "_sets";
+                             return name + "_" + std::to_string(param.param.sets) + "_sets";
                          });
 
 TEST(Balancing, ABalancedHeapStaysBalanced) {
@@ -133,7 +133,7 @@ TEST(MemoryReportTest, SaysHowMuchIsUsedAndHowUrgent) {
     ToolExecuter executer(state);
     const SvoId svo = state.create_svo(8);
     for (int i = 0; i < 3; ++i)
-        ASSERT_EQ(executer.apply(svo, "add", make_stroke(20.0f + 30 * i, 30, 30, 20.0f + 30 * i, 200, 200, 9)).status,
+        ASSERT_EQ(executer.apply(svo, "add", make_stroke(20.0f + 30.0f * float(i), 30, 30, 20.0f + 30.0f * float(i), 200, 200, 9)).status,
                   SegmentStatus::kApplied);
     r = mm.report();
     const VoxelStateSnapshot snap = state.snapshot();

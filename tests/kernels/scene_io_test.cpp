@@ -96,7 +96,9 @@ void expect_same(const Painting& a, const Painting& b) {
         EXPECT_EQ(x.voxel_size, y.voxel_size);
         EXPECT_EQ(x.visible, y.visible);
         EXPECT_EQ(x.mirror.has_value(), y.mirror.has_value());
-        if (x.mirror && y.mirror) EXPECT_EQ(x.mirror->normal, y.mirror->normal);
+        if (x.mirror && y.mirror) {
+            EXPECT_EQ(x.mirror->normal, y.mirror->normal);
+        }
         EXPECT_EQ(a.layers[i].depth, b.layers[i].depth);
         EXPECT_EQ(a.layers[i].voxels.size(), b.layers[i].voxels.size());
         EXPECT_TRUE(a.layers[i].voxels == b.layers[i].voxels) << "layer " << i << ": voxels, colours or surfaces differ";
@@ -256,7 +258,9 @@ TEST(SceneIo, TheVersion1AssetOpens) {
     EXPECT_GT(p.layers[0].voxels.size(), 1000u);
     EXPECT_GT(p.layers[1].voxels.size(), 100u);
     // Saving what was opened gives the asset's bytes: version 1 is still what this build writes.
-    if (kSceneFormatVersion == 1) EXPECT_EQ(encode_scene(capture_scene(engine, opened.palette)), read_bytes(kAsset));
+    if (kSceneFormatVersion == 1) {
+        EXPECT_EQ(encode_scene(capture_scene(engine, opened.palette)), read_bytes(kAsset));
+    }
 }
 
 TEST(SceneIo, APaintedSphereExportsAsAClosedMeshNearTheSphere) {

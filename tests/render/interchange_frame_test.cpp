@@ -15,7 +15,7 @@ constexpr int kW = 96, kH = 72;
 
 struct Frame {
     render::HeadlessGl gl;
-    interchange::Engine engine{test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}}};
+    interchange::Engine engine{test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = interchange::kDefaultHistoryBytes}};
     interchange::MainLoop loop{engine};
     render::Renderer renderer{engine.state()};
     render::OffscreenTarget target{kW, kH};
@@ -61,7 +61,7 @@ TEST(InterchangeFrame, ASegmentIsVisibleInTheFrameOfItsInput) {
     size_t previous = 0;
     int64_t t = 0;
     for (int frame = 0; frame < 6; ++frame, t += 11'000'000) {
-        const glm::vec3 tip(0.15f + 0.06f * frame, 1.0f, 0.0f);
+        const glm::vec3 tip(0.15f + 0.06f * float(frame), 1.0f, 0.0f);
         const interchange::FrameReport report = f.loop.step(f.input(tip, 1.0f, t));
         EXPECT_TRUE(report.errors.empty()) << report.errors.front();
         EXPECT_GT(report.segments, 0u) << "frame " << frame;
