@@ -8,7 +8,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="$(cd "${1:?usage: runtime_e2e.sh BUILD_DIR}" && pwd)"
-frames="${POLYVOX_XR_E2E_FRAMES:-120}"   # the null compositor paces 20 frames a second: about 6 s
+frames="${POLYVOX_XR_E2E_FRAMES:-160}"   # the null compositor paces 20 frames a second: about 8 s, a loop of the 5.5 s script and more
 timeline="$root/assets/input/xr-e2e.json"
 out="$build/tests/xr/e2e"
 rootfs="${POLYVOX_XR_RUNTIME_DIR:-$root/build/xr-runtime}/rootfs"
