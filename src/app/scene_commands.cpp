@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "polyvox/interchange/mesh_export.h"
+#include "polyvox/interchange/mesh_import.h"
 #include "polyvox/interchange/scene_file.h"
 
 namespace pv::app {
@@ -18,11 +19,19 @@ SceneCommands add_scene_commands(CLI::App& app, SceneCommandOptions& o) {
         ->required();
     c.export_mesh->add_flag("--hidden", o.export_mesh.include_hidden, "Export hidden layers too");
     c.export_mesh->add_flag("--quiet,-q", o.export_mesh.quiet, "Print nothing but errors");
+    c.import_mesh = app.add_subcommand("import", "Voxelise a mesh (.obj, .glb, .ply, ...) into a new one-layer scene file");
+    c.import_mesh->add_option("mesh", o.import_mesh.mesh, "Mesh file")->required()->check(CLI::ExistingFile);
+    c.import_mesh->add_option("--out,-o", o.import_mesh.out, "Scene file to write (.pvox)")->required();
+    c.import_mesh->add_option("--depth", o.import_mesh.depth, "The layer's depth: the mesh's longest side spans 2^depth - 2 voxels")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 12));
+    c.import_mesh->add_flag("--quiet,-q", o.import_mesh.quiet, "Print nothing but errors");
     return c;
 }
 
 std::optional<int> run_scene_commands(const SceneCommands& c, const SceneCommandOptions& o) {
     if (c.export_mesh && c.export_mesh->parsed()) return run_export_command(o.export_mesh, std::cout, std::cerr);
+    if (c.import_mesh && c.import_mesh->parsed()) return run_import_command(o.import_mesh, std::cout, std::cerr);
     return std::nullopt;
 }
 
@@ -56,6 +65,28 @@ int run_export_command(const ExportOptions& o, std::ostream& out, std::ostream& 
         return 0;
     } catch (const std::exception& e) {
         err << "export: " << e.what() << '\n';
+        return 1;
+    }
+}
+
+int run_import_command(const ImportOptions& o, std::ostream& out, std::ostream& err) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        if (!o.quiet) out << "import: reading and voxelising " << o.mesh << " at depth " << o.depth << " ...\n";
+        interchange::ImportOptions options;
+        options.depth = o.depth;
+        const interchange::ImportedLayer imported = interchange::voxelise_mesh_file(o.mesh, options);
+        interchange::SceneData scene;
+        scene.layers.push_back(imported.layer);
+        scene.selected = imported.layer.layer.id;
+        interchange::save_scene(o.out, scene);
+        if (!o.quiet)
+            out << "import: wrote " << o.out << ": " << imported.triangles << " triangles -> " << imported.voxels
+                << " voxels of " << imported.layer.layer.voxel_size * 1000.0f << " mm, " << imported.layer.nodes.size()
+                << " nodes in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+        return 0;
+    } catch (const std::exception& e) {
+        err << "import: " << e.what() << '\n';
         return 1;
     }
 }

@@ -7,6 +7,7 @@
 
 #include "cli_numbers.h"
 #include "polyvox/interchange/replay.h"
+#include "polyvox/interchange/scene_io.h"
 #include "polyvox/render/headless_gl.h"
 #include "polyvox/render/offscreen_target.h"
 #include "polyvox/render/png_writer.h"
@@ -96,9 +97,10 @@ int run_script_replay(const ScriptReplayOptions& o) {
         write_png(engine, o);
         std::cout << "Wrote " << o.png << '\n';
     }
-    if (!o.out.empty())
-        std::cout << "--out " << o.out
-                  << ": the scene file format arrives with the persistence issue; nothing was written\n";
+    if (!o.out.empty()) {
+        interchange::save_engine_scene(engine, o.out);
+        std::cout << "Wrote " << o.out << '\n';
+    }
     return s.failed ? 2 : 0;
 }
 

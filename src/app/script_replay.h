@@ -13,7 +13,7 @@ struct ScriptReplayOptions {
     std::string png;      // PNG path; empty: none
     std::string camera;   // EX,EY,EZ,TX,TY,TZ[,FOV]; empty: framed automatically
     std::string size = "960x540";
-    std::string out;      // scene file: not available until the scene format exists
+    std::string out;      // scene file (.pvox) to save the painting to
     std::string cl_device;
     bool quiet = false;
 };

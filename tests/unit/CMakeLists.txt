@@ -17,3 +17,4 @@ find_package(CLI11 CONFIG REQUIRED)
 polyvox_add_test(NAME scene_commands_test LABEL unit SOURCES scene_commands_test.cpp ${PROJECT_SOURCE_DIR}/src/app/scene_commands.cpp
                  LIBS polyvox_scene assimp::assimp CLI11::CLI11)
 target_include_directories(scene_commands_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
+polyvox_add_test(NAME scene_import_test LABEL unit SOURCES scene_import_test.cpp LIBS polyvox_scene)
