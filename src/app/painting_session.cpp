@@ -126,6 +126,9 @@ ui::MenuContext PaintingSession::menu_context() {
     // The report costs a reduction and a read: twice a second is enough for a bar.
     if (frames_ % 45 == 0) memory_ = engine_->memory().report();
     c.memory = memory_;
+    c.history_bytes = engine_->history().bytes();
+    c.history_max_bytes = engine_->history().max_bytes();
+    c.history_entries = static_cast<uint32_t>(engine_->history().undo_count());
     c.brush = ui_brush_;
     c.settings = settings_;
     c.backends.undo = c.backends.redo = true;

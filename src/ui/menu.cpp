@@ -276,6 +276,10 @@ void Menu::build_page(Page page, uint32_t arg) {
                 add(text(Control::kMemoryLine, "Warning: memory low; the buffer grows between strokes"), "low");
             if (m.level == MemoryLevel::kCritical)
                 add(text(Control::kMemoryLine, "Warning: memory critical; large strokes may be refused"), "critical");
+            if (c.history_max_bytes)
+                add(text(Control::kMemoryLine, "undo history: " + std::to_string(c.history_entries) + " steps, " +
+                                                   mib(c.history_bytes) + " of " + mib(c.history_max_bytes)),
+                    "history");
             if (m.needs_balancing) add(text(Control::kMemoryLine, "Note: heap sets unbalanced; balancing is due"), "balance");
             if (m.level == MemoryLevel::kOk && !m.needs_balancing) add(text(Control::kMemoryLine, "No warnings"), "ok");
             break;

@@ -342,8 +342,13 @@ TEST(UiMenu, MemoryPageShowsTheBarAndWarnings) {
 
     c.memory.level = MemoryLevel::kOk;
     c.memory.needs_balancing = false;
+    c.history_entries = 12;
+    c.history_bytes = 3u << 20;
+    c.history_max_bytes = 256u << 20;
     m.set_context(c);
     focus_key(m, "memory/ok");
+    focus_key(m, "memory/history");
+    EXPECT_NE(m.focused().label.find("12 steps, 3.0 MiB of 256.0 MiB"), std::string::npos) << m.focused().label;
 }
 
 TEST(UiMenu, SettingsPageAsksForHandDistanceAndScale) {

@@ -50,6 +50,10 @@ struct MenuContext {
     std::vector<LayerInfo> layers;
     std::optional<LayerId> selected;
     MemoryReport memory;
+    // The undo history: what it holds and its bound (docs/history.md).
+    uint64_t history_bytes = 0;
+    uint64_t history_max_bytes = 0;
+    uint32_t history_entries = 0;
     Brush brush;
     PanelSettings settings;
     Backends backends;
