@@ -81,6 +81,9 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
     ui_brush_.extent = engine_->brush().extent;
     ui_brush_.colour = engine_->brush().colour;
     if (desc.menu) panel_ = std::make_unique<ui::MenuPanel>();
+    // The tool folder is read once: scanning it every frame would put file system calls on the
+    // frame's path.
+    for (const ToolInfo& t : list_tools()) tool_names_.push_back(t.name);
     interchange::ControlSettings controls;
     controls.painting_hand = settings_.dominant_hand;
     controls.trigger_to_weight = &weight_of;
@@ -118,7 +121,7 @@ void PaintingSession::save_recovery() {
 
 ui::MenuContext PaintingSession::menu_context() {
     ui::MenuContext c;
-    for (const ToolInfo& t : list_tools()) c.tools.push_back(t.name);
+    c.tools = tool_names_;
     c.tool = engine_->brush().tool;
     for (const interchange::Layer& l : engine_->layers())
         c.layers.push_back({ui::LayerId{l.id}, l.name, l.visible, l.voxel_size, int(engine_->state().depth(l.svo))});

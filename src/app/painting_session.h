@@ -80,6 +80,7 @@ class PaintingSession {
     xr::InputFrame last_input_;
     uint64_t frames_ = 0;
     MemoryReport memory_;
+    std::vector<std::string> tool_names_;
     std::filesystem::path documents_;
     double autosave_s_ = 0.0;
     double since_autosave_s_ = 0.0;

@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cli_numbers.h"
+#include "script_replay.h"
 #include "polyvox/render/builtin_scenes.h"
 #include "polyvox/render/headless_gl.h"
 #include "polyvox/render/offscreen_target.h"
@@ -121,10 +122,22 @@ int run_render_command(const RenderOptions& o) {
         headless = std::make_unique<render::HeadlessGl>();
 
     cl::Runtime runtime = cl::Runtime::create(o.cl_device);
-    VoxelState state(runtime);
-    ToolExecuter executer(state);
+    // Built-in scenes paint straight into a Voxel State; stroke scripts and scene files go through
+    // the Interchange's Engine, as everywhere else.
+    std::unique_ptr<VoxelState> own_state;
+    std::unique_ptr<ToolExecuter> executer;
+    std::unique_ptr<interchange::Engine> engine;
     const auto t_paint = std::chrono::steady_clock::now();
-    const render::Scene scene = render::load_scene(o.scene, state, executer);
+    render::Scene scene;
+    if (o.scene.rfind("builtin:", 0) == 0) {
+        own_state = std::make_unique<VoxelState>(runtime);
+        executer = std::make_unique<ToolExecuter>(*own_state);
+        scene = render::build_builtin_scene(o.scene.substr(8), *own_state, *executer);
+    } else {
+        engine = load_painting(runtime, o.scene);
+        scene = painting_scene(*engine);
+    }
+    VoxelState& state = own_state ? *own_state : engine->state();
     const double paint_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_paint).count();
 
     Camera cam{scene.eye, scene.target, scene.fovy};

@@ -17,8 +17,39 @@
 namespace pv::app {
 namespace {
 
-// A camera that frames every filled voxel of the visible layers: from the front, a little above.
-void frame_painting(interchange::Engine& engine, glm::vec3& eye, glm::vec3& target) {
+void write_png(interchange::Engine& engine, const ScriptReplayOptions& o) {
+    int w = 0, h = 0;
+    if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        throw std::invalid_argument("--size must be WxH, e.g. 960x540, not \"" + o.size + "\"");
+    const render::Scene scene = painting_scene(engine);
+    glm::vec3 eye = scene.eye, target = scene.target;
+    float fovy = scene.fovy;
+    if (!o.camera.empty()) {
+        const std::vector<float> c = parse_numbers(o.camera, "--camera");
+        if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]");
+        eye = {c[0], c[1], c[2]};
+        target = {c[3], c[4], c[5]};
+        if (c.size() == 7) fovy = glm::radians(c[6]);
+    }
+    render::HeadlessGl gl;
+    render::Renderer renderer(engine.state());
+    render::FrameDesc frame;
+    frame.svos = scene.svos;
+    render::OffscreenTarget image(w, h);
+    image.bind();
+    renderer.upload();
+    renderer.draw(render::look_at(eye, target, fovy, w, h), frame);
+    renderer.end_frame();
+    render::write_png_rgba8(o.png, image.width(), image.height(), image.read_rgba(), true);
+}
+
+}  // namespace
+
+render::Scene painting_scene(interchange::Engine& engine) {
+    render::Scene scene;
+    for (const interchange::Layer& l : engine.layers())
+        if (l.visible) scene.svos.push_back({l.svo, l.position, l.orientation, l.voxel_size});
+    // Frame every filled voxel of the visible layers: from the front, a little above.
     glm::vec3 lo(1e30f), hi(-1e30f);
     const VoxelStateSnapshot snapshot = engine.state().snapshot();
     for (const interchange::Layer& l : engine.layers()) {
@@ -30,40 +61,24 @@ void frame_painting(interchange::Engine& engine, glm::vec3& eye, glm::vec3& targ
         }
     }
     if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
-    target = 0.5f * (lo + hi);
+    scene.target = 0.5f * (lo + hi);
+    scene.fovy = 1.0f;
     const float radius = std::max(0.5f * glm::length(hi - lo), 0.05f);
-    eye = target + glm::normalize(glm::vec3(0.35f, 0.45f, 1.0f)) * (radius / std::tan(0.5f) * 1.15f);
+    scene.eye = scene.target + glm::normalize(glm::vec3(0.35f, 0.45f, 1.0f)) * (radius / std::tan(0.5f) * 1.15f);
+    return scene;
 }
 
-void write_png(interchange::Engine& engine, const ScriptReplayOptions& o) {
-    int w = 0, h = 0;
-    if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
-        throw std::invalid_argument("--size must be WxH, e.g. 960x540, not \"" + o.size + "\"");
-    glm::vec3 eye, target;
-    float fovy = 1.0f;
-    if (o.camera.empty()) {
-        frame_painting(engine, eye, target);
-    } else {
-        const std::vector<float> c = parse_numbers(o.camera, "--camera");
-        if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]");
-        eye = {c[0], c[1], c[2]};
-        target = {c[3], c[4], c[5]};
-        if (c.size() == 7) fovy = glm::radians(c[6]);
+std::unique_ptr<interchange::Engine> load_painting(cl::Runtime& runtime, const std::string& path) {
+    if (path.size() > 5 && path.substr(path.size() - 5) == ".pvox") {
+        auto engine = std::make_unique<interchange::Engine>(runtime);
+        interchange::open_scene_file(*engine, path);
+        return engine;
     }
-    render::HeadlessGl gl;
-    render::Renderer renderer(engine.state());
-    render::FrameDesc frame;
-    for (const interchange::Layer& l : engine.layers())
-        if (l.visible) frame.svos.push_back({l.svo, l.position, l.orientation, l.voxel_size});
-    render::OffscreenTarget image(w, h);
-    image.bind();
-    renderer.upload();
-    renderer.draw(render::look_at(eye, target, fovy, w, h), frame);
-    renderer.end_frame();
-    render::write_png_rgba8(o.png, image.width(), image.height(), image.read_rgba(), true);
+    const interchange::ReplayScript script = interchange::load_replay(path);
+    auto engine = std::make_unique<interchange::Engine>(runtime, script.engine);
+    interchange::replay(*engine, script, std::cerr, false);
+    return engine;
 }
-
-}  // namespace
 
 bool is_stroke_script(const std::string& path) {
     std::ifstream in(path);
@@ -79,7 +94,7 @@ bool is_stroke_script(const std::string& path) {
 int run_script_replay(const ScriptReplayOptions& o) {
     const interchange::ReplayScript script = interchange::load_replay(o.script);
     cl::Runtime runtime = cl::Runtime::create(o.cl_device);
-    interchange::Engine engine(runtime, script.engine);
+    interchange::Engine engine(runtime, script.engine);  // not load_painting: this run reports its summary
     std::ostream& log = std::cerr;
     const interchange::ReplaySummary s = interchange::replay(engine, script, log, !o.quiet);
     std::cout << "polyvox replay: " << o.script << ": " << s.strokes << " strokes, " << s.segments << " segments in "

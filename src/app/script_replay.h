@@ -3,7 +3,11 @@
 // request every filled voxel as CSV and a PNG of the painting.
 #pragma once
 
+#include <memory>
 #include <string>
+
+#include "polyvox/interchange/engine.h"
+#include "polyvox/render/builtin_scenes.h"
 
 namespace pv::app {
 
@@ -20,6 +24,13 @@ struct ScriptReplayOptions {
 
 // Whether a JSON file is a stroke script (it has "polyvox_replay") rather than an input timeline.
 bool is_stroke_script(const std::string& path);
+
+// A painting from a stroke script (.json, replayed) or a scene file (.pvox, opened) in a new
+// Engine; the script's refusals go to stderr. Throws naming the file for anything unreadable.
+std::unique_ptr<interchange::Engine> load_painting(cl::Runtime& runtime, const std::string& path);
+
+// The engine's visible layers as a render scene, with a camera that frames the painting.
+render::Scene painting_scene(interchange::Engine& engine);
 
 // 0 when every command ran, 2 when some were refused (each reported), 1 on a fatal error (thrown).
 int run_script_replay(const ScriptReplayOptions& options);

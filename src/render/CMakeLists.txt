@@ -15,4 +15,4 @@ target_link_libraries(polyvox_renderer PUBLIC polyvox_gl polyvox_voxel_state glm
 # Built-in scenes and stroke scripts (painted with the Tool Executer): `polyvox render`, tests, bench.
 add_library(polyvox_render_scenes STATIC builtin_scenes.cpp)
 target_link_libraries(polyvox_render_scenes
-  PUBLIC polyvox_renderer polyvox_tool_executer PRIVATE nlohmann_json::nlohmann_json polyvox_warnings)
+  PUBLIC polyvox_renderer polyvox_tool_executer PRIVATE polyvox_warnings)

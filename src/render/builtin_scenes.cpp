@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include <glm/gtc/quaternion.hpp>
-#include <nlohmann/json.hpp>
 
 namespace pv::render {
 namespace {
@@ -29,11 +28,6 @@ pv_stroke dab(vec3 p, float diameter, glm::vec4 colour) { return stroke(p, p, ve
 pv_stroke box(vec3 p, vec3 extent, glm::vec4 colour) { return stroke(p, p, extent, colour, PV_TIP_BOX); }
 
 glm::quat about(vec3 axis, float degrees) { return glm::angleAxis(glm::radians(degrees), glm::normalize(axis)); }
-
-vec3 vec3_of(const nlohmann::json& j, const char* what) {
-    if (!j.is_array() || j.size() != 3) throw std::invalid_argument(std::string(what) + " must be [x, y, z]");
-    return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
-}
 
 }  // namespace
 
@@ -101,57 +95,11 @@ Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecut
     return scene;
 }
 
-Scene load_stroke_script(const std::string& path, VoxelState& state, ToolExecuter& ex) {
-    std::ifstream in(path);
-    if (!in) throw std::invalid_argument("cannot read stroke script " + path);
-    nlohmann::json doc;
-    try {
-        doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(path + ": " + e.what());
-    }
-    Scene scene;
-    try {
-        for (const auto& j : doc.at("svos")) {
-            const uint32_t depth = j.value("depth", uint32_t(PV_DEFAULT_DEPTH));
-            const SvoId svo = state.create_svo(depth);
-            glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
-            if (j.contains("rotation"))
-                q = about(vec3_of(j["rotation"].at("axis"), "rotation.axis"), j["rotation"].at("degrees").get<float>());
-            const float voxel = j.value("voxel_size", 0.01f);
-            const vec3 centre = j.contains("centre") ? vec3_of(j["centre"], "centre") : vec3(0.0f, 1.0f, 0.0f);
-            for (const auto& s : j.value("strokes", nlohmann::json::array())) {
-                const vec3 p0 = vec3_of(s.at("from"), "from");
-                const vec3 p1 = s.contains("to") ? vec3_of(s["to"], "to") : p0;
-                const vec3 extent = s.contains("extent") ? vec3_of(s["extent"], "extent")
-                                                         : vec3(s.value("diameter", 8.0f));
-                std::vector<float> c = s.value("colour", std::vector<float>{1, 1, 1, 1});
-                c.resize(4, 1.0f);
-                const std::string shape = s.value("shape", std::string("ellipsoid"));
-                if (shape != "ellipsoid" && shape != "box")
-                    throw std::invalid_argument("shape must be \"ellipsoid\" or \"box\", not \"" + shape + "\"");
-                pv_stroke st = stroke(p0, p1, extent, {c[0], c[1], c[2], c[3]},
-                                      shape == "box" ? PV_TIP_BOX : PV_TIP_ELLIPSOID);
-                st.weight = s.value("weight", 1.0f);
-                ex.apply(svo, s.value("tool", std::string("add")), st);
-            }
-            scene.svos.push_back(place(svo, depth, centre, q, voxel));
-        }
-        if (doc.contains("camera")) {
-            const auto& c = doc["camera"];
-            if (c.contains("eye")) scene.eye = vec3_of(c["eye"], "camera.eye");
-            if (c.contains("target")) scene.target = vec3_of(c["target"], "camera.target");
-            if (c.contains("fov_degrees")) scene.fovy = glm::radians(c["fov_degrees"].get<float>());
-        }
-    } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(path + ": " + e.what());
-    }
-    return scene;
-}
-
 Scene load_scene(const std::string& spec, VoxelState& state, ToolExecuter& ex) {
-    if (spec.rfind("builtin:", 0) == 0) return build_builtin_scene(spec.substr(8), state, ex);
-    return load_stroke_script(spec, state, ex);
+    if (spec.rfind("builtin:", 0) != 0)
+        throw std::invalid_argument("\"" + spec + "\" is not builtin:NAME (stroke scripts and scene files go through "
+                                    "the Interchange: polyvox render --scene FILE)");
+    return build_builtin_scene(spec.substr(8), state, ex);
 }
 
 }  // namespace pv::render

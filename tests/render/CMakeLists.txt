@@ -38,6 +38,13 @@ add_test(NAME polyvox_render_unknown_scene COMMAND polyvox render --scene builti
 set_tests_properties(polyvox_render_unknown_scene PROPERTIES LABELS render
   ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}"
   PASS_REGULAR_EXPRESSION "unknown built-in scene \"nope\"; there are: voxel sphere room pair painted")
+# A stroke script goes through the Interchange (the same format as `polyvox replay`).
+add_test(NAME polyvox_render_stroke_script
+  COMMAND polyvox render --scene ${PROJECT_SOURCE_DIR}/assets/strokes/sphere.json --size 64x48
+          --out ${CMAKE_CURRENT_BINARY_DIR}/polyvox_render_script.png)
+set_tests_properties(polyvox_render_stroke_script PROPERTIES LABELS render
+  ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}"
+  PASS_REGULAR_EXPRESSION "Wrote .*polyvox_render_script.png \\(64x48, 1 SVOs")
 add_test(NAME polyvox_render_bad_size COMMAND polyvox render --size 64by48)
 set_tests_properties(polyvox_render_bad_size PROPERTIES LABELS render
   PASS_REGULAR_EXPRESSION "--size must be WxH")

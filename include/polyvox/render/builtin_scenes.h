@@ -1,6 +1,6 @@
 // builtin_scenes.h — scenes painted with the Tool Executer, for `polyvox render`, the render
-// tests and the benchmark: built-in ones by name, or a stroke script (JSON, docs/renderer.md)
-// until the scene-file format exists.
+// tests and the benchmark, by name. (Stroke scripts and scene files are the Interchange's:
+// docs/replay.md, docs/scene-format.md.)
 #pragma once
 
 #include <string>
@@ -24,11 +24,9 @@ struct Scene {
 // voxel sizes overlapping on screen), painted (the benchmark's reference scene).
 std::vector<std::string> builtin_scene_names();
 
-// "builtin:NAME" or the path of a stroke script. Throws std::invalid_argument naming what was
-// wrong (unknown name, unreadable file, bad field).
+// "builtin:NAME"; anything else, an unknown name or a bad field throws std::invalid_argument.
 Scene load_scene(const std::string& spec, VoxelState& state, ToolExecuter& executer);
 
 Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecuter& executer);
-Scene load_stroke_script(const std::string& path, VoxelState& state, ToolExecuter& executer);
 
 }  // namespace pv::render
