@@ -45,3 +45,30 @@ pv_export_pocl_cache() {
     export POCL_CACHE_DIR="$PV_ROOT/build/pocl-cache"
     mkdir -p "$POCL_CACHE_DIR"
 }
+
+# ---- formatting (scripts/check-format, scripts/format) ------------------------------------------
+# Debian 12's clang-format 14 with the repository's .clang-format: other versions format differently.
+PV_CLANG_FORMAT_MAJOR=14
+pv_clang_format_check() {
+    command -v clang-format >/dev/null ||
+        pv_die "clang-format is missing: install Debian's clang-format (version $PV_CLANG_FORMAT_MAJOR, package clang-format)"
+    local version
+    version="$(clang-format --version)"
+    [[ "$version" =~ version\ $PV_CLANG_FORMAT_MAJOR\. ]] ||
+        pv_die "clang-format $PV_CLANG_FORMAT_MAJOR is needed (Debian 12's), but clang-format on PATH is: $version"
+    [[ -f "$PV_ROOT/.clang-format" ]] || pv_die "no .clang-format in $PV_ROOT"
+    clang-format --style="file:$PV_ROOT/.clang-format" --dump-config >/dev/null ||
+        pv_die "clang-format cannot read $PV_ROOT/.clang-format"
+}
+
+# The tracked C, C++ and OpenCL C files (NUL-separated, relative to PV_ROOT) that are formatted:
+# those under src, include, kernels and tests, less the layering checker's fixtures. .cl and .clh
+# files are formatted as C++ (clang-format's default language), which leaves OpenCL C's tokens alone.
+pv_format_files() {
+    local f
+    git -C "$PV_ROOT" ls-files -z -- src include kernels tests |
+        while IFS= read -r -d '' f; do
+            [[ "$f" =~ \.(h|hpp|cpp|cc|c|cl|clh)$ && "$f" != tests/layering/fixtures/* && -f "$PV_ROOT/$f" ]] &&
+                printf '%s\0' "$f"
+        done
+}

@@ -5,7 +5,7 @@
 #include "polyvox/render/node_mirror.h"
 #include "polyvox/voxel_state/voxel_state.h"
 #include "polyvox/xr/runtime_probe.h"
-#include "polyvox/yggdrasil/cl_device.h"
+#include "polyvox/cl/cl_device.h"
 
 namespace pv::app {
 namespace {

@@ -6,11 +6,11 @@
 
 #include "device_report.h"
 #include "polyvox/xr/runtime_probe.h"
-#include "polyvox/yggdrasil/cl_runtime.h"
+#include "polyvox/core/data_root.h"
 #include "render_command.h"
 #include "scene_commands.h"
 #include "script_replay.h"
-#include "xr_command.h"
+#include "session_modes.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"PolyVox: paint solid, coloured 3D geometry into sparse voxel octrees"};
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         // display, else the headless demo: the demo painting replayed into demo.png.
         return pv::app::run_session(session, [] {
             pv::app::ScriptReplayOptions demo;
-            demo.script = pv::cl::data_root() + "/assets/strokes/demo.json";
+            demo.script = pv::data_root() + "/assets/strokes/demo.json";
             demo.png = "demo.png";
             demo.cl_device = fallback_info.cl_device;
             std::cout << "PolyVox " << POLYVOX_VERSION << ": no headset and no display; replaying the demo painting\n";

@@ -13,13 +13,13 @@
 
 #include "cli_numbers.h"
 #include "script_replay.h"
-#include "polyvox/render/builtin_scenes.h"
-#include "polyvox/render/headless_gl.h"
-#include "polyvox/render/offscreen_target.h"
-#include "polyvox/render/png_writer.h"
+#include "builtin_scenes.h"
+#include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/offscreen_target.h"
+#include "polyvox/gl/png_writer.h"
 #include "polyvox/render/renderer.h"
 #include "polyvox/render/trace_constants.h"
-#include "polyvox/render/window_gl.h"
+#include "polyvox/gl/window_gl.h"
 
 namespace pv::app {
 namespace {
@@ -114,12 +114,12 @@ int run_render_command(const RenderOptions& o) {
     int w = 0, h = 0;
     parse_size(o.size, w, h);
     // The GL context first: its errors (no EGL, no 4.5 core) are the likeliest and the clearest.
-    std::unique_ptr<render::HeadlessGl> headless;
-    std::unique_ptr<render::WindowGl> window;
+    std::unique_ptr<gl::HeadlessGl> headless;
+    std::unique_ptr<gl::WindowGl> window;
     if (o.window)
-        window = std::make_unique<render::WindowGl>(o.stereo ? 2 * w : w, h, "PolyVox — " + o.scene);
+        window = std::make_unique<gl::WindowGl>(o.stereo ? 2 * w : w, h, "PolyVox — " + o.scene);
     else
-        headless = std::make_unique<render::HeadlessGl>();
+        headless = std::make_unique<gl::HeadlessGl>();
 
     cl::Runtime runtime = cl::Runtime::create(o.cl_device);
     // Built-in scenes paint straight into a Voxel State; stroke scripts and scene files go through
@@ -169,7 +169,7 @@ int run_render_command(const RenderOptions& o) {
     if (window) return run_window(renderer, frame, cam);
 
     const std::vector<render::View> views = eye_views(cam, w, h, o.stereo);
-    render::OffscreenTarget target(o.stereo ? 2 * w : w, h);
+    gl::OffscreenTarget target(o.stereo ? 2 * w : w, h);
     target.bind();
     const render::UploadStats up = renderer.upload();
     renderer.set_counting(true);
@@ -179,7 +179,7 @@ int run_render_command(const RenderOptions& o) {
     glFinish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const render::TraceCounters counters = renderer.counters();
-    render::write_png_rgba8(o.out, target.width(), target.height(), target.read_rgba(), true);
+    gl::write_png_rgba8(o.out, target.width(), target.height(), target.read_rgba(), true);
     std::cout << "Wrote " << o.out << " (" << target.width() << "x" << target.height() << ", " << scene.svos.size()
               << " SVOs, painted in " << paint_ms << " ms, uploaded " << (up.bytes >> 10) << " KiB, frame "
               << frame_ms << " ms on " << headless->gl_renderer() << ", " << counters.rays << " rays, "

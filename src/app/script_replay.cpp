@@ -8,9 +8,9 @@
 #include "cli_numbers.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
-#include "polyvox/render/headless_gl.h"
-#include "polyvox/render/offscreen_target.h"
-#include "polyvox/render/png_writer.h"
+#include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/offscreen_target.h"
+#include "polyvox/gl/png_writer.h"
 #include "polyvox/render/renderer.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 
@@ -31,16 +31,16 @@ void write_png(interchange::Engine& engine, const ScriptReplayOptions& o) {
         target = {c[3], c[4], c[5]};
         if (c.size() == 7) fovy = glm::radians(c[6]);
     }
-    render::HeadlessGl gl;
+    gl::HeadlessGl gl;
     render::Renderer renderer(engine.state());
     render::FrameDesc frame;
     frame.svos = scene.svos;
-    render::OffscreenTarget image(w, h);
+    gl::OffscreenTarget image(w, h);
     image.bind();
     renderer.upload();
     renderer.draw(render::look_at(eye, target, fovy, w, h), frame);
     renderer.end_frame();
-    render::write_png_rgba8(o.png, image.width(), image.height(), image.read_rgba(), true);
+    gl::write_png_rgba8(o.png, image.width(), image.height(), image.read_rgba(), true);
 }
 
 }  // namespace

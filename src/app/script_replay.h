@@ -7,7 +7,7 @@
 #include <string>
 
 #include "polyvox/interchange/engine.h"
-#include "polyvox/render/builtin_scenes.h"
+#include "builtin_scenes.h"
 
 namespace pv::app {
 

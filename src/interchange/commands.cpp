@@ -1,5 +1,5 @@
 #include "polyvox/interchange/commands.h"
-#include "polyvox/util/overloaded.h"
+#include "polyvox/core/overloaded.h"
 
 #include <cstdio>
 

@@ -9,10 +9,10 @@
 namespace pv::interchange {
 namespace {
 
-bool hand_tracked(const xr::HandInput& hand) { return hand.aim_valid || hand.grip_valid; }
+bool hand_tracked(const input::HandInput& hand) { return hand.aim_valid || hand.grip_valid; }
 
 // The layer moved by the rigid motion of one hand from `before` to `now`.
-Layer follow_one_hand(const Layer& start, const xr::Pose& before, const xr::Pose& now) {
+Layer follow_one_hand(const Layer& start, const input::Pose& before, const input::Pose& now) {
     const glm::quat turn = glm::normalize(now.orientation * glm::inverse(before.orientation));
     Layer l = start;
     l.position = now.position + turn * (start.position - before.position);
@@ -21,8 +21,8 @@ Layer follow_one_hand(const Layer& start, const xr::Pose& before, const xr::Pose
 }
 
 // The layer moved, turned and scaled as the segment between two hands was.
-Layer follow_two_hands(const Layer& start, const xr::Pose& l0, const xr::Pose& r0, const xr::Pose& l1,
-                       const xr::Pose& r1) {
+Layer follow_two_hands(const Layer& start, const input::Pose& l0, const input::Pose& r0, const input::Pose& l1,
+                       const input::Pose& r1) {
     const glm::vec3 v0 = r0.position - l0.position, v1 = r1.position - l1.position;
     const float d0 = glm::length(v0), d1 = glm::length(v1);
     if (d0 < 1e-4f || d1 < 1e-4f) return start;
@@ -38,9 +38,9 @@ Layer follow_two_hands(const Layer& start, const xr::Pose& l0, const xr::Pose& r
 
 }  // namespace
 
-xr::Pose tip_pose(const xr::HandInput& hand, float tip_offset) {
-    const xr::Pose& base = hand.aim_valid ? hand.aim : hand.grip;
-    xr::Pose tip = base;
+input::Pose tip_pose(const input::HandInput& hand, float tip_offset) {
+    const input::Pose& base = hand.aim_valid ? hand.aim : hand.grip;
+    input::Pose tip = base;
     tip.position = base.position + base.orientation * glm::vec3(0.0f, 0.0f, -tip_offset);
     return tip;
 }
@@ -63,15 +63,15 @@ std::vector<PaintSegment> split_segment(const PaintSegment& segment, glm::quat f
     return out;
 }
 
-ControlStep step(ControlState state, const xr::InputFrame& input, const ControlContext& context) {
+ControlStep step(ControlState state, const input::InputFrame& input, const ControlContext& context) {
     ControlStep out;
     const ControlSettings& settings = context.settings;
 
     // --- Strokes, with the painting hand.
-    const xr::HandInput& hand = input.hand(settings.painting_hand);
-    xr::HandMapping& mapping = state.hands[static_cast<int>(settings.painting_hand)];
-    const xr::StrokeEvent event = mapping.update(hand, input.focused);
-    const xr::Pose tip = tip_pose(hand, settings.tip_offset);
+    const input::HandInput& hand = input.hand(settings.painting_hand);
+    input::HandMapping& mapping = state.hands[static_cast<int>(settings.painting_hand)];
+    const input::StrokeEvent event = mapping.update(hand, input.focused);
+    const input::Pose tip = tip_pose(hand, settings.tip_offset);
     const float trigger = std::clamp(hand.trigger, 0.0f, 1.0f);
     const float weight = settings.trigger_to_weight ? settings.trigger_to_weight(trigger, settings.weight_user) : trigger;
     const float smallest = std::min({context.brush.extent.x, context.brush.extent.y, context.brush.extent.z});
@@ -93,7 +93,7 @@ ControlStep step(ControlState state, const xr::InputFrame& input, const ControlC
 
     const bool can_paint = context.layer.has_value() && hand_tracked(hand);
     switch (event) {
-        case xr::StrokeEvent::kBegin:
+        case input::StrokeEvent::kBegin:
             if (!can_paint) break;
             state.stroke_open = true;
             state.last_tip = tip.position;
@@ -101,21 +101,21 @@ ControlStep step(ControlState state, const xr::InputFrame& input, const ControlC
             segment_to(PV_PHASE_BEGIN);  // a dab where the stroke starts
             out.stroke_began = true;
             break;
-        case xr::StrokeEvent::kContinue:
+        case input::StrokeEvent::kContinue:
             if (!state.stroke_open || !can_paint) break;
             segment_to(PV_PHASE_MIDDLE);
             break;
-        case xr::StrokeEvent::kResume:
+        case input::StrokeEvent::kResume:
             // Start again from where the controller is now: nothing is painted across the gap.
             break;
-        case xr::StrokeEvent::kEnd:
+        case input::StrokeEvent::kEnd:
             if (state.stroke_open && can_paint && glm::length(tip.position - state.last_tip) > 1e-6f)
                 segment_to(PV_PHASE_END);
             state.stroke_open = false;
             break;
-        case xr::StrokeEvent::kIdle:
-        case xr::StrokeEvent::kPause:
-        case xr::StrokeEvent::kPaused:
+        case input::StrokeEvent::kIdle:
+        case input::StrokeEvent::kPause:
+        case input::StrokeEvent::kPaused:
             break;
     }
     if (hand_tracked(hand)) {
@@ -125,8 +125,8 @@ ControlStep step(ControlState state, const xr::InputFrame& input, const ControlC
     state.last_time_ns = input.time_ns;
 
     // --- Grabs of the selected layer.
-    std::array<bool, xr::kHandCount> gripping{};
-    for (int h = 0; h < xr::kHandCount; ++h)
+    std::array<bool, input::kHandCount> gripping{};
+    for (int h = 0; h < input::kHandCount; ++h)
         gripping[h] = input.focused && input.hands[h].grip_click && input.hands[h].grip_valid;
     const int now_count = int(gripping[0]) + int(gripping[1]);
     const bool changed = gripping != state.gripping;
@@ -134,7 +134,7 @@ ControlStep step(ControlState state, const xr::InputFrame& input, const ControlC
         if (changed) {
             // (Re)start the grab from the layer as it is now, so adding or releasing a hand never jumps.
             state.grab_layer = *context.layer;
-            for (int h = 0; h < xr::kHandCount; ++h) state.grab_hand[h] = input.hands[h].grip;
+            for (int h = 0; h < input::kHandCount; ++h) state.grab_hand[h] = input.hands[h].grip;
         } else {
             const Layer moved =
                 now_count == 2

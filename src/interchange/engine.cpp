@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "polyvox/voxel_state/free_lists.h"
-#include "polyvox/util/overloaded.h"
+#include "polyvox/core/overloaded.h"
 
 namespace pv::interchange {
 namespace {

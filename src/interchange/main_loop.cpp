@@ -6,7 +6,7 @@ namespace pv::interchange {
 
 MainLoop::MainLoop(Engine& engine, ControlSettings settings) : engine_(engine), settings_(settings) {}
 
-FrameReport MainLoop::step(const xr::InputFrame& input, const std::vector<Command>& extra) {
+FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Command>& extra) {
     FrameReport report;
     const auto start = std::chrono::steady_clock::now();
     ControlContext context;
@@ -30,14 +30,14 @@ FrameReport MainLoop::step(const xr::InputFrame& input, const std::vector<Comman
     return report;
 }
 
-ControlStep MainLoop::step_controls(const xr::InputFrame& input, const ControlContext& context) {
+ControlStep MainLoop::step_controls(const input::InputFrame& input, const ControlContext& context) {
     ControlStep s = interchange::step(state_, input, context);
     state_ = s.state;
     return s;
 }
 
-std::optional<xr::Pose> MainLoop::tip(xr::Hand hand) const {
-    const xr::HandInput& h = last_input_.hand(hand);
+std::optional<input::Pose> MainLoop::tip(input::Hand hand) const {
+    const input::HandInput& h = last_input_.hand(hand);
     if (!h.aim_valid && !h.grip_valid) return std::nullopt;
     return tip_pose(h, settings_.tip_offset);
 }

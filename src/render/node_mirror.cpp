@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
-#include "polyvox/render/gl_check.h"
+#include "polyvox/gl/gl_check.h"
 #include "polyvox/render/trace_constants.h"
-#include "polyvox/yggdrasil/cl_check.h"
+#include "polyvox/cl/cl_check.h"
 
 namespace pv::render {
 namespace {
@@ -48,7 +48,7 @@ const char* to_string(DataPath path) {
 }
 
 NodeMirror::NodeMirror() {
-    require_gl45_core();
+    gl::require_gl45_core();
     GLint64 max_block = 0;
     GLint align = 1;
     PV_CHECK_GL(glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block));
@@ -70,7 +70,7 @@ void NodeMirror::reallocate(uint32_t capacity) {
     }
     const uint64_t limit = uint64_t(max_chunk_nodes_) * PV_DATA_MAX_CHUNKS;
     if (capacity > limit)
-        throw GlError("the Data Buffer's " + std::to_string(capacity) + " nodes exceed the " + std::to_string(limit) +
+        throw gl::GlError("the Data Buffer's " + std::to_string(capacity) + " nodes exceed the " + std::to_string(limit) +
                       " nodes that " + std::to_string(PV_DATA_MAX_CHUNKS) +
                       " shader storage blocks of GL_MAX_SHADER_STORAGE_BLOCK_SIZE can hold");
     chunks_ = int((uint64_t(capacity) + max_chunk_nodes_ - 1) / max_chunk_nodes_);
@@ -78,7 +78,7 @@ void NodeMirror::reallocate(uint32_t capacity) {
     nodes_.reset();
     GLuint name = 0;
     PV_CHECK_GL(glCreateBuffers(1, &name));
-    nodes_ = GlBuffer(name);
+    nodes_ = gl::GlBuffer(name);
     // Device-local storage, written only by glNamedBufferSubData: on a discrete GPU the shader
     // then reads video memory, not host memory over the bus.
     PV_CHECK_GL(glNamedBufferStorage(name, GLsizeiptr(uint64_t(capacity) * sizeof(pv_node)), nullptr,
@@ -150,7 +150,7 @@ UploadStats NodeMirror::sync(VoxelState& state) {
         heads_.reset();
         GLuint name = 0;
         PV_CHECK_GL(glCreateBuffers(1, &name));
-        heads_ = GlBuffer(name);
+        heads_ = gl::GlBuffer(name);
         PV_CHECK_GL(glNamedBufferStorage(name, GLsizeiptr(head_copy_.size() * 4), nullptr, GL_DYNAMIC_STORAGE_BIT));
         max_svos_ = state.max_svos();
     }

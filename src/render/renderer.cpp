@@ -7,8 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "polyvox/render/gl_check.h"
-#include "polyvox/render/shader_program.h"
+#include "polyvox/gl/gl_check.h"
+#include "polyvox/gl/shader_program.h"
 #include "polyvox/render/trace_constants.h"
 
 namespace pv::render {
@@ -63,10 +63,10 @@ void build_meshes(std::vector<MeshVertex>& out, GLint& sphere_first, GLint& sphe
 }
 
 void set_mat4(GLuint program, const char* name, const glm::mat4& m) {
-    glProgramUniformMatrix4fv(program, uniform_location(program, name), 1, GL_FALSE, glm::value_ptr(m));
+    glProgramUniformMatrix4fv(program, gl::uniform_location(program, name), 1, GL_FALSE, glm::value_ptr(m));
 }
 void set_vec3(GLuint program, const char* name, const glm::vec3& v) {
-    glProgramUniform3fv(program, uniform_location(program, name), 1, glm::value_ptr(v));
+    glProgramUniform3fv(program, gl::uniform_location(program, name), 1, glm::value_ptr(v));
 }
 
 }  // namespace
@@ -74,21 +74,21 @@ void set_vec3(GLuint program, const char* name, const glm::vec3& v) {
 Renderer::Renderer(VoxelState& state)
     : state_(state), mirror_(), data_path_(choose_data_path(state.runtime().device(), false)) {
     build_trace_program(1);
-    overlay_ = build_program(
-        {{GL_VERTEX_SHADER, load_shader("overlay.vert")}, {GL_FRAGMENT_SHADER, load_shader("overlay.frag")}});
-    grid_ = build_program({{GL_VERTEX_SHADER, load_shader("grid.vert")}, {GL_FRAGMENT_SHADER, load_shader("grid.frag")}});
+    overlay_ = gl::build_program(
+        {{GL_VERTEX_SHADER, gl::load_shader("overlay.vert")}, {GL_FRAGMENT_SHADER, gl::load_shader("overlay.frag")}});
+    grid_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("grid.vert")}, {GL_FRAGMENT_SHADER, gl::load_shader("grid.frag")}});
 
     GLuint names[2] = {0, 0};
     PV_CHECK_GL(glCreateVertexArrays(2, names));
-    proxy_vao_ = GlVertexArray(names[0]);
-    mesh_vao_ = GlVertexArray(names[1]);
+    proxy_vao_ = gl::GlVertexArray(names[0]);
+    mesh_vao_ = gl::GlVertexArray(names[1]);
     PV_CHECK_GL(glCreateVertexArrays(1, names));
-    empty_vao_ = GlVertexArray(names[0]);
+    empty_vao_ = gl::GlVertexArray(names[0]);
     PV_CHECK_GL(glCreateBuffers(2, names));
-    proxy_vbo_ = GlBuffer(names[0]);
-    mesh_vbo_ = GlBuffer(names[1]);
+    proxy_vbo_ = gl::GlBuffer(names[0]);
+    mesh_vbo_ = gl::GlBuffer(names[1]);
     PV_CHECK_GL(glCreateBuffers(1, names));
-    counters_ = GlBuffer(names[0]);
+    counters_ = gl::GlBuffer(names[0]);
     PV_CHECK_GL(glNamedBufferStorage(counters_.get(), PV_COUNTER_COUNT * 4, nullptr, GL_DYNAMIC_STORAGE_BIT));
     reset_counters();
 
@@ -101,7 +101,7 @@ Renderer::Renderer(VoxelState& state)
     glEnableVertexArrayAttrib(vao, 1);
     glVertexArrayAttribIFormat(vao, 1, 1, GL_UNSIGNED_INT, offsetof(ProxyVertex, slot));
     glVertexArrayAttribBinding(vao, 1, 0);
-    check_gl("proxy vertex array setup", __FILE__, __LINE__);
+    gl::check_gl("proxy vertex array setup", __FILE__, __LINE__);
 
     std::vector<MeshVertex> mesh;
     build_meshes(mesh, sphere_first_, sphere_count_, box_first_, box_count_, edges_first_, edges_count_);
@@ -113,15 +113,15 @@ Renderer::Renderer(VoxelState& state)
         glVertexArrayAttribFormat(mvao, a, 3, GL_FLOAT, GL_FALSE, a == 0 ? 0 : GLuint(sizeof(glm::vec3)));
         glVertexArrayAttribBinding(mvao, a, 0);
     }
-    check_gl("overlay vertex array setup", __FILE__, __LINE__);
+    gl::check_gl("overlay vertex array setup", __FILE__, __LINE__);
 }
 
 Renderer::~Renderer() = default;
 
 void Renderer::build_trace_program(int chunks) {
     const std::string defines = "#define PV_DATA_CHUNKS " + std::to_string(chunks) + "\n";
-    trace_ = build_program({{GL_VERTEX_SHADER, load_shader("svo_proxy.vert")},
-                            {GL_FRAGMENT_SHADER, load_shader("svo_trace.frag", defines)}});
+    trace_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("svo_proxy.vert")},
+                            {GL_FRAGMENT_SHADER, gl::load_shader("svo_trace.frag", defines)}});
     trace_chunks_ = chunks;
 }
 
@@ -188,23 +188,23 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
         PV_CHECK_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PV_BINDING_COUNTERS, counters_.get()));
         const GLuint p = trace_.get();
         glUseProgram(p);
-        glProgramUniform1ui(p, uniform_location(p, "u_chunk_nodes"), mirror_.chunk_nodes());
-        glProgramUniform1i(p, uniform_location(p, "u_output"), frame.output);
-        glProgramUniform1i(p, uniform_location(p, "u_count"), counting_ ? 1 : 0);
+        glProgramUniform1ui(p, gl::uniform_location(p, "u_chunk_nodes"), mirror_.chunk_nodes());
+        glProgramUniform1i(p, gl::uniform_location(p, "u_output"), frame.output);
+        glProgramUniform1i(p, gl::uniform_location(p, "u_count"), counting_ ? 1 : 0);
         glBindVertexArray(proxy_vao_.get());
         for (size_t i : order) {
             if (ranges[i].second == 0) continue;
             const SvoDraw& d = draws[i];
             set_mat4(p, "u_clip_from_svo", d.clip_from_svo);
             set_vec3(p, "u_eye_svo", d.eye_svo);
-            glProgramUniform4fv(p, uniform_location(p, "u_near_svo"), 1, glm::value_ptr(d.near_svo));
-            glProgramUniform1ui(p, uniform_location(p, "u_depth"), d.depth);
-            glProgramUniform1f(p, uniform_location(p, "u_pixel_angle"), d.pixel_angle);
+            glProgramUniform4fv(p, gl::uniform_location(p, "u_near_svo"), 1, glm::value_ptr(d.near_svo));
+            glProgramUniform1ui(p, gl::uniform_location(p, "u_depth"), d.depth);
+            glProgramUniform1f(p, gl::uniform_location(p, "u_pixel_angle"), d.pixel_angle);
             set_vec3(p, "u_light_svo", d.light_svo);
             set_vec3(p, "u_up_svo", d.up_svo);
             glDrawArrays(GL_TRIANGLES, ranges[i].first, ranges[i].second);
         }
-        check_gl("Renderer::draw: SVO trace draws", __FILE__, __LINE__);
+        gl::check_gl("Renderer::draw: SVO trace draws", __FILE__, __LINE__);
     }
 
     // Overlays test depth against the painting but do not write it: they are see-through.
@@ -216,7 +216,7 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     glDepthMask(GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
-    check_gl("Renderer::draw: overlays", __FILE__, __LINE__);
+    gl::check_gl("Renderer::draw: overlays", __FILE__, __LINE__);
 }
 
 void Renderer::draw_grid(const View& view, const glm::mat4& clip_from_world) {
@@ -225,8 +225,8 @@ void Renderer::draw_grid(const View& view, const glm::mat4& clip_from_world) {
     glUseProgram(p);
     set_mat4(p, "u_clip_from_world", clip_from_world);
     set_vec3(p, "u_centre", glm::vec3(eye.x, 0.0f, eye.z));
-    glProgramUniform1f(p, uniform_location(p, "u_radius"), 20.0f);
-    glProgramUniform1f(p, uniform_location(p, "u_spacing"), 0.1f);
+    glProgramUniform1f(p, gl::uniform_location(p, "u_radius"), 20.0f);
+    glProgramUniform1f(p, gl::uniform_location(p, "u_spacing"), 0.1f);
     glBindVertexArray(empty_vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 6);
 }
@@ -236,9 +236,9 @@ void Renderer::draw_outline(const SvoDraw& draw) {
     glUseProgram(p);
     // clip_from_svo already includes the eye; the outline's model is the box [0, extent]^3.
     set_mat4(p, "u_clip_from_model", draw.clip_from_svo * glm::scale(glm::mat4(1.0f), glm::vec3(draw.extent)));
-    glProgramUniformMatrix3fv(p, uniform_location(p, "u_world_normal"), 1, GL_FALSE,
+    glProgramUniformMatrix3fv(p, gl::uniform_location(p, "u_world_normal"), 1, GL_FALSE,
                               glm::value_ptr(glm::mat3(1.0f)));
-    glProgramUniform4f(p, uniform_location(p, "u_colour"), 1.0f, 0.78f, 0.25f, 1.0f);
+    glProgramUniform4f(p, gl::uniform_location(p, "u_colour"), 1.0f, 0.78f, 0.25f, 1.0f);
     glDepthFunc(GL_LEQUAL);
     glBindVertexArray(mesh_vao_.get());
     glDrawArrays(GL_LINES, edges_first_, edges_count_);
@@ -252,9 +252,9 @@ void Renderer::draw_brush(const glm::mat4& clip_from_world, const BrushPreview& 
                             glm::scale(glm::mat4(1.0f), b.extent);
     set_mat4(p, "u_clip_from_model", clip_from_world * model);
     const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(model)));
-    glProgramUniformMatrix3fv(p, uniform_location(p, "u_world_normal"), 1, GL_FALSE, glm::value_ptr(normal));
+    glProgramUniformMatrix3fv(p, gl::uniform_location(p, "u_world_normal"), 1, GL_FALSE, glm::value_ptr(normal));
     // Translucent, so the painting under the tip stays visible.
-    glProgramUniform4f(p, uniform_location(p, "u_colour"), b.colour.r, b.colour.g, b.colour.b, 0.45f);
+    glProgramUniform4f(p, gl::uniform_location(p, "u_colour"), b.colour.r, b.colour.g, b.colour.b, 0.45f);
     glBindVertexArray(mesh_vao_.get());
     if (b.shape == PV_TIP_BOX)
         glDrawArrays(GL_TRIANGLES, box_first_, box_count_);

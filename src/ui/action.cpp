@@ -38,7 +38,7 @@ std::string describe(const Action& action) {
                 return std::string("set_rotation_lock ") + (a.on ? "true" : "false");
             else if constexpr (std::is_same_v<T, action::MovePanel>) return "move_panel";
             else if constexpr (std::is_same_v<T, action::SetDominantHand>)
-                return std::string("set_dominant_hand ") + xr::to_string(a.hand);
+                return std::string("set_dominant_hand ") + input::to_string(a.hand);
             else if constexpr (std::is_same_v<T, action::SetPanelDistance>) return "set_panel_distance " + num(a.metres);
             else if constexpr (std::is_same_v<T, action::SetPanelScale>) return "set_panel_scale " + num(a.scale);
             else if constexpr (std::is_same_v<T, action::Undo>) return "undo";

@@ -260,7 +260,7 @@ void Menu::build_page(Page page, uint32_t arg) {
             break;
         }
         case Page::kMemory: {
-            const MemoryReport& m = c.memory;
+            const MemoryStatus& m = c.memory;
             Element bar;
             bar.kind = ElementKind::kBar;
             bar.control = Control::kMemoryBar;
@@ -552,7 +552,7 @@ std::vector<Action> Menu::apply_value(const Element& e, float value) {
             layer_value([&](LayerInfo& l) { l.depth = int(value); });
             return {action::SetLayerDepth{LayerId{e.arg}, int(value)}};
         case Control::kDominantHand: {
-            const xr::Hand hand = index == 0 ? xr::Hand::kLeft : xr::Hand::kRight;
+            const input::Hand hand = index == 0 ? input::Hand::kLeft : input::Hand::kRight;
             context_.settings.dominant_hand = hand;
             rebuild();
             return {action::SetDominantHand{hand}};
@@ -630,22 +630,22 @@ float brush_weight(const Brush& brush, float trigger) {
 
 // ---- PadNavigator -----------------------------------------------------------------------------
 
-std::vector<NavEvent> PadNavigator::update(xr::PadDirection direction, bool click, float dt_s) {
+std::vector<NavEvent> PadNavigator::update(input::PadDirection direction, bool click, float dt_s) {
     std::vector<NavEvent> out;
     if (click && !clicked_) out.push_back(NavEvent::kPress);
     clicked_ = click;
-    const bool is_direction = direction == xr::PadDirection::kUp || direction == xr::PadDirection::kDown ||
-                              direction == xr::PadDirection::kLeft || direction == xr::PadDirection::kRight;
+    const bool is_direction = direction == input::PadDirection::kUp || direction == input::PadDirection::kDown ||
+                              direction == input::PadDirection::kLeft || direction == input::PadDirection::kRight;
     // A press is a confirmation, not a step: while the pad is clicked the direction does not fire.
     if (!is_direction || click) {
-        held_ = xr::PadDirection::kNone;
+        held_ = input::PadDirection::kNone;
         return out;
     }
-    auto event = [](xr::PadDirection d) {
+    auto event = [](input::PadDirection d) {
         switch (d) {
-            case xr::PadDirection::kUp: return NavEvent::kUp;
-            case xr::PadDirection::kDown: return NavEvent::kDown;
-            case xr::PadDirection::kLeft: return NavEvent::kLeft;
+            case input::PadDirection::kUp: return NavEvent::kUp;
+            case input::PadDirection::kDown: return NavEvent::kDown;
+            case input::PadDirection::kLeft: return NavEvent::kLeft;
             default: return NavEvent::kRight;
         }
     };

@@ -12,8 +12,8 @@
 #include <cmath>
 #include <string>
 
-#include "polyvox/render/gl_check.h"
-#include "polyvox/render/shader_program.h"
+#include "polyvox/gl/gl_check.h"
+#include "polyvox/gl/shader_program.h"
 
 namespace pv::ui {
 
@@ -60,21 +60,21 @@ ImVec4 to_imvec(glm::vec4 c) { return ImVec4(c.r, c.g, c.b, c.a); }
 
 MenuPanel::MenuPanel(const MenuPanelDesc& desc)
     : width_(desc.width > 0 ? desc.width : kPanelPixelsX), height_(desc.height > 0 ? desc.height : kPanelPixelsY) {
-    render::require_gl45_core();
+    gl::require_gl45_core();
 
-    quad_ = render::build_program({
+    quad_ = gl::build_program({
         {GL_VERTEX_SHADER, {kQuadVertex, {"src/ui/menu_panel.cpp (panel quad vertex shader)"}}},
         {GL_FRAGMENT_SHADER, {kQuadFragment, {"src/ui/menu_panel.cpp (panel quad fragment shader)"}}},
     });
-    clip_from_panel_ = render::uniform_location(quad_.get(), "clip_from_panel");
+    clip_from_panel_ = gl::uniform_location(quad_.get(), "clip_from_panel");
     GLuint vao = 0;
     PV_CHECK_GL(glCreateVertexArrays(1, &vao));
-    vao_ = render::GlVertexArray(vao);
+    vao_ = gl::GlVertexArray(vao);
 
     const int levels = 1 + int(std::floor(std::log2(float(std::max(width_, height_)))));
     GLuint tex = 0;
     PV_CHECK_GL(glCreateTextures(GL_TEXTURE_2D, 1, &tex));
-    colour_ = render::GlTexture(tex);
+    colour_ = gl::GlTexture(tex);
     PV_CHECK_GL(glTextureStorage2D(tex, levels, GL_RGBA8, width_, height_));
     PV_CHECK_GL(glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR));
     PV_CHECK_GL(glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR));
@@ -82,10 +82,10 @@ MenuPanel::MenuPanel(const MenuPanelDesc& desc)
     PV_CHECK_GL(glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE));
     GLuint fbo = 0;
     PV_CHECK_GL(glCreateFramebuffers(1, &fbo));
-    fbo_ = render::GlFramebuffer(fbo);
+    fbo_ = gl::GlFramebuffer(fbo);
     PV_CHECK_GL(glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, tex, 0));
     if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw render::GlError("MenuPanel: the " + std::to_string(width_) + "x" + std::to_string(height_) +
+        throw gl::GlError("MenuPanel: the " + std::to_string(width_) + "x" + std::to_string(height_) +
                               " RGBA8 panel framebuffer is incomplete");
 
     IMGUI_CHECKVERSION();
@@ -107,7 +107,7 @@ MenuPanel::MenuPanel(const MenuPanelDesc& desc)
     style.ItemSpacing = ImVec2(8.0f, 8.0f);
     const bool ok = ImGui_ImplOpenGL3_Init("#version 450");
     ImGui::SetCurrentContext(previous);
-    if (!ok) throw render::GlError("ImGui_ImplOpenGL3_Init(\"#version 450\") failed");
+    if (!ok) throw gl::GlError("ImGui_ImplOpenGL3_Init(\"#version 450\") failed");
 }
 
 MenuPanel::~MenuPanel() {
@@ -276,7 +276,7 @@ std::vector<uint8_t> MenuPanel::read_texture() const {
 
 // ---- world quad -------------------------------------------------------------------------------
 
-void MenuPanel::draw_in_world(const render::View& view, const PanelPose& pose) const {
+void MenuPanel::draw_in_world(const gl::EyeView& view, const PanelPose& pose) const {
     GLint program = 0, vao = 0, texture = 0, active_texture = 0, depth_func = 0, viewport[4] = {0, 0, 0, 0};
     GLint blend_src_rgb = 0, blend_dst_rgb = 0, blend_src_alpha = 0, blend_dst_alpha = 0;
     GLboolean depth_mask = GL_TRUE;
@@ -322,7 +322,7 @@ void MenuPanel::draw_in_world(const render::View& view, const PanelPose& pose) c
     cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
     scissor ? glEnable(GL_SCISSOR_TEST) : glDisable(GL_SCISSOR_TEST);
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    render::check_gl("MenuPanel::draw_in_world", __FILE__, __LINE__);
+    gl::check_gl("MenuPanel::draw_in_world", __FILE__, __LINE__);
 }
 
 // ---- screen -----------------------------------------------------------------------------------

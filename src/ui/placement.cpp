@@ -29,7 +29,7 @@ void Placement::set_settings(const PanelSettings& settings) {
     settings_ = settings;
 }
 
-glm::quat Placement::reference(const xr::Pose& head) const {
+glm::quat Placement::reference(const input::Pose& head) const {
     if (settings_.rotation_lock) return head.orientation;
     return glm::angleAxis(yaw_, glm::vec3(0.0f, 1.0f, 0.0f));
 }
@@ -49,7 +49,7 @@ PanelPose Placement::facing(glm::vec3 centre, glm::vec3 head) const {
     return p;
 }
 
-PanelPose Placement::update(const xr::Pose& head) {
+PanelPose Placement::update(const input::Pose& head) {
     if (!have_yaw_) {
         yaw_ = yaw_of(head.orientation);
         have_yaw_ = true;
@@ -72,11 +72,11 @@ void Placement::begin_move() {
     move_centre_ = pose_.centre;
 }
 
-void Placement::update_move(const xr::Pose& hand) {
+void Placement::update_move(const input::Pose& hand) {
     if (moving_) move_centre_ = hand.position + hand.orientation * glm::vec3(0.0f, 0.0f, -0.1f);
 }
 
-void Placement::end_move(const xr::Pose& head) {
+void Placement::end_move(const input::Pose& head) {
     if (!moving_) return;
     moving_ = false;
     yaw_ = yaw_of(head.orientation);
@@ -101,12 +101,12 @@ std::optional<PanelHit> intersect_panel(const PanelPose& panel, glm::vec3 origin
     return PanelHit{glm::vec2(u * float(pixels.x), v * float(pixels.y)), t};
 }
 
-std::optional<PanelHit> laser_hit(const PanelPose& panel, const xr::Pose& aim, glm::ivec2 pixels) {
+std::optional<PanelHit> laser_hit(const PanelPose& panel, const input::Pose& aim, glm::ivec2 pixels) {
     return intersect_panel(panel, aim.position, glm::normalize(aim.orientation * glm::vec3(0.0f, 0.0f, -1.0f)),
                            pixels);
 }
 
-PointerInput laser_pointer(const PanelPose& panel, const xr::HandInput& hand, bool trigger_pressed,
+PointerInput laser_pointer(const PanelPose& panel, const input::HandInput& hand, bool trigger_pressed,
                            glm::ivec2 pixels) {
     PointerInput p;
     // The button goes to ImGui even off the panel, so a press that began elsewhere is not a click.

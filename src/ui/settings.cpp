@@ -73,10 +73,10 @@ SettingsLoad load_settings(const std::filesystem::path& path) {
     std::vector<std::string> errors;
     PanelSettings& s = r.settings;
     field(j, "rotation_lock", s.rotation_lock, errors, [](bool) { return true; }, "true or false");
-    std::string hand = xr::to_string(s.dominant_hand);
+    std::string hand = input::to_string(s.dominant_hand);
     field(j, "dominant_hand", hand, errors, [](const std::string& h) { return h == "left" || h == "right"; },
           "\"left\" or \"right\"");
-    s.dominant_hand = hand == "left" ? xr::Hand::kLeft : xr::Hand::kRight;
+    s.dominant_hand = hand == "left" ? input::Hand::kLeft : input::Hand::kRight;
     std::vector<float> dir{s.direction.x, s.direction.y, s.direction.z};
     field(j, "panel_direction", dir, errors,
           [](const std::vector<float>& d) {
@@ -100,7 +100,7 @@ SettingsLoad load_settings(const std::filesystem::path& path) {
 std::string save_settings(const std::filesystem::path& path, const PanelSettings& s) {
     json j = {
         {"rotation_lock", s.rotation_lock},
-        {"dominant_hand", xr::to_string(s.dominant_hand)},
+        {"dominant_hand", input::to_string(s.dominant_hand)},
         {"panel_direction", {s.direction.x, s.direction.y, s.direction.z}},
         {"panel_distance", s.distance},
         {"panel_scale", s.scale},

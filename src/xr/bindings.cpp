@@ -14,8 +14,8 @@ constexpr std::array<ActionInfo, kActionCount> kActions{{
     {ActionId::kTrackpadTouch, "trackpad_touch", "Trackpad touch", ActionKind::kBoolean},
     {ActionId::kGripClick, "grip_click", "Grab (grip)", ActionKind::kBoolean},
     {ActionId::kMenuClick, "menu_click", "Menu", ActionKind::kBoolean},
-    {ActionId::kGripPose, "grip_pose", "Hand grip pose", ActionKind::kPose},
-    {ActionId::kAimPose, "aim_pose", "Hand aim pose", ActionKind::kPose},
+    {ActionId::kGripPose, "grip_pose", "input::Hand grip pose", ActionKind::kPose},
+    {ActionId::kAimPose, "aim_pose", "input::Hand aim pose", ActionKind::kPose},
     {ActionId::kHaptic, "haptic", "Haptic pulse", ActionKind::kVibration},
 }};
 

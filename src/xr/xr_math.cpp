@@ -7,26 +7,20 @@ namespace pv::xr {
 glm::quat to_glm(const XrQuaternionf& q) { return glm::quat(q.w, q.x, q.y, q.z); }
 glm::vec3 to_glm(const XrVector3f& v) { return {v.x, v.y, v.z}; }
 
-XrPosef to_xr(const Pose& pose) {
+XrPosef to_xr(const input::Pose& pose) {
     XrPosef p{};
     p.orientation = {pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w};
     p.position = {pose.position.x, pose.position.y, pose.position.z};
     return p;
 }
 
-glm::mat4 to_matrix(const Pose& pose) {
-    glm::mat4 m = glm::mat4_cast(glm::normalize(pose.orientation));
-    m[3] = glm::vec4(pose.position, 1.0f);
-    return m;
-}
-
-Pose to_world(const glm::mat4& T_world_space, const XrPosef& T_space_x) {
+input::Pose to_world(const glm::mat4& T_world_space, const XrPosef& T_space_x) {
     // Runtimes return unit quaternions up to float error; an all-zero one (untracked) stays identity.
     glm::quat q = to_glm(T_space_x.orientation);
     const float len = glm::length(q);
     q = len > 1e-6f ? q / len : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     const glm::quat q_world_space = glm::normalize(glm::quat_cast(glm::mat3(T_world_space)));
-    Pose out;
+    input::Pose out;
     out.position = glm::vec3(T_world_space * glm::vec4(to_glm(T_space_x.position), 1.0f));
     out.orientation = glm::normalize(q_world_space * q);
     return out;

@@ -115,12 +115,20 @@ struct XrSessionRunner::Impl {
 
     XrActionSet action_set = XR_NULL_HANDLE;
     std::array<XrAction, kActionCount> actions{};
-    std::array<XrPath, kHandCount> hand_paths{};
-    std::array<XrSpace, kHandCount> grip_spaces{}, aim_spaces{};
-    std::array<std::string, kHandCount> profiles;
+    std::array<XrPath, input::kHandCount> hand_paths{};
+    std::array<XrSpace, input::kHandCount> grip_spaces{}, aim_spaces{};
+    std::array<std::string, input::kHandCount> profiles;
 
     uint64_t frame_count = 0;
     std::string summary;
+
+    // The open frame (between begin_frame and end_frame).
+    XrFrameState frame_state{};
+    bool frame_open = false;
+    bool views_valid = false;
+    int eyes_released = 0;
+    std::array<XrCompositionLayerProjectionView, 2> layer_views{};
+    std::array<XrCompositionLayerDepthInfoKHR, 2> depth_infos{};
 
     explicit Impl(const XrSessionDesc& d)
         : desc(d),
@@ -358,7 +366,7 @@ struct XrSessionRunner::Impl {
             std::strncpy(info.actionName, std::string(a.name).c_str(), XR_MAX_ACTION_NAME_SIZE - 1);
             std::strncpy(info.localizedActionName, std::string(a.localized).c_str(),
                          XR_MAX_LOCALIZED_ACTION_NAME_SIZE - 1);
-            info.countSubactionPaths = kHandCount;
+            info.countSubactionPaths = input::kHandCount;
             info.subactionPaths = hand_paths.data();
             PV_XR(xrCreateAction(action_set, &info, &actions[static_cast<int>(a.id)]));
         }
@@ -381,7 +389,7 @@ struct XrSessionRunner::Impl {
             check(r, "xrSuggestInteractionProfileBindings", __FILE__, __LINE__);
         }
 
-        for (int h = 0; h < kHandCount; ++h) {
+        for (int h = 0; h < input::kHandCount; ++h) {
             auto info = xr_struct<XrActionSpaceCreateInfo>(XR_TYPE_ACTION_SPACE_CREATE_INFO);
             info.poseInActionSpace.orientation.w = 1.0f;
             info.subactionPath = hand_paths[h];
@@ -427,12 +435,12 @@ struct XrSessionRunner::Impl {
     }
 
     void report_profiles() {
-        for (int h = 0; h < kHandCount; ++h) {
+        for (int h = 0; h < input::kHandCount; ++h) {
             auto state = xr_struct<XrInteractionProfileState>(XR_TYPE_INTERACTION_PROFILE_STATE);
             PV_XR(xrGetCurrentInteractionProfile(session, hand_paths[h], &state));
             const std::string now = path_text(state.interactionProfile);
             if (now != profiles[h])
-                log(std::string(to_string(static_cast<Hand>(h))) + " hand profile: " + now);
+                log(std::string(to_string(static_cast<input::Hand>(h))) + " hand profile: " + now);
             profiles[h] = now;
         }
     }
@@ -482,7 +490,7 @@ struct XrSessionRunner::Impl {
         PV_XR(xrGetActionStateBoolean(session, &info, &state));
         return state.isActive && state.currentState;
     }
-    bool locate(XrSpace space, XrTime time, Pose& out) const {
+    bool locate(XrSpace space, XrTime time, input::Pose& out) const {
         auto location = xr_struct<XrSpaceLocation>(XR_TYPE_SPACE_LOCATION);
         PV_XR(xrLocateSpace(space, app_space, time, &location));
         const bool valid = pose_valid(location.locationFlags);
@@ -490,8 +498,8 @@ struct XrSessionRunner::Impl {
         return valid;
     }
 
-    void read_input(XrTime time, InputFrame& input) {
-        input.source = InputSource::kOpenXr;
+    void read_input(XrTime time, input::InputFrame& input) {
+        input.source = input::InputSource::kOpenXr;
         input.time_ns = time;
         input.frame = frame_count;
         input.focused = machine.input_allowed();
@@ -506,9 +514,9 @@ struct XrSessionRunner::Impl {
             const XrResult r = PV_XR(xrSyncActions(session, &sync));
             input.focused = r != XR_SESSION_NOT_FOCUSED;
         }
-        for (int h = 0; h < kHandCount; ++h) {
-            HandInput& hand = input.hands[h];
-            hand = HandInput{};
+        for (int h = 0; h < input::kHandCount; ++h) {
+            input::HandInput& hand = input.hands[h];
+            hand = input::HandInput{};
             // Poses are located at the predicted display time whatever the focus; an invalid pose keeps
             // its flag false, which pauses a stroke rather than painting at a stale position.
             hand.grip_valid = locate(grip_spaces[h], time, hand.grip);
@@ -523,101 +531,120 @@ struct XrSessionRunner::Impl {
         }
     }
 
-    FrameInfo frame(InputFrame& input, const std::function<void(const EyeImage&)>& draw_eye) {
-        FrameInfo info;
+    // The frame in four calls, as hello_xr splits it: begin (wait, begin, input at the predicted
+    // time, views), then per eye acquire and release, then end (the layer, or none).
+    FrameBegin begin_frame(input::InputFrame& input) {
+        FrameBegin info;
+        frame_open = false;
+        eyes_released = 0;
         if (!machine.frames_allowed()) return info;
         auto wait_info = xr_struct<XrFrameWaitInfo>(XR_TYPE_FRAME_WAIT_INFO);
-        auto state = xr_struct<XrFrameState>(XR_TYPE_FRAME_STATE);
-        PV_XR(xrWaitFrame(session, &wait_info, &state));
+        frame_state = xr_struct<XrFrameState>(XR_TYPE_FRAME_STATE);
+        PV_XR(xrWaitFrame(session, &wait_info, &frame_state));
         auto begin_info = xr_struct<XrFrameBeginInfo>(XR_TYPE_FRAME_BEGIN_INFO);
         PV_XR(xrBeginFrame(session, &begin_info));
+        frame_open = true;
         info.ran = true;
-        info.display_time_ns = state.predictedDisplayTime;
-        read_input(state.predictedDisplayTime, input);
+        info.display_time_ns = frame_state.predictedDisplayTime;
+        read_input(frame_state.predictedDisplayTime, input);
         ++frame_count;
-
-        std::array<XrCompositionLayerProjectionView, 2> layer_views{};
-        std::array<XrCompositionLayerDepthInfoKHR, 2> depth_infos{};
-        auto layer = xr_struct<XrCompositionLayerProjection>(XR_TYPE_COMPOSITION_LAYER_PROJECTION);
-        bool submit = false;
-        if (state.shouldRender) {
+        views_valid = false;
+        if (frame_state.shouldRender) {
             auto locate_info = xr_struct<XrViewLocateInfo>(XR_TYPE_VIEW_LOCATE_INFO);
             locate_info.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-            locate_info.displayTime = state.predictedDisplayTime;
+            locate_info.displayTime = frame_state.predictedDisplayTime;
             locate_info.space = app_space;
             auto view_state = xr_struct<XrViewState>(XR_TYPE_VIEW_STATE);
             uint32_t count = 0;
-            PV_XR(xrLocateViews(session, &locate_info, &view_state, static_cast<uint32_t>(views.size()),
-                                &count, views.data()));
-            submit = pose_valid(view_state.viewStateFlags);
-            const float near = desc.near > 0.0f ? desc.near : 0.05f;
-            const float far = desc.far > 0.0f ? desc.far : 100.0f;
-            for (int e = 0; submit && e < 2; ++e) {
-                Eye& eye = eyes[e];
-                EyeImage image;
-                image.eye = e;
-                image.width = eye.width;
-                image.height = eye.height;
-                image.colour_format = colour_format;
-                image.depth_format = depth_format;
-                image.pose = to_world(T_world_space, views[e].pose);
-                image.view = glm::inverse(to_matrix(image.pose));
-                image.projection = projection_from_fov(views[e].fov, near, far);
-
-                uint32_t colour_index = 0, depth_index = 0;
-                auto acquire = xr_struct<XrSwapchainImageAcquireInfo>(XR_TYPE_SWAPCHAIN_IMAGE_ACQUIRE_INFO);
-                auto wait = xr_struct<XrSwapchainImageWaitInfo>(XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO);
-                wait.timeout = XR_INFINITE_DURATION;
-                PV_XR(xrAcquireSwapchainImage(eye.colour, &acquire, &colour_index));
-                PV_XR(xrWaitSwapchainImage(eye.colour, &wait));
-                image.colour_texture = eye.colour_images[colour_index].image;
-                if (eye.depth != XR_NULL_HANDLE) {
-                    PV_XR(xrAcquireSwapchainImage(eye.depth, &acquire, &depth_index));
-                    PV_XR(xrWaitSwapchainImage(eye.depth, &wait));
-                    image.depth_texture = eye.depth_images[depth_index].image;
-                }
-                draw_eye(image);
-                auto release = xr_struct<XrSwapchainImageReleaseInfo>(XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO);
-                PV_XR(xrReleaseSwapchainImage(eye.colour, &release));
-                if (eye.depth != XR_NULL_HANDLE) PV_XR(xrReleaseSwapchainImage(eye.depth, &release));
-
-                auto& lv = layer_views[e];
-                lv = xr_struct<XrCompositionLayerProjectionView>(XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW);
-                lv.pose = views[e].pose;
-                lv.fov = views[e].fov;
-                lv.subImage.swapchain = eye.colour;
-                lv.subImage.imageRect = {{0, 0}, {eye.width, eye.height}};
-                if (eye.depth != XR_NULL_HANDLE) {
-                    auto& d = depth_infos[e];
-                    d = xr_struct<XrCompositionLayerDepthInfoKHR>(XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR);
-                    d.subImage.swapchain = eye.depth;
-                    d.subImage.imageRect = lv.subImage.imageRect;
-                    d.minDepth = 0.0f;
-                    d.maxDepth = 1.0f;
-                    d.nearZ = near;
-                    d.farZ = far;
-                    lv.next = &d;
-                }
-            }
-            info.rendered = submit;
+            PV_XR(xrLocateViews(session, &locate_info, &view_state, static_cast<uint32_t>(views.size()), &count,
+                                views.data()));
+            views_valid = pose_valid(view_state.viewStateFlags);
         }
-        const XrCompositionLayerBaseHeader* layers[] = {
-            reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
+        info.should_render = views_valid;
+        return info;
+    }
+
+    float near_plane() const { return desc.near > 0.0f ? desc.near : 0.05f; }
+    float far_plane() const { return desc.far > 0.0f ? desc.far : 100.0f; }
+
+    EyeImage acquire_eye(int e) {
+        if (!frame_open || !views_valid || e < 0 || e > 1)
+            throw std::logic_error("acquire_eye: no frame that wants a picture is open (call begin_frame first)");
+        Eye& eye = eyes[e];
+        EyeImage image;
+        image.eye = e;
+        image.width = eye.width;
+        image.height = eye.height;
+        image.colour_format = colour_format;
+        image.depth_format = depth_format;
+        image.pose = to_world(T_world_space, views[e].pose);
+        image.view = glm::inverse(input::to_matrix(image.pose));
+        image.projection = projection_from_fov(views[e].fov, near_plane(), far_plane());
+
+        uint32_t colour_index = 0, depth_index = 0;
+        auto acquire = xr_struct<XrSwapchainImageAcquireInfo>(XR_TYPE_SWAPCHAIN_IMAGE_ACQUIRE_INFO);
+        auto wait = xr_struct<XrSwapchainImageWaitInfo>(XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO);
+        wait.timeout = XR_INFINITE_DURATION;
+        PV_XR(xrAcquireSwapchainImage(eye.colour, &acquire, &colour_index));
+        PV_XR(xrWaitSwapchainImage(eye.colour, &wait));
+        image.colour_texture = eye.colour_images[colour_index].image;
+        if (eye.depth != XR_NULL_HANDLE) {
+            PV_XR(xrAcquireSwapchainImage(eye.depth, &acquire, &depth_index));
+            PV_XR(xrWaitSwapchainImage(eye.depth, &wait));
+            image.depth_texture = eye.depth_images[depth_index].image;
+        }
+        return image;
+    }
+
+    void release_eye(int e) {
+        Eye& eye = eyes[e];
+        auto release = xr_struct<XrSwapchainImageReleaseInfo>(XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO);
+        PV_XR(xrReleaseSwapchainImage(eye.colour, &release));
+        if (eye.depth != XR_NULL_HANDLE) PV_XR(xrReleaseSwapchainImage(eye.depth, &release));
+
+        auto& lv = layer_views[e];
+        lv = xr_struct<XrCompositionLayerProjectionView>(XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW);
+        lv.pose = views[e].pose;
+        lv.fov = views[e].fov;
+        lv.subImage.swapchain = eye.colour;
+        lv.subImage.imageRect = {{0, 0}, {eye.width, eye.height}};
+        if (eye.depth != XR_NULL_HANDLE) {
+            auto& d = depth_infos[e];
+            d = xr_struct<XrCompositionLayerDepthInfoKHR>(XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR);
+            d.subImage.swapchain = eye.depth;
+            d.subImage.imageRect = lv.subImage.imageRect;
+            d.minDepth = 0.0f;
+            d.maxDepth = 1.0f;
+            d.nearZ = near_plane();
+            d.farZ = far_plane();
+            lv.next = &d;
+        }
+        ++eyes_released;
+    }
+
+    // Submits the projection layer when both eyes were drawn, no layer otherwise (a frame the
+    // runtime did not want drawn must still be ended).
+    bool end_frame() {
+        if (!frame_open) return false;
+        frame_open = false;
+        const bool submit = views_valid && eyes_released == 2;
+        auto layer = xr_struct<XrCompositionLayerProjection>(XR_TYPE_COMPOSITION_LAYER_PROJECTION);
         layer.space = app_space;
         layer.viewCount = 2;
         layer.views = layer_views.data();
+        const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
         auto end = xr_struct<XrFrameEndInfo>(XR_TYPE_FRAME_END_INFO);
-        end.displayTime = state.predictedDisplayTime;
+        end.displayTime = frame_state.predictedDisplayTime;
         end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
         end.layerCount = submit ? 1 : 0;
         end.layers = submit ? layers : nullptr;
         PV_XR(xrEndFrame(session, &end));
-        return info;
+        return submit;
     }
 
     // ---- 5. haptics, teardown ----------------------------------------------------------------------
 
-    void haptic_pulse(Hand hand, float amplitude, float seconds) {
+    void haptic_pulse(input::Hand hand, float amplitude, float seconds) {
         if (!machine.input_allowed()) return;
         auto vibration = xr_struct<XrHapticVibration>(XR_TYPE_HAPTIC_VIBRATION);
         vibration.amplitude = std::clamp(amplitude, 0.0f, 1.0f);
@@ -659,13 +686,14 @@ XrSessionRunner::~XrSessionRunner() = default;
 
 void XrSessionRunner::poll_events() { impl_->poll_events(); }
 
-FrameInfo XrSessionRunner::frame(InputFrame& input, const std::function<void(const EyeImage&)>& draw_eye) {
-    return impl_->frame(input, draw_eye);
-}
+FrameBegin XrSessionRunner::begin_frame(input::InputFrame& input) { return impl_->begin_frame(input); }
+EyeImage XrSessionRunner::acquire_eye(int eye) { return impl_->acquire_eye(eye); }
+void XrSessionRunner::release_eye(int eye) { impl_->release_eye(eye); }
+bool XrSessionRunner::end_frame() { return impl_->end_frame(); }
 
 void XrSessionRunner::request_quit() { impl_->act(impl_->machine.request_quit()); }
 
-void XrSessionRunner::haptic_pulse(Hand hand, float amplitude, float seconds) {
+void XrSessionRunner::haptic_pulse(input::Hand hand, float amplitude, float seconds) {
     impl_->haptic_pulse(hand, amplitude, seconds);
 }
 

@@ -79,14 +79,14 @@ struct GrowingBuffer {
 }  // namespace
 
 std::vector<ToolInfo> list_tools() {
-    const fs::path dir = fs::path(cl::data_root()) / "kernels/tools";
+    const fs::path dir = fs::path(pv::data_root()) / "kernels/tools";
     std::vector<ToolInfo> tools;
     for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
         if (!entry.is_regular_file() || entry.path().extension() != ".cl") continue;
         const std::string name = entry.path().stem().string();
         if (!valid_tool_name(name)) continue;
         const std::string path = "kernels/tools/" + name + ".cl";
-        tools.push_back({name, path, weight_mode_of(cl::read_data_file(path))});
+        tools.push_back({name, path, weight_mode_of(pv::read_data_file(path))});
     }
     std::sort(tools.begin(), tools.end(), [](const ToolInfo& a, const ToolInfo& b) { return a.name < b.name; });
     return tools;
@@ -153,16 +153,16 @@ struct ToolExecuter::Impl {
         if (auto found = tools.find(name); found != tools.end()) return found->second;
         if (!valid_tool_name(name)) throw StrokeError("\"" + name + "\" is not a tool name (use a-z, 0-9 and _)");
         const std::string path = "kernels/tools/" + name + ".cl";
-        if (!fs::is_regular_file(fs::path(cl::data_root()) / path)) {
+        if (!fs::is_regular_file(fs::path(pv::data_root()) / path)) {
             std::string known;
             for (const ToolInfo& t : list_tools()) known += (known.empty() ? "" : ", ") + t.name;
             throw StrokeError("unknown tool \"" + name + "\" (no " + path + "); tools: " + known);
         }
-        const std::string source = cl::read_data_file(path);
+        const std::string source = pv::read_data_file(path);
         cl_program program = nullptr;
         try {
-            program = rt.program_from_source(path, inject(cl::read_data_file("kernels/tool_executer.cl"), source, path));
-        } catch (const cl::KernelBuildError& e) {
+            program = rt.program_from_source(path, inject(pv::read_data_file("kernels/tool_executer.cl"), source, path));
+        } catch (const BuildError& e) {
             throw ToolBuildError("tool \"" + name + "\" does not compile: " + first_error(e.log(), path) +
                                  "\nbuild log:\n" + e.log());
         }

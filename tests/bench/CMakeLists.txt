@@ -15,7 +15,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/openvdb.cmake OPTIONAL)
 
 # The Renderer on the GL device (llvmpipe headless here): frames, rays, nodes per ray, uploads.
 polyvox_add_bench(bench_renderer bench_renderer.cpp)
-target_link_libraries(bench_renderer PRIVATE polyvox_render_scenes)
+target_link_libraries(bench_renderer PRIVATE polyvox_app_scenes)
 polyvox_add_bench(bench_interchange bench_interchange.cpp)
 target_link_libraries(bench_interchange PRIVATE polyvox_interchange polyvox_renderer)
 

@@ -1,7 +1,7 @@
 // bench_context.h — names the OpenCL device in every benchmark's JSON context (scripts/bench).
 #pragma once
 
-#include "polyvox/yggdrasil/cl_runtime.h"
+#include "polyvox/cl/cl_runtime.h"
 
 namespace pv::bench {
 // The shared runtime, after recording cl_platform and cl_device as benchmark context.

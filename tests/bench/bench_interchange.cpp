@@ -8,8 +8,8 @@
 
 #include "bench_context.h"
 #include "polyvox/interchange/main_loop.h"
-#include "polyvox/render/headless_gl.h"
-#include "polyvox/render/offscreen_target.h"
+#include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/offscreen_target.h"
 #include "polyvox/render/renderer.h"
 
 namespace pv {
@@ -21,11 +21,11 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 
 void BM_PaintingFrame(benchmark::State& st) {
     const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
-    render::HeadlessGl gl;
+    gl::HeadlessGl gl;
     interchange::Engine engine(bench::runtime());
     interchange::MainLoop loop(engine);
     render::Renderer renderer(engine.state());
-    render::OffscreenTarget target(2 * w, h);
+    gl::OffscreenTarget target(2 * w, h);
     engine.run(interchange::CreateLayer{"canvas", {-0.64f, 0.5f, -1.0f}, {1, 0, 0, 0}, 0.005f, 8});
     interchange::Brush brush;
     brush.extent = glm::vec3(0.04f);
@@ -44,10 +44,10 @@ void BM_PaintingFrame(benchmark::State& st) {
     for (auto _ : st) {
         // A figure-of-eight stroke in front of the viewer, held for 240 frames, then a new one.
         const float a = float(frame % 240) * 0.05f;
-        xr::InputFrame in;
+        input::InputFrame in;
         in.focused = true;
         in.time_ns = frame * 11'111'111;
-        xr::HandInput& hand = in.hand(xr::Hand::kRight);
+        input::HandInput& hand = in.hand(input::Hand::kRight);
         hand.aim_valid = hand.grip_valid = true;
         hand.aim.position = hand.grip.position = {0.25f * std::sin(a), 1.0f + 0.15f * std::sin(2 * a), -0.5f};
         hand.trigger = frame % 240 == 239 ? 0.0f : 1.0f;

@@ -9,9 +9,9 @@
 #include <memory>
 
 #include "bench_context.h"
-#include "polyvox/render/builtin_scenes.h"
-#include "polyvox/render/headless_gl.h"
-#include "polyvox/render/offscreen_target.h"
+#include "builtin_scenes.h"
+#include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/offscreen_target.h"
 #include "polyvox/render/renderer.h"
 
 namespace pv {
@@ -20,7 +20,7 @@ namespace {
 // One context, Voxel State (default capacity, as the application runs) and painted scene for
 // every benchmark: painting it takes seconds on PoCL.
 struct World {
-    render::HeadlessGl gl;
+    gl::HeadlessGl gl;
     VoxelState state{bench::runtime()};
     ToolExecuter executer{state};
     render::Scene scene = render::build_builtin_scene("painted", state, executer);
@@ -51,7 +51,7 @@ std::vector<render::View> eyes(const render::Scene& s, int w, int h) {
 void BM_StereoFrame(benchmark::State& st) {
     World& wd = world();
     const int w = int(st.range(0)), h = int(st.range(1));
-    render::OffscreenTarget target(2 * w, h);
+    gl::OffscreenTarget target(2 * w, h);
     target.bind();
     render::FrameDesc frame;
     frame.svos = wd.scene.svos;

@@ -9,7 +9,7 @@ TEST(ProgramBuild, AFailingBuildNamesTheFileAndCarriesTheLog) {
     try {
         test::runtime().program_from_source("kernels/tools/broken_for_test.cl", broken);
         FAIL() << "the broken kernel built";
-    } catch (const cl::KernelBuildError& e) {
+    } catch (const BuildError& e) {
         EXPECT_EQ(e.file(), "kernels/tools/broken_for_test.cl");
         EXPECT_NE(e.log().find("undeclared_name"), std::string::npos) << e.log();
         EXPECT_NE(std::string(e.what()).find("CL_BUILD_PROGRAM_FAILURE"), std::string::npos) << e.what();

@@ -1,5 +1,3 @@
-include(PolyvoxTestFallback)
-
 # Needs a GL 4.5 context (Mesa llvmpipe is enough); fails, never skips, when none can be made.
 polyvox_add_test(NAME render_gl_tests LABEL render
   SOURCES headless_gl_test.cpp gl_compute_test.cpp imgui_gl_test.cpp
@@ -17,7 +15,7 @@ polyvox_add_test(NAME render_link_tests LABEL render
 # Scenes are painted with the Tool Executer, so these need PoCL as well as llvmpipe.
 polyvox_add_test(NAME render_renderer_tests LABEL render
   SOURCES render_fixture.cpp render_compare_test.cpp lod_test.cpp upload_test.cpp overlay_test.cpp
-  LIBS polyvox_render_scenes polyvox_test_support)
+  LIBS polyvox_app_scenes polyvox_test_support)
 
 polyvox_add_test(NAME render_shader_tests LABEL render
   SOURCES shader_test.cpp
@@ -53,7 +51,7 @@ set_tests_properties(polyvox_render_bad_size PROPERTIES LABELS render
 # quad's depth against painted SVOs (PoCL paints the scene, llvmpipe draws it).
 polyvox_add_test(NAME render_ui_panel_tests LABEL render
   SOURCES ui_panel_test.cpp render_fixture.cpp
-  LIBS polyvox_ui_gl polyvox_render_scenes polyvox_test_support)
+  LIBS polyvox_ui_gl polyvox_app_scenes polyvox_test_support)
 
 # The Interchange's frame end to end (input to image), headless.
 polyvox_add_test(NAME render_interchange_tests LABEL render

@@ -8,17 +8,17 @@
 #include <memory>
 #include <vector>
 
-#include "polyvox/render/headless_gl.h"
+#include "polyvox/gl/headless_gl.h"
 
 namespace pv::render::test {
 
 // Creating the context in SetUp turns "no GL available" into a test failure, not a skip.
 class GlTest : public ::testing::Test {
 protected:
-    void SetUp() override { gl_ = std::make_unique<HeadlessGl>(); }
+    void SetUp() override { gl_ = std::make_unique<gl::HeadlessGl>(); }
     void TearDown() override { gl_.reset(); }
 
-    std::unique_ptr<HeadlessGl> gl_;
+    std::unique_ptr<gl::HeadlessGl> gl_;
 };
 
 // An RGBA8 colour attachment, bound for drawing while alive.

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <map>
 
-#include "polyvox/render/png_writer.h"
+#include "polyvox/gl/png_writer.h"
 
 namespace {
 
@@ -21,7 +21,7 @@ TEST(HeadlessDemo, WritesAPngOfThePainting) {
     const int rc = std::system(command.c_str());
     ASSERT_EQ(rc, 0) << "polyvox failed; see " << dir << "/demo.log";
     ASSERT_TRUE(fs::exists(dir / "demo.png"));
-    const pv::render::PngImage png = pv::render::read_png_rgba8((dir / "demo.png").string());
+    const pv::gl::PngImage png = pv::gl::read_png_rgba8((dir / "demo.png").string());
     ASSERT_GT(png.width, 0);
     std::map<uint32_t, size_t> colours;
     for (size_t p = 0; p + 3 < png.rgba.size(); p += 4)

@@ -42,7 +42,7 @@ TEST_F(GlTest, ClearsFboAndReadsBack) {
 }
 
 TEST_F(GlTest, TwoContextsCoexist) {
-    HeadlessGl second;
+    gl::HeadlessGl second;
     second.make_current();
     glClearColor(0, 0, 0, 0);
     gl_->make_current();
@@ -50,9 +50,9 @@ TEST_F(GlTest, TwoContextsCoexist) {
 }
 
 TEST(EglErrorName, NamesCodes) {
-    EXPECT_EQ(egl_error_name(0x3009), "EGL_BAD_MATCH");
-    EXPECT_EQ(egl_error_name(0x3000), "EGL_SUCCESS");
-    EXPECT_EQ(egl_error_name(0x1234), "EGL error 0x1234");
+    EXPECT_EQ(gl::egl_error_name(0x3009), "EGL_BAD_MATCH");
+    EXPECT_EQ(gl::egl_error_name(0x3000), "EGL_SUCCESS");
+    EXPECT_EQ(gl::egl_error_name(0x1234), "EGL error 0x1234");
 }
 
 }  // namespace

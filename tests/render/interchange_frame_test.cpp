@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "polyvox/interchange/main_loop.h"
-#include "polyvox/render/headless_gl.h"
-#include "polyvox/render/offscreen_target.h"
+#include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/offscreen_target.h"
 #include "polyvox/render/renderer.h"
 #include "support/test_runtime.h"
 
@@ -14,11 +14,11 @@ namespace {
 constexpr int kW = 96, kH = 72;
 
 struct Frame {
-    render::HeadlessGl gl;
+    gl::HeadlessGl gl;
     interchange::Engine engine{test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = interchange::kDefaultHistoryBytes}};
     interchange::MainLoop loop{engine};
     render::Renderer renderer{engine.state()};
-    render::OffscreenTarget target{kW, kH};
+    gl::OffscreenTarget target{kW, kH};
     render::View view = render::look_at({0.3f, 1.0f, 1.0f}, {0.3f, 1.0f, 0.0f}, 0.8f, kW, kH);
 
     // Alpha-weighted "is anything painted" count of the image.
@@ -37,11 +37,11 @@ struct Frame {
             if (rgba[p] > 100 && rgba[p + 1] < 80) ++n;  // the brush is red; the background is dark grey
         return n;
     }
-    xr::InputFrame input(glm::vec3 tip, float trigger, int64_t t) const {
-        xr::InputFrame f;
+    input::InputFrame input(glm::vec3 tip, float trigger, int64_t t) const {
+        input::InputFrame f;
         f.focused = true;
         f.time_ns = t;
-        xr::HandInput& h = f.hand(xr::Hand::kRight);
+        input::HandInput& h = f.hand(input::Hand::kRight);
         h.aim_valid = h.grip_valid = true;
         h.aim.position = h.grip.position = tip + glm::vec3(0, 0, loop.settings().tip_offset);
         h.trigger = trigger;

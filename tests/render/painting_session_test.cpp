@@ -4,12 +4,12 @@
 
 #include <filesystem>
 
-#include "painting_session.h"
-#include "polyvox/render/headless_gl.h"
+#include "polyvox/interchange/session.h"
+#include "polyvox/gl/headless_gl.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "support/test_runtime.h"
 
-namespace pv::app {
+namespace pv::interchange {
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,13 +20,13 @@ struct Documents {
     ~Documents() { fs::remove_all(dir); }
 };
 
-xr::InputFrame input(glm::vec3 tip, float trigger, int64_t t) {
-    xr::InputFrame f;
+input::InputFrame input(glm::vec3 tip, float trigger, int64_t t) {
+    input::InputFrame f;
     f.focused = true;
     f.time_ns = t;
     f.head_valid = true;
     f.head.position = {0, 1.6f, 0.4f};
-    xr::HandInput& h = f.hand(xr::Hand::kRight);
+    input::HandInput& h = f.hand(input::Hand::kRight);
     h.aim_valid = h.grip_valid = true;
     h.aim.position = h.grip.position = tip + glm::vec3(0, 0, 0.06f);
     h.trigger = trigger;
@@ -45,20 +45,20 @@ PaintingSessionDesc desc(const fs::path& dir, double autosave_s, bool recover = 
 size_t voxels(PaintingSession& s) {
     const VoxelStateSnapshot snap = s.engine().state().snapshot();
     size_t n = 0;
-    for (const interchange::Layer& l : s.engine().layers())
+    for (const Layer& l : s.engine().layers())
         n += leaf_voxels(snap, s.engine().state().root(l.svo), s.engine().state().depth(l.svo)).size();
     return n;
 }
 
 TEST(PaintingSession, PaintsUndoesAndKeepsARecoveryFile) {
-    render::HeadlessGl gl;
+    gl::HeadlessGl gl;
     Documents docs;
     {
         PaintingSession session(desc(docs.dir, 0.0));
         ASSERT_EQ(session.engine().layers().size(), 1u) << "an empty canvas to start";
         int64_t t = 0;
         for (int f = 0; f < 8; ++f, t += 11'000'000) {
-            const interchange::FrameReport r = session.frame(input({-0.1f + 0.03f * float(f), 1.0f, -0.6f}, 1.0f, t), 0.011f);
+            const FrameReport r = session.frame(input({-0.1f + 0.03f * float(f), 1.0f, -0.6f}, 1.0f, t), 0.011f);
             EXPECT_TRUE(r.errors.empty()) << r.errors.front();
         }
         session.frame(input({0.15f, 1.0f, -0.6f}, 0.0f, t), 0.011f);  // release: the stroke ends
@@ -69,9 +69,9 @@ TEST(PaintingSession, PaintsUndoesAndKeepsARecoveryFile) {
         EXPECT_EQ(scene.brushes.size(), 1u) << "the brush preview at the painting hand";
 
         // Undo through the engine, as the menu's Edit page does.
-        ASSERT_TRUE(session.engine().run(interchange::Undo{}).ok);
+        ASSERT_TRUE(session.engine().run(Undo{}).ok);
         EXPECT_EQ(voxels(session), 0u);
-        ASSERT_TRUE(session.engine().run(interchange::Redo{}).ok);
+        ASSERT_TRUE(session.engine().run(Redo{}).ok);
         EXPECT_EQ(voxels(session), painted);
         EXPECT_FALSE(fs::exists(session.recovery_path()));
     }
@@ -86,7 +86,7 @@ TEST(PaintingSession, PaintsUndoesAndKeepsARecoveryFile) {
 }
 
 TEST(PaintingSession, AutosavesWhileThePaintingChanges) {
-    render::HeadlessGl gl;
+    gl::HeadlessGl gl;
     Documents docs;
     PaintingSession session(desc(docs.dir, 0.05));
     int64_t t = 0;
@@ -95,4 +95,4 @@ TEST(PaintingSession, AutosavesWhileThePaintingChanges) {
 }
 
 }  // namespace
-}  // namespace pv::app
+}  // namespace pv::interchange

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "polyvox/render/png_writer.h"
+#include "polyvox/gl/png_writer.h"
 
 namespace pv::render {
 namespace {
@@ -29,8 +29,8 @@ std::vector<uint8_t> gradient(int w, int h) {
 TEST(Png, RoundTripKeepsEveryByte) {
     const auto path = temp_png("round_trip");
     const std::vector<uint8_t> rgba = gradient(5, 3);
-    write_png_rgba8(path.string(), 5, 3, rgba, false);
-    const PngImage image = read_png_rgba8(path.string());
+    gl::write_png_rgba8(path.string(), 5, 3, rgba, false);
+    const gl::PngImage image = gl::read_png_rgba8(path.string());
     std::filesystem::remove(path);
     EXPECT_EQ(image.width, 5);
     EXPECT_EQ(image.height, 3);
@@ -40,8 +40,8 @@ TEST(Png, RoundTripKeepsEveryByte) {
 TEST(Png, FlipYReversesRows) {
     const auto path = temp_png("flip");
     const std::vector<uint8_t> rgba = gradient(4, 3);
-    write_png_rgba8(path.string(), 4, 3, rgba, true);
-    const PngImage image = read_png_rgba8(path.string());
+    gl::write_png_rgba8(path.string(), 4, 3, rgba, true);
+    const gl::PngImage image = gl::read_png_rgba8(path.string());
     std::filesystem::remove(path);
     const size_t row = 4 * 4;
     for (size_t y = 0; y < 3; ++y) {
@@ -56,13 +56,13 @@ TEST(Png, FlipYReversesRows) {
 TEST(Png, ErrorsNameThePath) {
     const std::string bad = "/nonexistent/polyvox/out.png";
     try {
-        write_png_rgba8(bad, 1, 1, {1, 2, 3, 4}, false);
+        gl::write_png_rgba8(bad, 1, 1, {1, 2, 3, 4}, false);
         FAIL() << "write to a missing directory did not throw";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
     }
     try {
-        (void)read_png_rgba8(bad);
+        (void)gl::read_png_rgba8(bad);
         FAIL() << "reading a missing file did not throw";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
@@ -70,7 +70,7 @@ TEST(Png, ErrorsNameThePath) {
 }
 
 TEST(Png, RejectsWrongBufferSize) {
-    EXPECT_THROW(write_png_rgba8(temp_png("bad_size").string(), 2, 2, {0, 0, 0, 0}, false),
+    EXPECT_THROW(gl::write_png_rgba8(temp_png("bad_size").string(), 2, 2, {0, 0, 0, 0}, false),
                  std::runtime_error);
 }
 

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "polyvox/render/png_writer.h"
+#include "polyvox/gl/png_writer.h"
 
 namespace pv::render::test {
 
@@ -56,7 +56,7 @@ Comparison compare(const GpuImage& gpu, const ReferenceImage& ref, const View& v
 }
 
 void RenderTest::SetUp() {
-    gl_ = std::make_unique<HeadlessGl>();
+    gl_ = std::make_unique<gl::HeadlessGl>();
     // 2^18 nodes (12 MiB) keeps the first upload and the reference's snapshot quick.
     state_ = std::make_unique<VoxelState>(pv::test::runtime(), VoxelStateDesc{.capacity_nodes = 1u << 18, .max_svos = 8});
     executer_ = std::make_unique<ToolExecuter>(*state_);
@@ -71,7 +71,7 @@ void RenderTest::TearDown() {
 }
 
 GpuImage RenderTest::render(const FrameDesc& frame, const View& view) {
-    OffscreenTarget target(view.width, view.height);
+    gl::OffscreenTarget target(view.width, view.height);
     target.bind();
     renderer_->upload();
     renderer_->draw(view, frame);
@@ -92,8 +92,8 @@ void RenderTest::save_on_failure(const std::string& name, const GpuImage& gpu, c
             bytes[p * 4 + size_t(k)] = uint8_t(std::lround(std::clamp(ref.rgba[p][k], 0.0f, 1.0f) * 255.0f));
     // Next to the test binary, so a run from the source tree leaves nothing in it.
     const std::string base = std::filesystem::read_symlink("/proc/self/exe").parent_path().string() + "/" + name;
-    write_png_rgba8(base + "_gpu.png", gpu.width, gpu.height, gpu.rgba, true);
-    write_png_rgba8(base + "_reference.png", ref.width, ref.height, bytes, true);
+    gl::write_png_rgba8(base + "_gpu.png", gpu.width, gpu.height, gpu.rgba, true);
+    gl::write_png_rgba8(base + "_reference.png", ref.width, ref.height, bytes, true);
     std::cerr << "wrote " << base << "_gpu.png and " << base << "_reference.png\n";
 }
 

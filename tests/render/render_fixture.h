@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "polyvox/render/builtin_scenes.h"
-#include "polyvox/render/headless_gl.h"
-#include "polyvox/render/offscreen_target.h"
+#include "builtin_scenes.h"
+#include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/offscreen_target.h"
 #include "polyvox/render/reference_tracer.h"
 #include "polyvox/render/renderer.h"
 #include "support/test_runtime.h"
@@ -56,7 +56,7 @@ protected:
     // Writes both images under the build tree when a comparison fails, for a person to look at.
     void save_on_failure(const std::string& name, const GpuImage& gpu, const ReferenceImage& ref);
 
-    std::unique_ptr<HeadlessGl> gl_;
+    std::unique_ptr<gl::HeadlessGl> gl_;
     std::unique_ptr<VoxelState> state_;
     std::unique_ptr<ToolExecuter> executer_;
     std::unique_ptr<Renderer> renderer_;

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "polyvox/gpu/surface.h"
-#include "polyvox/render/gl_check.h"
-#include "polyvox/render/headless_gl.h"
-#include "polyvox/render/shader_program.h"
+#include "polyvox/gl/gl_check.h"
+#include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/shader_program.h"
 #include "polyvox/render/trace_constants.h"
 
 namespace pv::render::test {
@@ -19,14 +19,14 @@ namespace {
 const std::string kTestShaders = std::string(POLYVOX_SOURCE_DIR) + "/tests/render/shaders/";
 
 TEST(ShaderSource, CHeaderIncludesKeepOnlyObjectLikeDefines) {
-    const std::string glsl = c_header_defines(
+    const std::string glsl = gl::c_header_defines(
         "#ifndef GUARD\n#define GUARD\n#define PV_A 3u /* why */\n#define PV_F(x) (x)\n  #  define PV_B 1.0f\n"
         "typedef int pv_t;\n");
     EXPECT_EQ(glsl, "#define PV_A 3u /* why */\n#define PV_B 1.0f\n");
 }
 
 TEST(ShaderSource, ExpandsIncludesOnceWithLineDirectives) {
-    const ShaderSource s = load_shader("svo_trace.frag", "#define PV_DATA_CHUNKS 1\n");
+    const gl::ShaderSource s = gl::load_shader("svo_trace.frag", "#define PV_DATA_CHUNKS 1\n");
     EXPECT_EQ(s.text.rfind("#version 450 core\n#define PV_DATA_CHUNKS 1\n", 0), 0u);
     EXPECT_NE(s.text.find("#define PV_NODE_SIZE 48"), std::string::npos);
     EXPECT_NE(s.text.find("#define PV_LOD_SCALE"), std::string::npos);
@@ -39,12 +39,12 @@ TEST(ShaderSource, ExpandsIncludesOnceWithLineDirectives) {
 
 class ShaderGlTest : public ::testing::Test {
 protected:
-    void SetUp() override { gl_ = std::make_unique<HeadlessGl>(); }
-    std::unique_ptr<HeadlessGl> gl_;
+    void SetUp() override { gl_ = std::make_unique<gl::HeadlessGl>(); }
+    std::unique_ptr<gl::HeadlessGl> gl_;
 };
 
 TEST_F(ShaderGlTest, SurfaceDecodeAndConstantsMatchTheCHeaders) {
-    GlProgram program = build_program({{GL_COMPUTE_SHADER, load_shader_file(kTestShaders + "surface_probe.comp")}});
+    gl::GlProgram program = gl::build_program({{GL_COMPUTE_SHADER, gl::load_shader_file(kTestShaders + "surface_probe.comp")}});
     GLuint buffers[2];
     glCreateBuffers(2, buffers);
     glNamedBufferStorage(buffers[0], 65536 * 16, nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -87,9 +87,9 @@ TEST_F(ShaderGlTest, SurfaceDecodeAndConstantsMatchTheCHeaders) {
 
 TEST_F(ShaderGlTest, CompileFailureNamesTheFileAndGivesTheLog) {
     try {
-        build_program({{GL_FRAGMENT_SHADER, load_shader_file(kTestShaders + "broken.frag")}});
+        gl::build_program({{GL_FRAGMENT_SHADER, gl::load_shader_file(kTestShaders + "broken.frag")}});
         FAIL() << "broken.frag compiled";
-    } catch (const ShaderError& e) {
+    } catch (const BuildError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("broken.frag"), std::string::npos) << what;
         EXPECT_NE(what.find("undeclared_variable"), std::string::npos) << what;
@@ -100,7 +100,7 @@ TEST_F(ShaderGlTest, CompileFailureNamesTheFileAndGivesTheLog) {
 
 TEST_F(ShaderGlTest, MissingShaderFileIsNamed) {
     try {
-        load_shader("no_such_shader.frag");
+        gl::load_shader("no_such_shader.frag");
         FAIL();
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("no_such_shader.frag"), std::string::npos) << e.what();
@@ -108,29 +108,29 @@ TEST_F(ShaderGlTest, MissingShaderFileIsNamed) {
 }
 
 TEST(GlContext, MissingContextIsAClearError) {
-    { HeadlessGl gl; }  // loads GL, then releases the context: nothing is current now
+    { gl::HeadlessGl gl; }  // loads GL, then releases the context: nothing is current now
     try {
-        require_gl45_core();
+        gl::require_gl45_core();
         FAIL() << "no error without a current context";
-    } catch (const GlError& e) {
+    } catch (const gl::GlError& e) {
         EXPECT_NE(std::string(e.what()).find("no OpenGL context is current"), std::string::npos) << e.what();
     }
 }
 
 TEST(GlContext, OldOrCompatibilityContextIsAClearError) {
-    EXPECT_NE(gl45_core_problem("3.3 (Core Profile) Mesa 22.3.6", 33, true).find("OpenGL 4.5 core is required, got \"3.3"),
+    EXPECT_NE(gl::gl45_core_problem("3.3 (Core Profile) Mesa 22.3.6", 33, true).find("OpenGL 4.5 core is required, got \"3.3"),
               std::string::npos);
-    EXPECT_NE(gl45_core_problem("4.5 (Compatibility Profile)", 45, false).find("not a core profile"), std::string::npos);
-    EXPECT_EQ(gl45_core_problem("4.5 (Core Profile)", 45, true), "");
-    EXPECT_EQ(gl45_core_problem("4.6 (Core Profile)", 46, true), "");
+    EXPECT_NE(gl::gl45_core_problem("4.5 (Compatibility Profile)", 45, false).find("not a core profile"), std::string::npos);
+    EXPECT_EQ(gl::gl45_core_problem("4.5 (Core Profile)", 45, true), "");
+    EXPECT_EQ(gl::gl45_core_problem("4.6 (Core Profile)", 46, true), "");
 }
 
 TEST(GlCheck, NamesTheCallAndTheError) {
-    HeadlessGl gl;
+    gl::HeadlessGl gl;
     try {
         PV_CHECK_GL(glBindBuffer(GL_SHADER_STORAGE_BUFFER, 123456u));
         FAIL();
-    } catch (const GlError& e) {
+    } catch (const gl::GlError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("glBindBuffer(GL_SHADER_STORAGE_BUFFER, 123456u)"), std::string::npos) << what;
         EXPECT_NE(what.find("GL_INVALID_OPERATION"), std::string::npos) << what;

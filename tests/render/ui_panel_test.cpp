@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "gl_fixture.h"
-#include "polyvox/render/offscreen_target.h"
-#include "polyvox/render/png_writer.h"
+#include "polyvox/gl/offscreen_target.h"
+#include "polyvox/gl/png_writer.h"
 #include "polyvox/ui/menu_panel.h"
 #include "render_fixture.h"
 
@@ -33,7 +33,7 @@ MenuContext context() {
 void save(const std::string& name, int w, int h, const std::vector<uint8_t>& rgba) {
     if (std::getenv("PV_SAVE_RENDERS") == nullptr) return;
     const std::string dir = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
-    render::write_png_rgba8(dir + "/" + name + ".png", w, h, rgba, true);
+    gl::write_png_rgba8(dir + "/" + name + ".png", w, h, rgba, true);
 }
 
 size_t opaque_pixels(const std::vector<uint8_t>& rgba) {
@@ -182,7 +182,7 @@ struct Shot {
 class UiPanelWorld : public RenderTest {
 protected:
     Shot shoot(const render::View& view, const render::FrameDesc& frame, const PanelPose* pose) {
-        render::OffscreenTarget target(kW, kH);
+        gl::OffscreenTarget target(kW, kH);
         target.bind();
         renderer_->upload();
         renderer_->draw(view, frame);

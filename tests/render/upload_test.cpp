@@ -88,7 +88,7 @@ TEST_F(RenderTest, DefaultCapacitySpansSeveralShaderStorageBlocksWhenNeeded) {
                                     uint64_t(max_block));
     EXPECT_EQ(renderer.mirror().chunks(), std::max(expected_chunks, 1));
     const View view = look_at(s.eye, s.target, s.fovy, 48, 32);
-    OffscreenTarget target(48, 32);
+    gl::OffscreenTarget target(48, 32);
     target.bind();
     renderer.draw(view, bare_frame(s));
     const std::vector<uint8_t> rgba = target.read_rgba();

@@ -7,7 +7,7 @@
 
 #include "polyvox/voxel_state/validator.h"
 #include "polyvox/voxel_state/voxel_state.h"
-#include "polyvox/yggdrasil/cl_runtime.h"
+#include "polyvox/cl/cl_runtime.h"
 
 namespace pv::test {
 

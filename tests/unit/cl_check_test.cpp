@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "polyvox/yggdrasil/cl_check.h"
+#include "polyvox/cl/cl_check.h"
 
 namespace pv::cl {
 namespace {

@@ -22,17 +22,17 @@ struct Session {
     }
 
     // One frame with the right hand's aim pose at `tip` (the tip offset is removed) and the trigger.
-    xr::InputFrame frame(glm::vec3 tip, float trigger, bool tracked = true) const {
-        xr::InputFrame f;
+    input::InputFrame frame(glm::vec3 tip, float trigger, bool tracked = true) const {
+        input::InputFrame f;
         f.focused = true;
         f.time_ns = t;
-        xr::HandInput& h = f.hand(xr::Hand::kRight);
+        input::HandInput& h = f.hand(input::Hand::kRight);
         h.aim_valid = h.grip_valid = tracked;
         h.aim.position = h.grip.position = tip + glm::vec3(0.0f, 0.0f, context.settings.tip_offset);
         h.trigger = trigger;
         return f;
     }
-    ControlStep feed(const xr::InputFrame& f) {
+    ControlStep feed(const input::InputFrame& f) {
         ControlStep s = step(state, f, context);
         state = s.state;
         t += 11'000'000;  // 90 Hz
@@ -108,7 +108,7 @@ TEST(Controls, LosingTrackingPausesTheStrokeWithoutASegmentAcrossTheGap) {
 
 TEST(Controls, NothingIsPaintedWithoutFocusOrWithoutALayer) {
     Session s;
-    xr::InputFrame f = s.frame({0, 1, 0}, 1.0f);
+    input::InputFrame f = s.frame({0, 1, 0}, 1.0f);
     f.focused = false;
     s.feed(f);
     s.feed(f);
@@ -122,8 +122,8 @@ TEST(Controls, NothingIsPaintedWithoutFocusOrWithoutALayer) {
 
 TEST(Controls, OneGripMovesTheLayerRigidlyWithTheHand) {
     Session s;
-    xr::InputFrame f = s.frame({0, 1, 0}, 0.0f);
-    xr::HandInput& left = f.hand(xr::Hand::kLeft);
+    input::InputFrame f = s.frame({0, 1, 0}, 0.0f);
+    input::HandInput& left = f.hand(input::Hand::kLeft);
     left.grip_valid = true;
     left.grip_click = true;
     left.grip.position = {1, 1, 0};
@@ -143,17 +143,17 @@ TEST(Controls, OneGripMovesTheLayerRigidlyWithTheHand) {
 
 TEST(Controls, TwoGripsScaleAndTurnAboutTheMidpoint) {
     Session s;
-    xr::InputFrame f = s.frame({0, 1, 0}, 0.0f);
-    for (xr::Hand h : {xr::Hand::kLeft, xr::Hand::kRight}) {
+    input::InputFrame f = s.frame({0, 1, 0}, 0.0f);
+    for (input::Hand h : {input::Hand::kLeft, input::Hand::kRight}) {
         f.hand(h).grip_valid = true;
         f.hand(h).grip_click = true;
     }
-    f.hand(xr::Hand::kLeft).grip.position = {-0.5f, 1, 0};
-    f.hand(xr::Hand::kRight).grip.position = {0.5f, 1, 0};
+    f.hand(input::Hand::kLeft).grip.position = {-0.5f, 1, 0};
+    f.hand(input::Hand::kRight).grip.position = {0.5f, 1, 0};
     s.context.layer->position = {0, 1, 0};  // the corner at the midpoint
     s.feed(f);
-    f.hand(xr::Hand::kLeft).grip.position = {-1, 1, 0};
-    f.hand(xr::Hand::kRight).grip.position = {1, 1, 0};  // twice as far apart
+    f.hand(input::Hand::kLeft).grip.position = {-1, 1, 0};
+    f.hand(input::Hand::kRight).grip.position = {1, 1, 0};  // twice as far apart
     s.feed(f);
     ASSERT_EQ(s.moves.size(), 1u);
     EXPECT_NEAR(s.moves[0].voxel_size, 2.0f * s.context.layer->voxel_size, 1e-7f);

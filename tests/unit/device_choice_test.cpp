@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "polyvox/yggdrasil/cl_device.h"
+#include "polyvox/cl/cl_device.h"
 
 namespace pv::cl {
 namespace {

@@ -356,7 +356,7 @@ TEST(UiMenu, SettingsPageAsksForHandDistanceAndScale) {
     run(m, {E::kPress});
     press_key(m, "top/settings");
     focus_key(m, "settings/dominant_hand");
-    EXPECT_EQ(only<action::SetDominantHand>(m.navigate(E::kRight)).hand, xr::Hand::kLeft);
+    EXPECT_EQ(only<action::SetDominantHand>(m.navigate(E::kRight)).hand, input::Hand::kLeft);
     focus_key(m, "settings/distance");
     const std::vector<Action> a = m.navigate(E::kRight);
     EXPECT_NEAR(only<action::SetPanelDistance>(a).metres, 0.65f, 1e-5f);
@@ -392,7 +392,7 @@ TEST(UiMenu, ToastsExpireAndTheOldestGoFirst) {
 }
 
 TEST(UiMenu, PadNavigatorFiresOnEntryRepeatsAndPressesOnce) {
-    using D = xr::PadDirection;
+    using D = input::PadDirection;
     PadNavigator pad;
     EXPECT_EQ(pad.update(D::kUp, false, 0.0f), std::vector<NavEvent>{E::kUp});
     EXPECT_TRUE(pad.update(D::kUp, false, 0.3f).empty());

@@ -14,7 +14,7 @@ namespace {
 constexpr float kEps = 1e-4f;
 const glm::vec3 kUp(0.0f, 1.0f, 0.0f);
 
-xr::Pose head(glm::vec3 position, float yaw, float pitch = 0.0f) {
+input::Pose head(glm::vec3 position, float yaw, float pitch = 0.0f) {
     return {position, glm::angleAxis(yaw, kUp) * glm::angleAxis(pitch, glm::vec3(1.0f, 0.0f, 0.0f))};
 }
 
@@ -106,7 +106,7 @@ TEST(UiPlacement, SwitchingToPositionLockKeepsThePanelWhereItIs) {
 
 TEST(UiPlacement, MoveModeSetsANewRelativePosition) {
     Placement place(straight_ahead());
-    const xr::Pose h = head({0.0f, 1.6f, 0.0f}, 0.0f);
+    const input::Pose h = head({0.0f, 1.6f, 0.0f}, 0.0f);
     place.update(h);
     place.begin_move();
     EXPECT_TRUE(place.moving());
@@ -126,7 +126,7 @@ TEST(UiPlacement, MoveModeSetsANewRelativePosition) {
 
 TEST(UiPlacement, EndMoveClampsTheDistance) {
     Placement place(straight_ahead());
-    const xr::Pose h = head({0.0f, 1.6f, 0.0f}, 0.0f);
+    const input::Pose h = head({0.0f, 1.6f, 0.0f}, 0.0f);
     place.update(h);
     place.begin_move();
     place.update_move({{0.0f, 1.6f, 4.9f}, glm::quat(1, 0, 0, 0)});  // 5 m behind
@@ -155,7 +155,7 @@ TEST(UiPlacement, RayHitsThePanelInPixels) {
 TEST(UiPlacement, LaserPointerFromTheAimPose) {
     PanelPose p;
     p.centre = {0.0f, 1.5f, -1.0f};
-    xr::HandInput hand;
+    input::HandInput hand;
     hand.aim_valid = true;
     hand.aim = {{0.0f, 1.5f, 0.0f}, glm::quat(1, 0, 0, 0)};  // aim -z
     PointerInput ptr = laser_pointer(p, hand, true);

@@ -29,7 +29,7 @@ protected:
 TEST_F(UiSettings, RoundTrip) {
     PanelSettings s;
     s.rotation_lock = true;
-    s.dominant_hand = xr::Hand::kLeft;
+    s.dominant_hand = input::Hand::kLeft;
     s.direction = glm::normalize(glm::vec3(0.5f, 0.1f, -1.0f));
     s.distance = 0.9f;
     s.scale = 1.4f;
@@ -38,7 +38,7 @@ TEST_F(UiSettings, RoundTrip) {
     EXPECT_TRUE(r.found);
     EXPECT_EQ(r.error, "");
     EXPECT_EQ(r.settings.rotation_lock, true);
-    EXPECT_EQ(r.settings.dominant_hand, xr::Hand::kLeft);
+    EXPECT_EQ(r.settings.dominant_hand, input::Hand::kLeft);
     EXPECT_NEAR(r.settings.direction.x, s.direction.x, 1e-6f);
     EXPECT_NEAR(r.settings.direction.z, s.direction.z, 1e-6f);
     EXPECT_FLOAT_EQ(r.settings.distance, 0.9f);
@@ -106,8 +106,8 @@ TEST_F(UiSettings, ApplyClampsAndLeavesOtherActionsAlone) {
     EXPECT_FLOAT_EQ(s.scale, kMinPanelScale);
     EXPECT_TRUE(apply(action::SetRotationLock{true}, s));
     EXPECT_TRUE(s.rotation_lock);
-    EXPECT_TRUE(apply(action::SetDominantHand{xr::Hand::kLeft}, s));
-    EXPECT_EQ(s.dominant_hand, xr::Hand::kLeft);
+    EXPECT_TRUE(apply(action::SetDominantHand{input::Hand::kLeft}, s));
+    EXPECT_EQ(s.dominant_hand, input::Hand::kLeft);
     const PanelSettings before = s;
     EXPECT_FALSE(apply(action::Undo{}, s));
     EXPECT_FALSE(apply(action::NewLayer{0.01f, 8}, s));

@@ -1,11 +1,9 @@
-include(PolyvoxTestFallback)
-
 # Host-only tests of the XR layer: no runtime, no GL, no window. Labelled unit too, so the
 # sanitizer pass runs them.
 polyvox_add_test(NAME xr_tests LABEL xr
   SOURCES xr_check_test.cpp runtime_probe_test.cpp input_mapping_test.cpp xr_math_test.cpp bindings_test.cpp
           session_state_test.cpp input_script_test.cpp desktop_simulator_test.cpp
-  LIBS polyvox_xr polyvox_xr_session)
+  LIBS polyvox_xr)
 target_compile_definitions(xr_tests PRIVATE POLYVOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(xr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_property(TEST xr_tests APPEND PROPERTY LABELS unit)

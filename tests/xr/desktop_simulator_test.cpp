@@ -1,4 +1,4 @@
-#include "polyvox/xr/desktop_simulator.h"
+#include "polyvox/input/desktop_simulator.h"
 
 #include <gtest/gtest.h>
 
@@ -7,28 +7,28 @@
 namespace {
 
 TEST(DesktopSimulator, ForwardMovesAlongMinusZAndTheHandsFollow) {
-    pv::xr::DesktopSimulator sim;
+    pv::input::DesktopSimulator sim;
     const auto start = sim.update({}, 0.0);
-    pv::xr::DesktopControls c;
+    pv::input::DesktopControls c;
     c.forward = true;
     const auto moved = sim.update(c, 1.0);
-    EXPECT_NEAR(moved.head.position.z - start.head.position.z, -pv::xr::DesktopSimulator::kSpeed, 1e-5f);
+    EXPECT_NEAR(moved.head.position.z - start.head.position.z, -pv::input::DesktopSimulator::kSpeed, 1e-5f);
     EXPECT_NEAR(moved.head.position.x, start.head.position.x, 1e-6f);
-    const auto& r0 = start.hand(pv::xr::Hand::kRight);
-    const auto& r1 = moved.hand(pv::xr::Hand::kRight);
-    EXPECT_NEAR(r1.grip.position.z - r0.grip.position.z, -pv::xr::DesktopSimulator::kSpeed, 1e-5f);
+    const auto& r0 = start.hand(pv::input::Hand::kRight);
+    const auto& r1 = moved.hand(pv::input::Hand::kRight);
+    EXPECT_NEAR(r1.grip.position.z - r0.grip.position.z, -pv::input::DesktopSimulator::kSpeed, 1e-5f);
     EXPECT_LT(r0.grip.position.z, start.head.position.z);  // in front of the head
-    EXPECT_EQ(moved.source, pv::xr::InputSource::kDesktop);
+    EXPECT_EQ(moved.source, pv::input::InputSource::kDesktop);
     EXPECT_TRUE(moved.focused && moved.head_valid && r1.grip_valid && r1.aim_valid);
 }
 
 TEST(DesktopSimulator, RightDragTurnsTheHead) {
-    pv::xr::DesktopSimulator sim;
-    pv::xr::DesktopControls c;
+    pv::input::DesktopSimulator sim;
+    pv::input::DesktopControls c;
     c.look = true;
     c.cursor_x = 100;
     sim.update(c, 0.01);
-    c.cursor_x = 100 - 0.5 * 3.14159265 / pv::xr::DesktopSimulator::kLookPerPixel;  // drag left 90 degrees
+    c.cursor_x = 100 - 0.5 * 3.14159265 / pv::input::DesktopSimulator::kLookPerPixel;  // drag left 90 degrees
     const auto f = sim.update(c, 0.01);
     const glm::vec3 forward = f.head.orientation * glm::vec3(0, 0, -1);
     EXPECT_NEAR(forward.x, -1.0f, 1e-3f);  // now looking along -x
@@ -40,28 +40,28 @@ TEST(DesktopSimulator, RightDragTurnsTheHead) {
 }
 
 TEST(DesktopSimulator, ButtonsDriveTheRightController) {
-    pv::xr::DesktopSimulator sim;
-    pv::xr::DesktopControls c;
+    pv::input::DesktopSimulator sim;
+    pv::input::DesktopControls c;
     c.trigger = true;
     c.pad_up = true;
     c.pad_right = true;
     c.grip = true;
     c.menu = true;
     const auto f = sim.update(c, 0.016);
-    const auto& r = f.hand(pv::xr::Hand::kRight);
+    const auto& r = f.hand(pv::input::Hand::kRight);
     EXPECT_FLOAT_EQ(r.trigger, 1.0f);
     EXPECT_NEAR(r.trackpad.x, 0.7071068f, 1e-6f);
     EXPECT_NEAR(r.trackpad.y, 0.7071068f, 1e-6f);
     EXPECT_TRUE(r.trackpad_touch);
     EXPECT_FALSE(r.trackpad_click);
     EXPECT_TRUE(r.grip_click && r.menu_click);
-    EXPECT_FLOAT_EQ(f.hand(pv::xr::Hand::kLeft).trigger, 0.0f);
+    EXPECT_FLOAT_EQ(f.hand(pv::input::Hand::kLeft).trigger, 0.0f);
 }
 
 TEST(RemotePacket, CarriesTheScriptedStateInMonadosLayout) {
-    pv::xr::InputFrame f;
+    pv::input::InputFrame f;
     f.head.position = {0.1f, 1.5f, -0.2f};
-    auto& right = f.hand(pv::xr::Hand::kRight);
+    auto& right = f.hand(pv::input::Hand::kRight);
     right.grip_valid = true;
     right.grip.position = {0.3f, 1.1f, -0.4f};
     right.trigger = 0.8f;

@@ -16,15 +16,15 @@
 #include <string>
 #include <vector>
 
-#include "polyvox/render/png_writer.h"
-#include "polyvox/xr/input_script.h"
+#include "polyvox/gl/png_writer.h"
+#include "polyvox/input/input_script.h"
 #include "polyvox/xr/xr_math.h"
 
 namespace {
 
-using pv::xr::HandInput;
-using pv::xr::InputFrame;
-using pv::xr::Pose;
+using pv::input::HandInput;
+using pv::input::InputFrame;
+using pv::input::Pose;
 
 constexpr float kPositionTolerance = 0.005f;  // metres
 constexpr float kAngleTolerance = 1.0f;       // degrees
@@ -36,7 +36,7 @@ float angle_degrees(const glm::quat& a, const glm::quat& b) {
 }
 
 // Empty when `got` matches `want`, else what differs first.
-std::string pose_mismatch(const Pose& want, const Pose& got, const char* what) {
+std::string pose_mismatch(const pv::input::Pose& want, const pv::input::Pose& got, const char* what) {
     const float dp = glm::distance(want.position, got.position);
     if (dp > kPositionTolerance)
         return std::string(what) + " position off by " + std::to_string(dp * 1000) + " mm";
@@ -46,7 +46,7 @@ std::string pose_mismatch(const Pose& want, const Pose& got, const char* what) {
     return "";
 }
 
-std::string hand_mismatch(const HandInput& want, const HandInput& got, const std::string& hand) {
+std::string hand_mismatch(const pv::input::HandInput& want, const pv::input::HandInput& got, const std::string& hand) {
     if (!got.grip_valid) return hand + " grip not valid";
     if (auto m = pose_mismatch(want.grip, got.grip, (hand + " grip").c_str()); !m.empty()) return m;
     if (std::fabs(want.trigger - got.trigger) > kValueTolerance)
@@ -63,7 +63,7 @@ std::string hand_mismatch(const HandInput& want, const HandInput& got, const std
 
 // What differs between the scripted state and a logged frame: head, left and right judged apart, so
 // the nearest frame can be reported by how few parts differ.
-std::vector<std::string> frame_mismatches(const InputFrame& want, const InputFrame& got) {
+std::vector<std::string> frame_mismatches(const pv::input::InputFrame& want, const pv::input::InputFrame& got) {
     if (!got.focused) return {"not focused"};
     std::vector<std::string> out;
     if (!got.head_valid)
@@ -104,9 +104,9 @@ bool check_eyes(const std::string& prefix) {
     bool ok = true;
     for (int e = 0; e < 2; ++e) {
         const std::string path = prefix + (e == 0 ? "-left.png" : "-right.png");
-        pv::render::PngImage image;
+        pv::gl::PngImage image;
         try {
-            image = pv::render::read_png_rgba8(path);
+            image = pv::gl::read_png_rgba8(path);
         } catch (const std::exception& ex) {
             std::cout << "FAIL " << ex.what() << '\n';
             return false;
@@ -149,8 +149,8 @@ int main(int argc, char** argv) {
         }
     bool ok = check_log(args["--app-log"]);
     try {
-        const auto timeline = pv::xr::InputTimeline::load(args["--timeline"]);
-        const auto log = pv::xr::load_input_log(args["--input-log"]);
+        const auto timeline = pv::input::InputTimeline::load(args["--timeline"]);
+        const auto log = pv::input::load_input_log(args["--input-log"]);
         size_t focused = 0;
         for (const auto& e : log) focused += e.frame.focused;
         std::cout << "input log: " << log.size() << " frames, " << focused << " focused\n";

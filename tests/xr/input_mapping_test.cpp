@@ -1,4 +1,4 @@
-#include "polyvox/xr/input_mapping.h"
+#include "polyvox/input/input_mapping.h"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 
 namespace {
 
-using pv::xr::PadDirection;
-using pv::xr::StrokeEvent;
+using pv::input::PadDirection;
+using pv::input::StrokeEvent;
 
 TEST(TriggerButton, PressesAtThePressThresholdAndReleasesOnlyBelowRelease) {
-    pv::xr::TriggerButton t;  // 0.55 / 0.35
+    pv::input::TriggerButton t;  // 0.55 / 0.35
     EXPECT_FALSE(t.update(0.0f));
     EXPECT_FALSE(t.update(0.54f));
     EXPECT_TRUE(t.update(0.55f));
@@ -24,7 +24,7 @@ TEST(TriggerButton, PressesAtThePressThresholdAndReleasesOnlyBelowRelease) {
 }
 
 TEST(TriggerButton, NoisyValueAroundPressDoesNotChatter) {
-    pv::xr::TriggerButton t;
+    pv::input::TriggerButton t;
     int changes = 0;
     bool last = false;
     for (int i = 0; i < 100; ++i) {
@@ -37,7 +37,7 @@ TEST(TriggerButton, NoisyValueAroundPressDoesNotChatter) {
 }
 
 TEST(TriggerButton, CustomThresholds) {
-    pv::xr::TriggerButton t({.press = 0.8f, .release = 0.2f});
+    pv::input::TriggerButton t({.press = 0.8f, .release = 0.2f});
     EXPECT_FALSE(t.update(0.7f));
     EXPECT_TRUE(t.update(0.8f));
     EXPECT_TRUE(t.update(0.25f));
@@ -45,53 +45,53 @@ TEST(TriggerButton, CustomThresholds) {
 }
 
 TEST(PadDirection, MapsTheFourAxesCentreAndUntouched) {
-    EXPECT_EQ(pv::xr::pad_direction({0.0f, 0.9f}, true), PadDirection::kUp);
-    EXPECT_EQ(pv::xr::pad_direction({0.0f, -0.9f}, true), PadDirection::kDown);
-    EXPECT_EQ(pv::xr::pad_direction({-0.9f, 0.1f}, true), PadDirection::kLeft);
-    EXPECT_EQ(pv::xr::pad_direction({0.9f, -0.2f}, true), PadDirection::kRight);
-    EXPECT_EQ(pv::xr::pad_direction({0.1f, 0.1f}, true), PadDirection::kCentre);
-    EXPECT_EQ(pv::xr::pad_direction({0.9f, 0.0f}, false), PadDirection::kNone);
+    EXPECT_EQ(pv::input::pad_direction({0.0f, 0.9f}, true), pv::input::PadDirection::kUp);
+    EXPECT_EQ(pv::input::pad_direction({0.0f, -0.9f}, true), pv::input::PadDirection::kDown);
+    EXPECT_EQ(pv::input::pad_direction({-0.9f, 0.1f}, true), pv::input::PadDirection::kLeft);
+    EXPECT_EQ(pv::input::pad_direction({0.9f, -0.2f}, true), pv::input::PadDirection::kRight);
+    EXPECT_EQ(pv::input::pad_direction({0.1f, 0.1f}, true), pv::input::PadDirection::kCentre);
+    EXPECT_EQ(pv::input::pad_direction({0.9f, 0.0f}, false), pv::input::PadDirection::kNone);
     // Diagonals go to the larger component; exact ties to up/down.
-    EXPECT_EQ(pv::xr::pad_direction({0.6f, 0.5f}, true), PadDirection::kRight);
-    EXPECT_EQ(pv::xr::pad_direction({0.5f, 0.5f}, true), PadDirection::kUp);
-    EXPECT_EQ(pv::xr::pad_direction({0.5f, 0.0f}, true, 0.6f), PadDirection::kCentre);
-    EXPECT_EQ(pv::xr::pad_direction({NAN, 0.0f}, true), PadDirection::kCentre);
+    EXPECT_EQ(pv::input::pad_direction({0.6f, 0.5f}, true), pv::input::PadDirection::kRight);
+    EXPECT_EQ(pv::input::pad_direction({0.5f, 0.5f}, true), pv::input::PadDirection::kUp);
+    EXPECT_EQ(pv::input::pad_direction({0.5f, 0.0f}, true, 0.6f), pv::input::PadDirection::kCentre);
+    EXPECT_EQ(pv::input::pad_direction({NAN, 0.0f}, true), pv::input::PadDirection::kCentre);
 }
 
 TEST(StrokeGate, TrackingLossPausesInsteadOfPainting) {
-    pv::xr::StrokeGate g;
+    pv::input::StrokeGate g;
     const std::vector<std::pair<bool, bool>> in = {{false, true}, {true, true}, {true, true}, {true, false},
                                                    {true, false}, {true, true}, {false, true}};
-    const std::vector<StrokeEvent> want = {StrokeEvent::kIdle,  StrokeEvent::kBegin,  StrokeEvent::kContinue,
-                                           StrokeEvent::kPause, StrokeEvent::kPaused, StrokeEvent::kResume,
-                                           StrokeEvent::kEnd};
+    const std::vector<pv::input::StrokeEvent> want = {pv::input::StrokeEvent::kIdle,  pv::input::StrokeEvent::kBegin,  pv::input::StrokeEvent::kContinue,
+                                           pv::input::StrokeEvent::kPause, pv::input::StrokeEvent::kPaused, pv::input::StrokeEvent::kResume,
+                                           pv::input::StrokeEvent::kEnd};
     for (size_t i = 0; i < in.size(); ++i)
         EXPECT_EQ(g.update(in[i].first, in[i].second), want[i])
             << "step " << i << " got " << to_string(g.update(in[i].first, in[i].second));
 }
 
 TEST(StrokeGate, NoStrokeBeginsWhileUntracked) {
-    pv::xr::StrokeGate g;
-    EXPECT_EQ(g.update(true, false), StrokeEvent::kIdle);
-    EXPECT_EQ(g.update(true, false), StrokeEvent::kIdle);
-    EXPECT_EQ(g.update(true, true), StrokeEvent::kBegin);
+    pv::input::StrokeGate g;
+    EXPECT_EQ(g.update(true, false), pv::input::StrokeEvent::kIdle);
+    EXPECT_EQ(g.update(true, false), pv::input::StrokeEvent::kIdle);
+    EXPECT_EQ(g.update(true, true), pv::input::StrokeEvent::kBegin);
     EXPECT_TRUE(g.painting());
-    EXPECT_EQ(g.update(true, false), StrokeEvent::kPause);
+    EXPECT_EQ(g.update(true, false), pv::input::StrokeEvent::kPause);
     EXPECT_FALSE(g.painting());
-    EXPECT_EQ(g.update(false, false), StrokeEvent::kEnd);
+    EXPECT_EQ(g.update(false, false), pv::input::StrokeEvent::kEnd);
 }
 
 TEST(HandMapping, UnfocusedInputReadsAsReleased) {
-    pv::xr::HandMapping m;
-    pv::xr::HandInput hand;
+    pv::input::HandMapping m;
+    pv::input::HandInput hand;
     hand.grip_valid = true;
     hand.trigger = 1.0f;
     hand.trackpad = {0.0f, 1.0f};
     hand.trackpad_touch = true;
-    EXPECT_EQ(m.update(hand, true), StrokeEvent::kBegin);
-    EXPECT_EQ(m.pad, PadDirection::kUp);
-    EXPECT_EQ(m.update(hand, false), StrokeEvent::kEnd);
-    EXPECT_EQ(m.pad, PadDirection::kNone);
+    EXPECT_EQ(m.update(hand, true), pv::input::StrokeEvent::kBegin);
+    EXPECT_EQ(m.pad, pv::input::PadDirection::kUp);
+    EXPECT_EQ(m.update(hand, false), pv::input::StrokeEvent::kEnd);
+    EXPECT_EQ(m.pad, pv::input::PadDirection::kNone);
 }
 
 }  // namespace

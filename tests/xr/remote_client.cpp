@@ -18,7 +18,7 @@
 #include <string>
 #include <thread>
 
-#include "polyvox/xr/input_script.h"
+#include "polyvox/input/input_script.h"
 #include "remote_packet.h"
 
 namespace {
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
         }
     }
     try {
-        const pv::xr::InputTimeline timeline = pv::xr::InputTimeline::load(argv[1]);
+        const pv::input::InputTimeline timeline = pv::input::InputTimeline::load(argv[1]);
         if (period <= 0.0) period = timeline.duration() + 1.0;
         const int fd = connect_with_retry(port, 30.0);
         if (fd < 0) {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "polyvox/xr/input_frame.h"
+#include "polyvox/input/input_frame.h"
 
 namespace pv::xr::remote {
 
@@ -49,7 +49,7 @@ static_assert(offsetof(Packet, centre) == 104);
 static_assert(offsetof(Packet, left) == 136);
 static_assert(sizeof(Packet) == 376);
 
-inline PoseData pose_data(const Pose& p) {
+inline PoseData pose_data(const pv::input::Pose& p) {
     return {{p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w},
             {p.position.x, p.position.y, p.position.z}};
 }
@@ -57,14 +57,14 @@ inline PoseData pose_data(const Pose& p) {
 // The scripted state on top of `base` (the service's own packet: keeps its field of view).
 // The remote controllers offer the Valve Index profile, so PolyVox's Index bindings apply: the
 // trackpad click is the pad's force, the menu is B, the grip is the squeeze value.
-inline Packet packet_for(const InputFrame& f, const Packet& base) {
+inline Packet packet_for(const pv::input::InputFrame& f, const Packet& base) {
     Packet out = base;
     std::memcpy(&out.header, "mndrmt3", 8);
     out.centre = pose_data(f.head);
     out.per_view_valid = 0;
     ControllerData* hands[2] = {&out.left, &out.right};
-    for (int h = 0; h < kHandCount; ++h) {
-        const HandInput& in = f.hands[h];
+    for (int h = 0; h < pv::input::kHandCount; ++h) {
+        const pv::input::HandInput& in = f.hands[h];
         ControllerData& c = *hands[h];
         c = ControllerData{};
         c.pose = pose_data(in.grip);

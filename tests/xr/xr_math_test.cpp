@@ -26,7 +26,7 @@ TEST(XrMath, StagePosesAreWorldPoses) {
     XrPosef p{};
     p.orientation = {0.0f, 0.0f, 0.0f, 1.0f};
     p.position = {0.1f, 1.5f, -0.3f};
-    const pv::xr::Pose w = pv::xr::to_world(pv::xr::world_from_space(true, 1.6f), p);
+    const pv::input::Pose w = pv::xr::to_world(pv::xr::world_from_space(true, 1.6f), p);
     expect_near(w.position, {0.1f, 1.5f, -0.3f});
 }
 
@@ -34,21 +34,21 @@ TEST(XrMath, LocalSpaceIsLiftedByTheFloorOffset) {
     XrPosef p{};
     p.orientation = {0.0f, 0.0f, 0.0f, 1.0f};
     p.position = {0.0f, 0.0f, 0.0f};  // LOCAL's origin: where the head started
-    const pv::xr::Pose w = pv::xr::to_world(pv::xr::world_from_space(false, 1.6f), p);
+    const pv::input::Pose w = pv::xr::to_world(pv::xr::world_from_space(false, 1.6f), p);
     expect_near(w.position, {0.0f, 1.6f, 0.0f});
 }
 
 TEST(XrMath, ZeroQuaternionBecomesIdentityNotNaN) {
     XrPosef p{};  // all zero, as an untracked location may be
-    const pv::xr::Pose w = pv::xr::to_world(glm::mat4(1.0f), p);
+    const pv::input::Pose w = pv::xr::to_world(glm::mat4(1.0f), p);
     EXPECT_FLOAT_EQ(w.orientation.w, 1.0f);
 }
 
 TEST(XrMath, RoundTripThroughXrPose) {
-    pv::xr::Pose a;
+    pv::input::Pose a;
     a.position = {1.0f, 2.0f, 3.0f};
     a.orientation = glm::normalize(glm::quat(0.9f, 0.1f, 0.3f, -0.2f));
-    const pv::xr::Pose b = pv::xr::to_world(glm::mat4(1.0f), pv::xr::to_xr(a));
+    const pv::input::Pose b = pv::xr::to_world(glm::mat4(1.0f), pv::xr::to_xr(a));
     expect_near(b.position, a.position);
     EXPECT_NEAR(std::fabs(glm::dot(a.orientation, b.orientation)), 1.0f, 1e-6f);
 }

@@ -16,13 +16,13 @@
 #include <vector>
 
 #include "polyvox/interchange/commands.h"
-#include "polyvox/xr/input_frame.h"
-#include "polyvox/xr/input_mapping.h"
+#include "polyvox/input/input_frame.h"
+#include "polyvox/input/input_mapping.h"
 
 namespace pv::interchange {
 
 struct ControlSettings {
-    xr::Hand painting_hand = xr::Hand::kRight;
+    input::Hand painting_hand = input::Hand::kRight;
     // The stroke's weight for a trigger value (the brush's weight response); default: the value.
     float (*trigger_to_weight)(float trigger, const void* user) = nullptr;
     const void* weight_user = nullptr;
@@ -37,15 +37,15 @@ struct ControlContext {
 };
 
 struct ControlState {
-    std::array<xr::HandMapping, xr::kHandCount> hands{};
+    std::array<input::HandMapping, input::kHandCount> hands{};
     // The open stroke.
     bool stroke_open = false;
     glm::vec3 last_tip{0.0f};
     glm::quat last_orientation{1.0f, 0.0f, 0.0f, 0.0f};
     int64_t last_time_ns = 0;
     // The grab: which hands hold grip, and where they and the layer were when it (re)started.
-    std::array<bool, xr::kHandCount> gripping{};
-    std::array<xr::Pose, xr::kHandCount> grab_hand{};
+    std::array<bool, input::kHandCount> gripping{};
+    std::array<input::Pose, input::kHandCount> grab_hand{};
     Layer grab_layer;
 };
 
@@ -55,10 +55,10 @@ struct ControlStep {
     bool stroke_began = false;  // for a haptic pulse
 };
 
-ControlStep step(ControlState state, const xr::InputFrame& input, const ControlContext& context);
+ControlStep step(ControlState state, const input::InputFrame& input, const ControlContext& context);
 
 // The brush tip's pose for a hand: ahead of the aim pose (the grip pose when aim is not tracked).
-xr::Pose tip_pose(const xr::HandInput& hand, float tip_offset);
+input::Pose tip_pose(const input::HandInput& hand, float tip_offset);
 
 // Splits a segment into equal pieces no longer than `max_length`, orientations slerped from
 // `from` to the segment's own; the first piece keeps the phase, the others are MIDDLE.

@@ -27,21 +27,21 @@ class MainLoop {
 
     // Runs the controls on this frame's input, then every command they (and `extra`, e.g. the
     // menu's actions) produced, in order.
-    FrameReport step(const xr::InputFrame& input, const std::vector<Command>& extra = {});
+    FrameReport step(const input::InputFrame& input, const std::vector<Command>& extra = {});
 
     // Where each hand's brush tip is now (for the preview), when tracked.
-    std::optional<xr::Pose> tip(xr::Hand hand) const;
+    std::optional<input::Pose> tip(input::Hand hand) const;
     const ControlSettings& settings() const { return settings_; }
     void set_settings(const ControlSettings& s) { settings_ = s; }
     Engine& engine() { return engine_; }
 
   private:
-    ControlStep step_controls(const xr::InputFrame& input, const ControlContext& context);
+    ControlStep step_controls(const input::InputFrame& input, const ControlContext& context);
 
     Engine& engine_;
     ControlSettings settings_;
     ControlState state_;
-    xr::InputFrame last_input_;
+    input::InputFrame last_input_;
 };
 
 }  // namespace pv::interchange

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "polyvox/render/gl_handle.h"
+#include "polyvox/gl/gl_handle.h"
 #include "polyvox/voxel_state/voxel_state.h"
-#include "polyvox/yggdrasil/cl_device.h"
+#include "polyvox/cl/cl_device.h"
 
 namespace pv::render {
 
@@ -60,8 +60,8 @@ private:
     void reallocate(uint32_t capacity);
     void copy(VoxelState& state, const std::vector<NodeRange>& ranges);
 
-    GlBuffer nodes_;
-    GlBuffer heads_;
+    gl::GlBuffer nodes_;
+    gl::GlBuffer heads_;
     uint32_t capacity_ = 0;
     uint32_t max_svos_ = 0;
     uint32_t chunk_nodes_ = 0;  // nodes per SSBO binding range

@@ -1,7 +1,7 @@
 // renderer.h — the Renderer (design document 4.2.5): every SVO cone-traced per eye from the SSBO
 // copy of the Data Buffer, then the floor grid, the selected SVO's outline and the brush previews.
 //
-// Use on the thread whose GL 4.5 context (HeadlessGl or WindowGl) is current:
+// Use on the thread whose GL 4.5 context (gl::HeadlessGl or gl::WindowGl) is current:
 //     Renderer r(state);
 //     per frame: r.upload(); for each eye: r.draw(eye_view, frame); r.end_frame();
 #pragma once
@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "polyvox/render/gl_handle.h"
+#include "polyvox/gl/gl_handle.h"
 #include "polyvox/render/node_mirror.h"
 #include "polyvox/render/svo_draw.h"
 #include "polyvox/render/view.h"
@@ -28,7 +28,7 @@ struct TraceCounters {
 
 class Renderer {
 public:
-    // Throws GlError when no GL 4.5 core context is current and ShaderError when a shader of
+    // Throws gl::GlError when no GL 4.5 core context is current and BuildError when a shader of
     // shaders/ does not build.
     explicit Renderer(VoxelState& state);
     ~Renderer();
@@ -63,18 +63,18 @@ private:
     VoxelState& state_;
     NodeMirror mirror_;
     DataPathChoice data_path_;
-    GlProgram trace_;
+    gl::GlProgram trace_;
     int trace_chunks_ = 0;
-    GlProgram overlay_;
-    GlProgram grid_;
-    GlVertexArray proxy_vao_;
-    GlBuffer proxy_vbo_;
+    gl::GlProgram overlay_;
+    gl::GlProgram grid_;
+    gl::GlVertexArray proxy_vao_;
+    gl::GlBuffer proxy_vbo_;
     size_t proxy_capacity_ = 0;
-    GlVertexArray mesh_vao_;
-    GlBuffer mesh_vbo_;
+    gl::GlVertexArray mesh_vao_;
+    gl::GlBuffer mesh_vbo_;
     GLint sphere_first_ = 0, sphere_count_ = 0, box_first_ = 0, box_count_ = 0, edges_first_ = 0, edges_count_ = 0;
-    GlVertexArray empty_vao_;
-    GlBuffer counters_;
+    gl::GlVertexArray empty_vao_;
+    gl::GlBuffer counters_;
     bool counting_ = false;
     std::vector<ProxyVertex> proxy_;
 };

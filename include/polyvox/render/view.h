@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "polyvox/gl/eye_view.h"
 #include "polyvox/gpu/stroke.h"
 #include "polyvox/voxel_state/voxel_state.h"
 
@@ -36,14 +37,8 @@ struct BrushPreview {
     glm::vec4 colour{1.0f};                         // the brush colour (alpha is ignored)
 };
 
-// One eye: a GL-convention view and perspective projection (glm::perspective or an OpenXR
-// frustum; any far plane, including infinite) drawn into a viewport of the bound framebuffer.
-struct View {
-    glm::mat4 view{1.0f};        // T_eye_world
-    glm::mat4 projection{1.0f};  // clip from eye
-    int x = 0, y = 0;            // viewport origin, pixels
-    int width = 0, height = 0;   // viewport size, pixels
-};
+// One eye (gl/eye_view.h): the renderer draws what a View sees.
+using View = gl::EyeView;
 
 // A view looking from `eye` at `target` with vertical field of view `fovy` (radians).
 View look_at(glm::vec3 eye, glm::vec3 target, float fovy, int width, int height, float near = 0.05f,

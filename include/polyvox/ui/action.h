@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "polyvox/xr/input_frame.h"
+#include "polyvox/input/input_frame.h"
 
 namespace pv::ui {
 
@@ -53,7 +53,7 @@ struct SetLayerVoxelSize { LayerId layer; float voxel_size; };  // metres per le
 struct SetLayerDepth { LayerId layer; int depth; };             // only when MenuContext::backends.layer_depth
 struct SetRotationLock { bool on; };            // ui::apply() handles it
 struct MovePanel {};                            // start the move mode: Placement::begin_move()
-struct SetDominantHand { xr::Hand hand; };      // ui::apply() handles it
+struct SetDominantHand { input::Hand hand; };      // ui::apply() handles it
 struct SetPanelDistance { float metres; };      // ui::apply() handles it
 struct SetPanelScale { float scale; };          // ui::apply() handles it
 struct Undo {};                                 // issue 9

@@ -20,8 +20,7 @@
 
 #include "polyvox/ui/action.h"
 #include "polyvox/ui/settings.h"
-#include "polyvox/xr/input_frame.h"
-#include "polyvox/yggdrasil/memory_report.h"
+#include "polyvox/input/input_frame.h"
 
 namespace pv::ui {
 
@@ -44,12 +43,25 @@ struct Backends {
 };
 
 // Everything the menu shows, as the engine says it is this frame.
+// What the Memory page shows: the Memory Manager's report as the session copies it in, so the
+// menu does not depend on Yggdrasil.
+enum class MemoryLevel { kOk, kLow, kCritical };
+struct MemoryStatus {
+    uint64_t capacity_bytes = 0;  // the Data Buffer
+    uint64_t used_bytes = 0;
+    uint32_t heap_sets = 0;
+    uint32_t min_set_length = 0;  // free nodes in the shortest and longest heap set
+    uint32_t max_set_length = 0;
+    MemoryLevel level = MemoryLevel::kOk;
+    bool needs_balancing = false;
+};
+
 struct MenuContext {
     std::vector<std::string> tools;  // list_tools() names, sorted
     std::string tool;                // the current tool
     std::vector<LayerInfo> layers;
     std::optional<LayerId> selected;
-    MemoryReport memory;
+    MemoryStatus memory;
     // The undo history: what it holds and its bound (docs/history.md).
     uint64_t history_bytes = 0;
     uint64_t history_max_bytes = 0;
@@ -198,16 +210,16 @@ private:
 
 // Trackpad to NavEvents: a direction fires when the thumb enters it and repeats while held
 // (after `repeat_delay_s`, every `repeat_interval_s`); a click fires kPress once.
-// `direction` is xr::HandMapping::pad (kNone/kCentre fire nothing).
+// `direction` is input::HandMapping::pad (kNone/kCentre fire nothing).
 class PadNavigator {
 public:
     float repeat_delay_s = 0.45f;
     float repeat_interval_s = 0.15f;
 
-    std::vector<NavEvent> update(xr::PadDirection direction, bool click, float dt_s);
+    std::vector<NavEvent> update(input::PadDirection direction, bool click, float dt_s);
 
 private:
-    xr::PadDirection held_ = xr::PadDirection::kNone;
+    input::PadDirection held_ = input::PadDirection::kNone;
     float held_s_ = 0.0f;
     float next_repeat_s_ = 0.0f;
     bool clicked_ = false;

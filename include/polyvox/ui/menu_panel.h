@@ -17,8 +17,8 @@
 #include <memory>
 #include <vector>
 
-#include "polyvox/render/gl_handle.h"
-#include "polyvox/render/view.h"
+#include "polyvox/gl/gl_handle.h"
+#include "polyvox/gl/eye_view.h"
 #include "polyvox/ui/menu.h"
 #include "polyvox/ui/placement.h"
 
@@ -34,7 +34,7 @@ struct MenuPanelDesc {
 
 class MenuPanel {
 public:
-    // Throws render::GlError without a current GL 4.5 core context, render::ShaderError when the
+    // Throws gl::GlError without a current GL 4.5 core context, BuildError when the
     // quad's shader does not build.
     explicit MenuPanel(const MenuPanelDesc& desc = {});
     ~MenuPanel();
@@ -49,7 +49,7 @@ public:
     // Draws the texture as the panel at `pose` into the bound framebuffer's `view` viewport: depth
     // test LESS and depth write on, premultiplied blending; fully transparent texels are discarded
     // (no depth), and the back face shows as a dark plate. Restores the GL state it changes.
-    void draw_in_world(const render::View& view, const PanelPose& pose) const;
+    void draw_in_world(const gl::EyeView& view, const PanelPose& pose) const;
 
     // Desktop mode: draws the menu into the bound framebuffer (width x height pixels, the mouse in
     // its pixels, y down) in a panel-sized window at the top-left.
@@ -69,10 +69,10 @@ private:
 
     int width_, height_;
     ImGuiContext* imgui_ = nullptr;
-    render::GlTexture colour_;
-    render::GlFramebuffer fbo_;
-    render::GlProgram quad_;
-    render::GlVertexArray vao_;
+    gl::GlTexture colour_;
+    gl::GlFramebuffer fbo_;
+    gl::GlProgram quad_;
+    gl::GlVertexArray vao_;
     GLint clip_from_panel_ = -1;
     std::vector<glm::vec4> rects_;
     int last_focus_ = -1;

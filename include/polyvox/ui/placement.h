@@ -16,7 +16,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "polyvox/ui/settings.h"
-#include "polyvox/xr/input_frame.h"
+#include "polyvox/input/input_frame.h"
 
 namespace pv::ui {
 
@@ -39,7 +39,7 @@ public:
 
     // The pose for this frame's head. The first call after construction, a settings change of the
     // lock, or end_move() takes the head's yaw as the new reference.
-    PanelPose update(const xr::Pose& head);
+    PanelPose update(const input::Pose& head);
 
     // Adopts new settings (the lock, distance, scale or direction changed). Switching to position
     // lock re-takes the reference yaw at the next update, so the panel stays where the head sees it.
@@ -50,16 +50,16 @@ public:
     // facing the head.
     void begin_move();
     bool moving() const { return moving_; }
-    void update_move(const xr::Pose& hand);
+    void update_move(const input::Pose& hand);
     // Fixes the offset from the head to where the panel is now (direction and clamped distance go
     // into settings(), for the caller to save).
-    void end_move(const xr::Pose& head);
+    void end_move(const input::Pose& head);
     void cancel_move() { moving_ = false; }
 
     const PanelPose& pose() const { return pose_; }
 
 private:
-    glm::quat reference(const xr::Pose& head) const;  // the frame the offset is in
+    glm::quat reference(const input::Pose& head) const;  // the frame the offset is in
     PanelPose facing(glm::vec3 centre, glm::vec3 head) const;
 
     PanelSettings settings_;
@@ -81,7 +81,7 @@ std::optional<PanelHit> intersect_panel(const PanelPose& panel, glm::vec3 origin
                                         glm::ivec2 pixels = {kPanelPixelsX, kPanelPixelsY});
 
 // The laser from a hand's aim pose: along the aim's -z (OpenXR's pointing ray).
-std::optional<PanelHit> laser_hit(const PanelPose& panel, const xr::Pose& aim,
+std::optional<PanelHit> laser_hit(const PanelPose& panel, const input::Pose& aim,
                                   glm::ivec2 pixels = {kPanelPixelsX, kPanelPixelsY});
 
 // The pointer the ImGui layer feeds to the panel: the laser's hit (or, in desktop mode, the mouse)
@@ -94,7 +94,7 @@ struct PointerInput {
 };
 
 // The laser pointer of one hand: its aim ray against the panel, the trigger as the button.
-PointerInput laser_pointer(const PanelPose& panel, const xr::HandInput& hand, bool trigger_pressed,
+PointerInput laser_pointer(const PanelPose& panel, const input::HandInput& hand, bool trigger_pressed,
                            glm::ivec2 pixels = {kPanelPixelsX, kPanelPixelsY});
 
 }  // namespace pv::ui

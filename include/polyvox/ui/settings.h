@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "polyvox/ui/action.h"
-#include "polyvox/xr/input_frame.h"
+#include "polyvox/input/input_frame.h"
 
 namespace pv::ui {
 
@@ -17,7 +17,7 @@ inline constexpr float kMinPanelScale = 0.5f, kMaxPanelScale = 2.0f;
 
 struct PanelSettings {
     bool rotation_lock = false;  // false: position lock (the default, design 4.4)
-    xr::Hand dominant_hand = xr::Hand::kRight;
+    input::Hand dominant_hand = input::Hand::kRight;
     // Where the panel's centre sits relative to the head: a unit direction in the reference frame
     // (position lock: the yaw-only frame taken when the panel was placed; rotation lock: the head's
     // own frame), x right, y up, -z forward; times `distance` metres.

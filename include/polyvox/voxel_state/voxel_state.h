@@ -7,7 +7,7 @@
 
 #include "polyvox/gpu/node_layout.h"
 #include "polyvox/voxel_state/node_range.h"
-#include "polyvox/yggdrasil/cl_runtime.h"
+#include "polyvox/cl/cl_runtime.h"
 
 namespace pv {
 

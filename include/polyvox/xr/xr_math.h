@@ -12,17 +12,16 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "polyvox/xr/input_frame.h"
+#include "polyvox/input/input_frame.h"
 
 namespace pv::xr {
 
 glm::quat to_glm(const XrQuaternionf& q);
 glm::vec3 to_glm(const XrVector3f& v);
-XrPosef to_xr(const Pose& pose);
+XrPosef to_xr(const input::Pose& pose);
 
 // T_world_x from the space-relative XrPosef T_space_x.
-Pose to_world(const glm::mat4& T_world_space, const XrPosef& T_space_x);
-glm::mat4 to_matrix(const Pose& pose);
+input::Pose to_world(const glm::mat4& T_world_space, const XrPosef& T_space_x);
 
 // T_world_space for the reference space the session got: identity for STAGE; for LOCAL (origin at
 // the head's starting position) a lift of `floor_offset` metres so the floor lands at y = 0.

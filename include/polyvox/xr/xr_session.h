@@ -1,9 +1,10 @@
 // xr_session.h — PolyVox on an OpenXR runtime: instance (XR_KHR_opengl_enable), HMD system, stereo
 // views, session, STAGE (or LOCAL) space, per-eye colour and depth swapchains, the action set, and
 // the frame loop. Shaped like hello_xr: the app creates it from a GLX context, then per iteration
-// calls poll_events() and, while running, frame(); it rebuilds one after LOSS_PENDING.
+// calls poll_events() and, while running, begin_frame() .. end_frame(); it rebuilds one after
+// LOSS_PENDING.
 //
-// The OpenXR code touches GL only through the swapchain images it hands to the caller's draw_eye.
+// The OpenXR code never touches GL: it hands the swapchain images to the caller, who draws.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "polyvox/xr/input_frame.h"
+#include "polyvox/input/input_frame.h"
 #include "polyvox/xr/session_state.h"
 
 struct GLFWwindow;
@@ -51,14 +52,14 @@ struct EyeImage {
     int64_t colour_format = 0;    // GL internal format of colour_texture
     int64_t depth_format = 0;
     int width = 0, height = 0;
-    Pose pose;                   // T_world_eye
+    input::Pose pose;                   // T_world_eye
     glm::mat4 view{1.0f};        // T_eye_world
     glm::mat4 projection{1.0f};  // GL clip from eye (near, far as in the desc)
 };
 
-struct FrameInfo {
-    bool ran = false;       // xrWaitFrame..xrEndFrame ran (session running)
-    bool rendered = false;  // shouldRender was set and both eyes were drawn
+struct FrameBegin {
+    bool ran = false;            // a frame began (the session is running): end_frame() must follow
+    bool should_render = false;  // the runtime wants a picture and both views are tracked
     int64_t display_time_ns = 0;
 };
 
@@ -74,13 +75,19 @@ public:
 
     // Drains the runtime's events into the state machine and acts on them (begin, end, ...).
     void poll_events();
-    // One frame when the session is running; fills `input` (poses at the predicted display time,
-    // buttons when FOCUSED) and calls draw_eye for each eye when the runtime wants a picture.
-    FrameInfo frame(InputFrame& input, const std::function<void(const EyeImage&)>& draw_eye);
+    // One frame, in the order hello_xr uses: begin_frame() (xrWaitFrame, xrBeginFrame, `input`
+    // at the predicted display time with buttons when FOCUSED, the views); when should_render,
+    // acquire_eye(e) and release_eye(e) for e = 0, 1 with the drawing in between; then
+    // end_frame(), which submits the projection layer when both eyes were released (returns
+    // whether it did) and no layer otherwise. begin_frame does nothing while not running.
+    FrameBegin begin_frame(input::InputFrame& input);
+    EyeImage acquire_eye(int eye);
+    void release_eye(int eye);
+    bool end_frame();
     // Asks the runtime to end the session (STOPPING, then EXITING).
     void request_quit();
     // A short buzz; ignored when the session is not focused.
-    void haptic_pulse(Hand hand, float amplitude, float seconds);
+    void haptic_pulse(input::Hand hand, float amplitude, float seconds);
 
     const SessionStateMachine& state() const;
     bool exit_pending() const { return state().exit_pending(); }

@@ -1,0 +1,91 @@
+// painting_session.h — PolyVox as the artist uses it, whatever the input source: the Interchange
+// (Engine + MainLoop), the world-space menu (model, placement, panel) and the Renderer, driven
+// one frame at a time by an InputFrame. The XR session, the desktop simulator and the headless
+// tests all run this; only where the input comes from and where the eyes are drawn differ.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "polyvox/interchange/main_loop.h"
+#include "polyvox/yggdrasil/memory_report.h"
+#include "polyvox/render/renderer.h"
+#include "polyvox/ui/menu.h"
+#include "polyvox/ui/menu_panel.h"
+#include "polyvox/ui/placement.h"
+
+namespace pv::interchange {
+
+struct PaintingSessionDesc {
+    std::string cl_device;
+    std::string script;                   // a stroke script (.json) or a scene (.pvox) to start from;
+                                          // empty: one empty canvas
+    std::filesystem::path documents;      // where Save, Export and autosave write; empty: ~/PolyVox
+    bool recover = false;                 // start from the autosaved recovery file
+    double autosave_s = 180.0;            // 0: never (on exit still)
+    std::filesystem::path settings_path;  // empty: ui::default_settings_path()
+    bool menu = true;                     // the world-space menu (needs a GL context)
+};
+
+class PaintingSession {
+  public:
+    // Needs the GL context current.
+    explicit PaintingSession(const PaintingSessionDesc& desc);
+    ~PaintingSession();  // saves the recovery file
+
+    // The files Save, Export and the autosave use.
+    std::filesystem::path scene_path() const { return documents_ / "painting.pvox"; }
+    std::filesystem::path recovery_path() const { return documents_ / "recovery.pvox"; }
+    std::filesystem::path export_path() const { return documents_ / "painting.glb"; }
+    // Whether a recovery file newer than the last save is waiting (say so at start).
+    bool recovery_newer_than_save() const;
+    void save_recovery();
+
+    // One frame: the menu's trackpad navigation and laser, then strokes and grabs, then the
+    // commands on the engine (the memory flag loop inside), warnings as toasts.
+    FrameReport frame(const input::InputFrame& input, float dt_s);
+
+    // The scene for this frame: visible layers, the brush previews, the selected layer's outline.
+    render::FrameDesc scene() const;
+    // Draws one eye into the bound framebuffer: the painting, then the menu panel in the world.
+    void draw_eye(const render::View& view, bool clear = true);
+    void end_frame() { renderer_.end_frame(); }
+    void upload() { renderer_.upload(); }
+
+    Engine& engine() { return *engine_; }
+    render::Renderer& renderer() { return renderer_; }
+    ui::Menu& menu() { return menu_; }
+    const ui::PanelPose& panel_pose() const { return panel_pose_; }
+    input::Hand painting_hand() const { return settings_.dominant_hand; }
+
+  private:
+    std::vector<Command> carry_out(const std::vector<ui::Action>& actions, const input::InputFrame& input);
+    void save_to(const std::filesystem::path& path, const char* what);
+    ui::MenuContext menu_context();
+
+    std::unique_ptr<cl::Runtime> runtime_;
+    std::unique_ptr<Engine> engine_;
+    MainLoop loop_;
+    render::Renderer renderer_;
+    std::filesystem::path settings_path_;
+    ui::PanelSettings settings_;
+    ui::Brush ui_brush_;
+    ui::Menu menu_;
+    ui::Placement placement_;
+    std::array<ui::PadNavigator, input::kHandCount> pads_;
+    std::unique_ptr<ui::MenuPanel> panel_;
+    ui::PanelPose panel_pose_;
+    ui::PointerInput pointer_;
+    input::InputFrame last_input_;
+    uint64_t frames_ = 0;
+    MemoryReport memory_;
+    std::vector<std::string> tool_names_;
+    std::filesystem::path documents_;
+    double autosave_s_ = 0.0;
+    double since_autosave_s_ = 0.0;
+    bool dirty_ = false;  // painted since the last save or autosave
+};
+
+}  // namespace pv::interchange

@@ -1,0 +1,95 @@
+// desktop_mode.cpp — PolyVox in a desktop window: the desktop simulator's input (mouse and
+// keyboard as a headset and two controllers) as a frame source, the window as the presenter.
+#include "session_modes.h"
+
+#include <glad/gl.h>
+// glad's header first: GLFW_INCLUDE_NONE keeps GLFW from pulling in the system GL header.
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+
+#include "frame_sources.h"
+#include "polyvox/gl/eye_target.h"
+#include "polyvox/gl/gl_check.h"
+#include "polyvox/gl/png_writer.h"
+#include "polyvox/gl/window_gl.h"
+#include "polyvox/input/desktop_simulator.h"
+#include "polyvox/interchange/frame_loop.h"
+
+namespace pv::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class DesktopFrames final : public interchange::FrameSource, public interchange::Presenter {
+  public:
+    DesktopFrames(const SessionOptions& o, gl::WindowGl& window) : o_(o), window_(window), log_(o.input_log) {}
+
+    std::optional<interchange::FrameStart> begin_frame() override {
+        if (window_.should_close() || (o_.frames > 0 && frames_done_ >= o_.frames)) return std::nullopt;
+        window_.poll_events();
+        if (glfwGetKey(window_.handle(), GLFW_KEY_ESCAPE) == GLFW_PRESS) return std::nullopt;
+        const auto now = Clock::now();
+        const double dt = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        interchange::FrameStart f;
+        f.input = sim_.update(input::read_glfw_controls(window_.handle()), dt);
+        f.dt_s = float(dt);
+        window_.framebuffer_size(width_, height_);
+        f.render = width_ > 0 && height_ > 0;  // minimised: tick, draw nothing
+        return f;
+    }
+
+    int eye_count() const override { return 1; }
+
+    gl::EyeView bind_eye(const interchange::FrameStart& f, int) override {
+        PV_CHECK_GL(glBindFramebuffer(GL_FRAMEBUFFER, 0));
+        return head_view(f.input, width_, height_);
+    }
+
+    void finish_eye(const interchange::FrameStart&, int) override {
+        if (o_.eye_shots.empty()) return;
+        shot_ = gl::read_framebuffer_rgba(0, width_, height_);
+        shot_w_ = width_;
+        shot_h_ = height_;
+    }
+
+    void end_frame(const interchange::FrameStart& f, const interchange::FrameReport& report) override {
+        for (const std::string& e : report.errors) say("polyvox: " + e);
+        window_.swap_buffers();
+        log_.write(f.input, "desktop");
+        ++frames_done_;
+    }
+
+    int frames_done() const { return frames_done_; }
+    void write_shot() const {
+        if (o_.eye_shots.empty() || shot_.empty()) return;
+        gl::write_png_rgba8(o_.eye_shots + "-desktop.png", shot_w_, shot_h_, shot_, true);
+        say("polyvox: wrote " + o_.eye_shots + "-desktop.png");
+    }
+
+  private:
+    const SessionOptions& o_;
+    gl::WindowGl& window_;
+    InputLog log_;
+    input::DesktopSimulator sim_;
+    Clock::time_point last_ = Clock::now();
+    int width_ = 0, height_ = 0;
+    int frames_done_ = 0;
+    std::vector<uint8_t> shot_;
+    int shot_w_ = 0, shot_h_ = 0;
+};
+
+}  // namespace
+
+int run_desktop(const SessionOptions& o, gl::WindowGl& window, interchange::PaintingSession& world) {
+    say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space trackpad, "
+        "G grip, M menu, Esc quits");
+    DesktopFrames frames(o, window);
+    interchange::run_frames(frames, frames, world);
+    frames.write_shot();
+    say("polyvox: desktop session ended after " + std::to_string(frames.frames_done()) + " frames");
+    return 0;
+}
+
+}  // namespace pv::app

@@ -1,0 +1,93 @@
+// session_modes.cpp — the command line of an interactive session and the choice of mode:
+// OpenXR when a runtime is active, else the desktop window when there is a display, else the
+// caller's fallback (the headless demo).
+#include "session_modes.h"
+
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+
+#include "frame_sources.h"
+#include "polyvox/gl/window_gl.h"
+#include "polyvox/xr/runtime_probe.h"
+#include "polyvox/xr/xr_check.h"
+
+namespace pv::app {
+namespace {
+
+bool has_display() {
+    const char* x = std::getenv("DISPLAY");
+    const char* wl = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (wl && *wl);
+}
+
+}  // namespace
+
+void add_session_options(CLI::App& app, SessionOptions& o) {
+    app.add_option("--frames", o.frames, "Run this many frames, then end the session cleanly")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--input-log", o.input_log,
+                   "Write each frame's input (JSON, one line a frame) to this file");
+    auto* desktop = app.add_flag_callback(
+        "--desktop", [&o] { o.mode = SessionMode::kDesktop; },
+        "Use the desktop simulator (mouse and keyboard) even when OpenXR is available");
+    app.add_flag_callback(
+           "--xr", [&o] { o.mode = SessionMode::kXr; },
+           "Use OpenXR and fail when no runtime is active (default: fall back to the desktop)")
+        ->excludes(desktop);
+    app.add_option("--eye-shots", o.eye_shots,
+                   "Write the last frame's eye images to PREFIX-left.png and PREFIX-right.png");
+    app.add_option("--scene", o.scene, "Start from a stroke script (.json) or a scene file (.pvox)");
+    app.add_option("--voxels", o.voxels, "On exit, write every filled voxel as CSV (layer,i,j,k,r,g,b,a)");
+    app.add_flag("--recover", o.recover, "Start from the autosaved painting (~/PolyVox/recovery.pvox)");
+    app.add_option("--eye-width", o.eye_width, "XR: cap each eye's swapchain width in pixels")
+        ->check(CLI::NonNegativeNumber);
+}
+
+bool session_options_given(const SessionOptions& o) {
+    return o.mode != SessionMode::kAuto || o.frames > 0 || !o.input_log.empty() || !o.eye_shots.empty();
+}
+
+int run_session(const SessionOptions& o, int (*fallback)()) {
+    std::string why_not_xr;
+    bool use_xr = false;
+    if (o.mode != SessionMode::kDesktop) {
+        const xr::RuntimeProbe probe = xr::probe_runtime();
+        use_xr = probe.present;
+        if (!use_xr) why_not_xr = probe.detail;
+        if (!use_xr && o.mode == SessionMode::kXr) throw std::runtime_error("--xr: " + probe.detail);
+    } else {
+        why_not_xr = "--desktop was given";
+    }
+    if (!use_xr && !has_display()) {
+        if (o.mode == SessionMode::kAuto && fallback != nullptr) {
+            say("polyvox: OpenXR not used (" + why_not_xr + ") and no display for the desktop simulator");
+            return fallback();
+        }
+        throw std::runtime_error(
+            "the desktop simulator needs a display (DISPLAY or WAYLAND_DISPLAY); OpenXR not used: " +
+            why_not_xr);
+    }
+    if (!use_xr) say("polyvox: OpenXR not used (" + why_not_xr + "); using the desktop simulator");
+
+    gl::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720,
+                            use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
+    const std::unique_ptr<interchange::PaintingSession> world = make_session(o.scene, o.cl_device, o.recover);
+    int rc = 0;
+    if (!use_xr) {
+        rc = run_desktop(o, window, *world);
+    } else {
+        try {
+            rc = run_xr(o, window, *world);
+        } catch (const xr::XrError& e) {
+            if (o.mode != SessionMode::kAuto || !xr::means_no_runtime(e.result())) throw;
+            say(std::string("polyvox: OpenXR not used (") + e.what() + "); using the desktop simulator");
+            rc = run_desktop(o, window, *world);
+        }
+    }
+    write_voxels(*world, o.voxels);
+    return rc;
+}
+
+
+}  // namespace pv::app

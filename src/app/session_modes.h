@@ -1,0 +1,59 @@
+// session_modes.h — `polyvox` with a headset (OpenXR), in the desktop window, or `polyvox replay`
+// (input from a timeline file). All three produce the same InputFrame each frame.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace pv::gl {
+class WindowGl;
+}
+namespace pv::interchange {
+class PaintingSession;
+}
+
+namespace pv::app {
+
+enum class SessionMode { kAuto, kXr, kDesktop };
+
+struct SessionOptions {
+    SessionMode mode = SessionMode::kAuto;  // auto: OpenXR when a runtime is active, else desktop
+    int frames = 0;                         // 0: until the window closes or the runtime ends it
+    std::string input_log;                  // JSON lines, one per frame
+    std::string eye_shots;                  // PREFIX: PREFIX-left.png / -right.png of the last frame drawn
+    std::string scene;                      // a stroke script or .pvox to start from; empty: a canvas
+    int eye_width = 0;  // XR: cap the swapchain width (0: runtime's recommendation)
+    std::string cl_device;
+    std::string voxels;                     // CSV of every filled voxel, written on exit
+    bool recover = false;                   // start from the autosaved recovery file
+};
+
+// Adds --frames, --input-log, --desktop, --xr, --eye-shots, --scene, --eye-width to `app`.
+void add_session_options(CLI::App& app, SessionOptions& options);
+bool session_options_given(const SessionOptions& options);
+
+// Returns the exit code; throws on errors (main prints them). `fallback` runs when neither XR nor a
+// display is available in auto mode (the device report).
+int run_session(const SessionOptions& options, int (*fallback)());
+
+struct ReplayOptions {
+    std::string timeline;  // a stroke script or an input timeline
+    int frames = 0;  // 0: the timeline's length at `fps`
+    double fps = 20.0;
+    std::string input_log;
+    std::string png;       // the painting (a timeline: the last frame, seen from the scripted head)
+    std::string camera;
+    std::string voxels;
+    std::string out;       // scene file
+    std::string scene;     // a timeline's starting painting
+    std::string size = "960x540";
+    std::string cl_device;
+};
+// The two interactive modes, on a window whose GL context is current (for XR, the mirror).
+int run_xr(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session);
+int run_desktop(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session);
+
+CLI::App* add_replay_command(CLI::App& app, ReplayOptions& options);
+int run_replay_command(const ReplayOptions& options);
+
+}  // namespace pv::app

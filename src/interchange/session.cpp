@@ -1,0 +1,315 @@
+#include "polyvox/interchange/session.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "polyvox/core/overloaded.h"
+#include "polyvox/interchange/mesh_export.h"
+#include "polyvox/interchange/replay.h"
+#include "polyvox/interchange/scene_io.h"
+#include "polyvox/ui/settings.h"
+#include "polyvox/input/input_mapping.h"
+
+namespace pv::interchange {
+namespace {
+
+std::filesystem::path default_documents() {
+    const char* home = std::getenv("HOME");
+    return std::filesystem::path(home && *home ? home : ".") / "PolyVox";
+}
+
+std::unique_ptr<Engine> make_engine(cl::Runtime& runtime, const std::string& script) {
+    if (script.size() > 5 && script.substr(script.size() - 5) == ".pvox") {
+        auto engine = std::make_unique<Engine>(runtime);
+        open_scene_file(*engine, script);
+        std::cout << "polyvox: opened " << script << " (" << engine->layers().size() << " layers)\n";
+        return engine;
+    }
+    if (script.empty()) {
+        auto engine = std::make_unique<Engine>(runtime);
+        // A 1.28 m canvas of 5 mm voxels in front of where the artist stands, its floor at 0.5 m.
+        const CommandResult r =
+            engine->run(CreateLayer{"Canvas", {-0.64f, 0.5f, -1.2f}, {1, 0, 0, 0}, 0.005f, 8});
+        if (!r.ok) throw std::runtime_error("the first layer: " + r.error);
+        return engine;
+    }
+    const ReplayScript s = load_replay(script);
+    auto engine = std::make_unique<Engine>(runtime, s.engine);
+    std::ostringstream log;
+    const ReplaySummary summary = replay(*engine, s, log, false);
+    std::cerr << log.str();
+    std::cout << "polyvox: started from " << script << " (" << summary.strokes << " strokes, " << summary.segments
+              << " segments)\n";
+    return engine;
+}
+
+Brush to_engine(const ui::Brush& b, const std::string& tool) {
+    Brush out;
+    out.tool = tool;
+    out.extent = b.extent;
+    out.shape = b.shape == ui::TipShape::kBox ? PV_TIP_BOX : PV_TIP_ELLIPSOID;
+    out.colour = b.colour;
+    return out;
+}
+
+float weight_of(float trigger, const void* brush) { return ui::brush_weight(*static_cast<const ui::Brush*>(brush), trigger); }
+
+}  // namespace
+
+PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
+    : runtime_(std::make_unique<cl::Runtime>(cl::Runtime::create(desc.cl_device))),
+      engine_(make_engine(*runtime_, desc.script)),
+      loop_(*engine_),
+      renderer_(engine_->state()),
+      settings_path_(desc.settings_path.empty() ? ui::default_settings_path() : desc.settings_path),
+      documents_(desc.documents.empty() ? default_documents() : desc.documents),
+      autosave_s_(desc.autosave_s) {
+    if (desc.recover) {
+        if (!std::filesystem::exists(recovery_path()))
+            throw std::runtime_error("--recover: there is no recovery file " + recovery_path().string());
+        open_scene_file(*engine_, recovery_path().string());
+        std::cout << "polyvox: restored the autosaved painting from " << recovery_path() << '\n';
+    } else if (recovery_newer_than_save()) {
+        std::cout << "polyvox: an autosaved painting newer than your last save is waiting in " << recovery_path()
+                  << "; start with --recover to restore it\n";
+    }
+    const ui::SettingsLoad loaded = ui::load_settings(settings_path_);
+    settings_ = loaded.settings;
+    if (!loaded.error.empty()) menu_.toast(ui::Severity::kWarning, loaded.error, 8.0f);
+    placement_.set_settings(settings_);
+    ui_brush_.extent = engine_->brush().extent;
+    ui_brush_.colour = engine_->brush().colour;
+    if (desc.menu) panel_ = std::make_unique<ui::MenuPanel>();
+    // The tool folder is read once: scanning it every frame would put file system calls on the
+    // frame's path.
+    for (const ToolInfo& t : list_tools()) tool_names_.push_back(t.name);
+    ControlSettings controls;
+    controls.painting_hand = settings_.dominant_hand;
+    controls.trigger_to_weight = &weight_of;
+    controls.weight_user = &ui_brush_;
+    loop_.set_settings(controls);
+    engine_->run(SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
+}
+
+PaintingSession::~PaintingSession() {
+    try {
+        if (dirty_) save_recovery();
+    } catch (const std::exception& e) {
+        std::cerr << "polyvox: the recovery file could not be written: " << e.what() << '\n';
+    }
+}
+
+bool PaintingSession::recovery_newer_than_save() const {
+    std::error_code ec;
+    if (!std::filesystem::exists(recovery_path(), ec)) return false;
+    if (!std::filesystem::exists(scene_path(), ec)) return true;
+    return std::filesystem::last_write_time(recovery_path(), ec) > std::filesystem::last_write_time(scene_path(), ec);
+}
+
+void PaintingSession::save_to(const std::filesystem::path& path, const char* what) {
+    std::filesystem::create_directories(path.parent_path());
+    save_engine_scene(*engine_, path.string(), menu_.recent_colours());
+    (void)what;
+}
+
+void PaintingSession::save_recovery() {
+    save_to(recovery_path(), "recovery");
+    dirty_ = false;
+    since_autosave_s_ = 0.0;
+}
+
+ui::MenuContext PaintingSession::menu_context() {
+    ui::MenuContext c;
+    c.tools = tool_names_;
+    c.tool = engine_->brush().tool;
+    for (const Layer& l : engine_->layers())
+        c.layers.push_back({ui::LayerId{l.id}, l.name, l.visible, l.voxel_size, int(engine_->state().depth(l.svo))});
+    if (const auto s = engine_->selected()) c.selected = ui::LayerId{*s};
+    // The report costs a reduction and a read: twice a second is enough for a bar.
+    if (frames_ % 45 == 0) memory_ = engine_->memory().report();
+    c.memory.capacity_bytes = memory_.capacity_bytes;
+    c.memory.used_bytes = memory_.used_bytes;
+    c.memory.heap_sets = memory_.heap_sets;
+    c.memory.min_set_length = memory_.min_set_length;
+    c.memory.max_set_length = memory_.max_set_length;
+    c.memory.level = memory_.level == MemoryLevel::kCritical ? ui::MemoryLevel::kCritical
+                     : memory_.level == MemoryLevel::kLow    ? ui::MemoryLevel::kLow
+                                                             : ui::MemoryLevel::kOk;
+    c.memory.needs_balancing = memory_.needs_balancing;
+    c.history_bytes = engine_->history().bytes();
+    c.history_max_bytes = engine_->history().max_bytes();
+    c.history_entries = static_cast<uint32_t>(engine_->history().undo_count());
+    c.brush = ui_brush_;
+    c.settings = settings_;
+    c.backends.undo = c.backends.redo = true;
+    c.backends.save = c.backends.open = c.backends.export_mesh = true;
+    return c;
+}
+
+std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& actions,
+                                                             const input::InputFrame& input) {
+    std::vector<Command> out;
+    for (const ui::Action& a : actions) {
+        if (ui::apply(a, settings_)) {
+            placement_.set_settings(settings_);
+            ControlSettings controls = loop_.settings();
+            controls.painting_hand = settings_.dominant_hand;
+            loop_.set_settings(controls);
+            if (const std::string error = ui::save_settings(settings_path_, settings_); !error.empty())
+                menu_.toast(ui::Severity::kWarning, error);
+            continue;
+        }
+        std::visit(Overloaded{
+                       [&](const ui::action::SetTool& t) { out.push_back(SetBrush{to_engine(ui_brush_, t.name)}); },
+                       [&](const ui::action::SetBrush& b) {
+                           ui_brush_ = b.brush;
+                           out.push_back(SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
+                       },
+                       [&](const ui::action::NewLayer& l) {
+                           // Centred 0.7 m in front of the head, axis-aligned.
+                           const glm::vec3 forward = input.head_valid ? input.head.orientation * glm::vec3(0, 0, -1)
+                                                                      : glm::vec3(0, 0, -1);
+                           const glm::vec3 centre = (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
+                                                    0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f);
+                           const float half = 0.5f * l.voxel_size * float(1u << l.depth);
+                           out.push_back(CreateLayer{"", centre - glm::vec3(half), {1, 0, 0, 0},
+                                                                  l.voxel_size, uint32_t(l.depth)});
+                       },
+                       [&](const ui::action::SelectLayer& l) { out.push_back(SelectLayer{l.layer.value}); },
+                       [&](const ui::action::DeleteLayer& l) { out.push_back(DeleteLayer{l.layer.value}); },
+                       [&](const ui::action::SetLayerVisible& l) {
+                           out.push_back(SetLayerVisible{l.layer.value, l.visible});
+                       },
+                       [&](const ui::action::SetLayerVoxelSize& l) {
+                           if (const Layer* layer = engine_->layer(l.layer.value))
+                               out.push_back(TransformLayer{layer->id, layer->position, layer->orientation,
+                                                                         l.voxel_size});
+                       },
+                       [&](const ui::action::SetLayerDepth&) {
+                           menu_.toast(ui::Severity::kInfo, "changing a layer's depth is not available yet");
+                       },
+                       [&](const ui::action::MovePanel&) { placement_.begin_move(); },
+                       [&](const ui::action::Undo&) { out.push_back(Undo{}); },
+                       [&](const ui::action::Redo&) { out.push_back(Redo{}); },
+                       // Files: here, above the Engine (the scene library depends on it).
+                       [&](const ui::action::Save&) {
+                           try {
+                               save_to(scene_path(), "save");
+                               dirty_ = false;
+                               menu_.toast(ui::Severity::kInfo, "saved " + scene_path().string());
+                           } catch (const std::exception& e) {
+                               menu_.toast(ui::Severity::kError, std::string("saving failed: ") + e.what(), 8.0f);
+                           }
+                       },
+                       [&](const ui::action::Open&) {
+                           try {
+                               open_scene_file(*engine_, scene_path().string());
+                               menu_.toast(ui::Severity::kInfo, "opened " + scene_path().string());
+                           } catch (const std::exception& e) {
+                               // The open scene is untouched: the file is checked before anything changes.
+                               menu_.toast(ui::Severity::kError, std::string("opening failed: ") + e.what(), 8.0f);
+                           }
+                       },
+                       [&](const ui::action::Export&) {
+                           try {
+                               std::filesystem::create_directories(export_path().parent_path());
+                               write_meshes(export_path().string(),
+                                                         scene_meshes(capture_scene(*engine_)));
+                               menu_.toast(ui::Severity::kInfo, "exported " + export_path().string());
+                           } catch (const std::exception& e) {
+                               menu_.toast(ui::Severity::kError, std::string("export failed: ") + e.what(), 8.0f);
+                           }
+                       },
+                       [&](const auto&) {},
+                   },
+                   a);
+    }
+    return out;
+}
+
+FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
+    ++frames_;
+    menu_.set_context(menu_context());
+    menu_.tick(dt_s);
+    std::vector<ui::Action> actions;
+    // The trackpads drive the menu: focus with directions, a press confirms.
+    for (int h = 0; h < input::kHandCount; ++h) {
+        const input::HandInput& hand = input.hands[h];
+        const input::PadDirection dir = input.focused ? input::pad_direction(hand.trackpad, hand.trackpad_touch || hand.trackpad_click)
+                                                   : input::PadDirection::kNone;
+        for (ui::NavEvent e : pads_[h].update(dir, input.focused && hand.trackpad_click, dt_s)) {
+            const std::vector<ui::Action> a = menu_.navigate(e);
+            actions.insert(actions.end(), a.begin(), a.end());
+        }
+    }
+    // The panel follows the head; in move mode, the dominant hand carries it until its grip.
+    input::InputFrame paint_input = input;
+    input::HandInput& dominant = paint_input.hand(settings_.dominant_hand);
+    if (input.head_valid) panel_pose_ = placement_.update(input.head);
+    if (placement_.moving()) {
+        placement_.update_move(dominant.aim);
+        if (dominant.trigger > 0.6f && input.head_valid) {
+            placement_.end_move(input.head);
+            settings_ = placement_.settings();
+            if (const std::string error = ui::save_settings(settings_path_, settings_); !error.empty())
+                menu_.toast(ui::Severity::kWarning, error);
+        }
+        dominant.trigger = 0.0f;  // the trigger places the panel; it does not paint
+    }
+    // The laser: while it is on the panel, the trigger clicks the menu instead of painting.
+    pointer_ = ui::laser_pointer(panel_pose_, input.hand(settings_.dominant_hand), input.hand(settings_.dominant_hand).trigger > 0.55f);
+    if (panel_) {
+        const std::vector<ui::Action> a = panel_->render_texture(menu_, pointer_, dt_s);
+        actions.insert(actions.end(), a.begin(), a.end());
+    }
+    if (pointer_.hovering) dominant.trigger = 0.0f;
+
+    const std::vector<Command> commands = carry_out(actions, input);
+    FrameReport report = loop_.step(paint_input, commands);
+    for (const std::string& w : report.warnings) menu_.toast(ui::Severity::kWarning, w, 6.0f);
+    for (const std::string& e : report.errors) menu_.toast(ui::Severity::kError, e, 6.0f);
+    if (report.stroke_began) menu_.close();
+    if (report.segments > 0 || !commands.empty()) dirty_ = true;
+    since_autosave_s_ += dt_s;
+    if (autosave_s_ > 0.0 && dirty_ && since_autosave_s_ >= autosave_s_ && !loop_.engine().history().stroke_open()) {
+        try {
+            save_recovery();
+        } catch (const std::exception& e) {
+            menu_.toast(ui::Severity::kWarning, std::string("autosave failed: ") + e.what());
+            since_autosave_s_ = 0.0;
+        }
+    }
+    last_input_ = input;
+    return report;
+}
+
+render::FrameDesc PaintingSession::scene() const {
+    render::FrameDesc frame;
+    int index = 0;
+    for (const Layer& l : engine_->layers()) {
+        if (!l.visible) continue;
+        if (engine_->selected() == l.id) frame.selected = index;
+        frame.svos.push_back({l.svo, l.position, l.orientation, l.voxel_size});
+        ++index;
+    }
+    for (input::Hand h : {input::Hand::kLeft, input::Hand::kRight}) {
+        const auto tip = loop_.tip(h);
+        if (!tip || h != settings_.dominant_hand) continue;
+        render::BrushPreview b;
+        b.position = tip->position;
+        b.orientation = tip->orientation;
+        b.extent = engine_->brush().extent;
+        b.shape = engine_->brush().shape;
+        b.colour = engine_->brush().colour;
+        frame.brushes.push_back(b);
+    }
+    return frame;
+}
+
+void PaintingSession::draw_eye(const render::View& view, bool clear) {
+    renderer_.draw(view, scene(), clear);
+    if (panel_) panel_->draw_in_world(view, panel_pose_);
+}
+
+}  // namespace pv::interchange
