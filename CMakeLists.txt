@@ -1,6 +1,6 @@
 # PolyVox — a VR painting application whose geometry lives in sparse voxel octrees on the GPU.
-# The targets mirror the design document: voxel_state (4.1), yggdrasil (4.2), render, xr (4.3),
-# ui (4.4), interchange (4.5) and the app that ties them together.
+# The modules mirror the design (docs/design.md): core, cl, voxel_state (4.1), yggdrasil (4.2),
+# gl and render, input and xr (4.3), ui (4.4), interchange (4.5) and the app that ties them together.
 cmake_minimum_required(VERSION 3.25)
 project(PolyVox VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -15,8 +15,8 @@ option(POLYVOX_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Dependencies)
 
-# Kernels are built at run time with `-I include -I kernels`; the binaries find them here
-# unless POLYVOX_KERNEL_DIR says otherwise (see src/yggdrasil/cl_programs.cpp).
+# Kernels and shaders are read and built at run time; the binaries find them in this source tree
+# unless POLYVOX_DATA_DIR says otherwise (src/core/data_root.cpp).
 set(POLYVOX_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_library(polyvox_warnings INTERFACE)

@@ -36,8 +36,9 @@ pv_as_root() {
     fi
 }
 
+# POLYVOX_BUILD_TARGET builds one target (e.g. polyvox_unit_tests) instead of everything.
 pv_build() {
-    cmake --build --preset "$PV_PRESET" -j"$PV_JOBS"
+    cmake --build --preset "$PV_PRESET" -j"$PV_JOBS" ${POLYVOX_BUILD_TARGET:+--target "$POLYVOX_BUILD_TARGET"}
 }
 
 # PoCL compiles kernels to native code on first use; a shared cache makes later runs fast.

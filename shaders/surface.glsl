@@ -1,5 +1,5 @@
 // surface.glsl — the GLSL twin of pv_surface_decode and pv_rgba8_channel
-// (include/polyvox/gpu/surface.h); tests/render/shader_agreement_test.cpp checks every byte pair.
+// (include/polyvox/gpu/surface.h); tests/render/shader_test.cpp (SurfaceDecodeAndConstantsMatchTheCHeaders) checks every byte pair.
 
 bool surface_present(uvec3 s) { return s.x != 0u || s.y != 0u || s.z != 0u; }
 

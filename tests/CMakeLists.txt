@@ -4,6 +4,9 @@
 # One PoCL kernel cache for every preset and for scripts/test (which sets the same folder).
 set(POLYVOX_POCL_CACHE "${PROJECT_SOURCE_DIR}/build/pocl-cache")
 
+# Every test program labelled unit, so the sanitizer pass (.ci/run) builds only what it runs.
+add_custom_target(polyvox_unit_tests)
+
 # polyvox_add_test(NAME n LABEL l SOURCES s... LIBS t...)
 function(polyvox_add_test)
   cmake_parse_arguments(ARG "" "NAME;LABEL" "SOURCES;LIBS" ${ARGN})
@@ -13,6 +16,9 @@ function(polyvox_add_test)
   add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS ${ARG_LABEL}
                        ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}")
+  if(ARG_LABEL STREQUAL "unit")
+    add_dependencies(polyvox_unit_tests ${ARG_NAME})
+  endif()
 endfunction()
 
 add_library(polyvox_test_support STATIC support/test_runtime.cpp support/test_heaps.cpp)

@@ -19,25 +19,22 @@ std::string describe(const Command& command) {
         Overloaded{
             [](const PaintSegment& c) {
                 static const char* phases[] = {"begin", "middle", "end"};
-                return "paint segment (layer " + std::to_string(c.layer) + ", " + c.brush.tool + ", " +
+                return "paint segment (layer " + to_string(c.layer) + ", " + c.brush.tool + ", " +
                        phases[c.phase <= PV_PHASE_END ? c.phase : 1] + ") " + vec(c.p0) + " -> " + vec(c.p1);
             },
             [](const CreateLayer& c) { return "new layer \"" + c.name + "\" at " + vec(c.position); },
-            [](const DeleteLayer& c) { return "delete layer " + std::to_string(c.layer); },
-            [](const SelectLayer& c) { return "select layer " + std::to_string(c.layer); },
-            [](const TransformLayer& c) { return "move layer " + std::to_string(c.layer) + " to " + vec(c.position); },
+            [](const DeleteLayer& c) { return "delete layer " + to_string(c.layer); },
+            [](const SelectLayer& c) { return "select layer " + to_string(c.layer); },
+            [](const TransformLayer& c) { return "move layer " + to_string(c.layer) + " to " + vec(c.position); },
             [](const SetLayerVisible& c) {
-                return std::string(c.visible ? "show" : "hide") + " layer " + std::to_string(c.layer);
+                return std::string(c.visible ? "show" : "hide") + " layer " + to_string(c.layer);
             },
             [](const SetMirror& c) {
-                return "mirror on layer " + std::to_string(c.layer) + (c.plane ? " on" : " off");
+                return "mirror on layer " + to_string(c.layer) + (c.plane ? " on" : " off");
             },
             [](const SetBrush& c) { return "brush " + c.brush.tool + " " + vec(c.brush.extent); },
             [](const Undo&) { return std::string("undo"); },
             [](const Redo&) { return std::string("redo"); },
-            [](const Save& c) { return "save " + c.path; },
-            [](const Open& c) { return "open " + c.path; },
-            [](const Export& c) { return "export " + c.path; },
         },
         command);
 }

@@ -63,17 +63,28 @@ std::vector<PaintSegment> split_segment(const PaintSegment& segment, glm::quat f
     return out;
 }
 
+float stroke_weight(const WeightResponse& response, float trigger) {
+    const float t = std::clamp(trigger, 0.0f, 1.0f);
+    switch (response.curve) {
+        case WeightCurve::kConstant: return response.weight;
+        case WeightCurve::kLinear: return response.weight * t;
+        case WeightCurve::kSoft: return response.weight * t * t;
+    }
+    return response.weight;
+}
+
 ControlStep step(ControlState state, const input::InputFrame& input, const ControlContext& context) {
     ControlStep out;
     const ControlSettings& settings = context.settings;
 
-    // --- Strokes, with the painting hand.
-    const input::HandInput& hand = input.hand(settings.painting_hand);
+    // --- Strokes, with the painting hand (whose trigger the menu may hold this frame).
+    input::HandInput hand = input.hand(settings.painting_hand);
+    if (context.menu.pointer_on_panel || context.menu.panel_moving) hand.trigger = 0.0f;
     input::HandMapping& mapping = state.hands[static_cast<int>(settings.painting_hand)];
     const input::StrokeEvent event = mapping.update(hand, input.focused);
     const input::Pose tip = tip_pose(hand, settings.tip_offset);
     const float trigger = std::clamp(hand.trigger, 0.0f, 1.0f);
-    const float weight = settings.trigger_to_weight ? settings.trigger_to_weight(trigger, settings.weight_user) : trigger;
+    const float weight = stroke_weight(settings.weight, trigger);
     const float smallest = std::min({context.brush.extent.x, context.brush.extent.y, context.brush.extent.z});
     const float max_length = settings.max_segment_share * smallest;
 

@@ -1,5 +1,7 @@
 #include "polyvox/interchange/engine.h"
 
+#include "polyvox/core/finite.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,8 +19,6 @@ CommandResult failed(std::string why) {
     return r;
 }
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(glm::quat q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 
 }  // namespace
 
@@ -89,7 +89,7 @@ void Engine::apply_entry(const HistoryEntry& entry, bool forwards) {
             std::sort(layers_.begin(), layers_.end(), [](const Layer& a, const Layer& b) { return a.id < b.id; });
             selected_ = layer->layer.id;
         } else if (selected_ == layer->layer.id) {
-            selected_ = layers_.empty() ? std::nullopt : std::optional<uint32_t>(layers_.back().id);
+            selected_ = layers_.empty() ? std::nullopt : std::optional<LayerId>(layers_.back().id);
         }
     } else if (const auto* change = std::get_if<LayerChangeRecord>(&entry)) {
         if (Layer* l = find(change->after.id)) *l = forwards ? change->after : change->before;
@@ -114,36 +114,36 @@ CommandResult Engine::redo() {
     return CommandResult{};
 }
 
-Layer* Engine::find(uint32_t id) {
+Layer* Engine::find(LayerId id) {
     for (Layer& l : layers_)
         if (l.id == id) return &l;
     return nullptr;
 }
 
-const Layer* Engine::layer(uint32_t id) const {
+const Layer* Engine::layer(LayerId id) const {
     for (const Layer& l : layers_)
         if (l.id == id) return &l;
     return nullptr;
 }
 
-void Engine::replace_layers(std::vector<Layer> layers, std::optional<uint32_t> selected, const Brush& brush) {
+void Engine::replace_layers(std::vector<Layer> layers, std::optional<LayerId> selected, const Brush& brush) {
     next_id_ = 0;
     for (const Layer& l : layers) {
         state_.root(l.svo);  // throws for a slot without an SVO
-        next_id_ = std::max(next_id_, l.id + 1);
+        next_id_ = std::max(next_id_, l.id.value + 1);
     }
     layers_ = std::move(layers);
     history_.clear();  // the records name nodes of the painting that was replaced
     last_moved_.reset();
     selected_ = selected && layer(*selected) ? selected
                 : layers_.empty()          ? std::nullopt
-                                           : std::optional<uint32_t>(layers_.front().id);
+                                           : std::optional<LayerId>(layers_.front().id);
     brush_ = brush;
 }
 
 CommandResult Engine::paint(const PaintSegment& segment) {
     Layer* layer = find(segment.layer);
-    if (!layer) return failed("paint: there is no layer " + std::to_string(segment.layer));
+    if (!layer) return failed("paint: there is no layer " + to_string(segment.layer));
     if (!finite(segment.p0) || !finite(segment.p1) || !finite(segment.orientation) || !std::isfinite(segment.weight))
         return failed("paint: the segment has a NaN or infinite position, orientation or weight (a lost pose?)");
     CommandResult result;
@@ -222,8 +222,8 @@ CommandResult Engine::run(const Command& command) {
                 } catch (const std::exception& e) {
                     return failed(std::string("new layer: ") + e.what());
                 }
-                l.id = next_id_++;
-                l.name = c.name.empty() ? "Layer " + std::to_string(l.id + 1) : c.name;
+                l.id = LayerId{next_id_++};
+                l.name = c.name.empty() ? "Layer " + std::to_string(l.id.value + 1) : c.name;
                 l.position = c.position;
                 l.orientation = glm::normalize(c.orientation);
                 l.voxel_size = c.voxel_size;
@@ -235,7 +235,7 @@ CommandResult Engine::run(const Command& command) {
             },
             [&](const DeleteLayer& c) {
                 Layer* l = find(c.layer);
-                if (!l) return failed("delete layer: there is no layer " + std::to_string(c.layer));
+                if (!l) return failed("delete layer: there is no layer " + to_string(c.layer));
                 // Keep the whole tree, so that undo brings the layer back as it was.
                 LayerRecord record{false, *l, state_.depth(l->svo), state_.root(l->svo), {}};
                 const VoxelStateSnapshot s = state_.snapshot();
@@ -251,17 +251,17 @@ CommandResult Engine::run(const Command& command) {
                 state_.delete_svo(l->svo);
                 std::erase_if(layers_, [&](const Layer& x) { return x.id == c.layer; });
                 if (selected_ == c.layer)
-                    selected_ = layers_.empty() ? std::nullopt : std::optional<uint32_t>(layers_.back().id);
+                    selected_ = layers_.empty() ? std::nullopt : std::optional<LayerId>(layers_.back().id);
                 return CommandResult{};
             },
             [&](const SelectLayer& c) {
-                if (!find(c.layer)) return failed("select layer: there is no layer " + std::to_string(c.layer));
+                if (!find(c.layer)) return failed("select layer: there is no layer " + to_string(c.layer));
                 selected_ = c.layer;
                 return CommandResult{};
             },
             [&](const TransformLayer& c) {
                 Layer* l = find(c.layer);
-                if (!l) return failed("move layer: there is no layer " + std::to_string(c.layer));
+                if (!l) return failed("move layer: there is no layer " + to_string(c.layer));
                 if (!finite(c.position) || !finite(c.orientation) || !(c.voxel_size > 0.0f) || !std::isfinite(c.voxel_size))
                     return failed("move layer: a NaN or non-positive transform");
                 const Layer before = *l;
@@ -275,7 +275,7 @@ CommandResult Engine::run(const Command& command) {
             },
             [&](const SetLayerVisible& c) {
                 Layer* l = find(c.layer);
-                if (!l) return failed("show/hide layer: there is no layer " + std::to_string(c.layer));
+                if (!l) return failed("show/hide layer: there is no layer " + to_string(c.layer));
                 const Layer before = *l;
                 l->visible = c.visible;
                 record_layer_change(before, *l);
@@ -283,7 +283,7 @@ CommandResult Engine::run(const Command& command) {
             },
             [&](const SetMirror& c) {
                 Layer* l = find(c.layer);
-                if (!l) return failed("mirror: there is no layer " + std::to_string(c.layer));
+                if (!l) return failed("mirror: there is no layer " + to_string(c.layer));
                 if (c.plane && glm::length(c.plane->normal) < 1e-6f) return failed("mirror: the plane's normal is zero");
                 const Layer before = *l;
                 l->mirror = c.plane;
@@ -299,9 +299,6 @@ CommandResult Engine::run(const Command& command) {
             [&](const Undo&) { return undo(); },
             [&](const Redo&) { return redo(); },
             // Files belong to the application (polyvox_scene sits above the Engine: scene_io.h).
-            [&](const Save&) { return failed("saving is not available here: the application saves scenes (scene_io.h)"); },
-            [&](const Open&) { return failed("opening is not available here: the application opens scenes (scene_io.h)"); },
-            [&](const Export&) { return failed("export is not available here: the application exports meshes (mesh_export.h)"); },
         },
         command);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,12 +6,13 @@ namespace pv::interchange {
 
 MainLoop::MainLoop(Engine& engine, ControlSettings settings) : engine_(engine), settings_(settings) {}
 
-FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Command>& extra) {
+FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Command>& extra, MenuFocus menu) {
     FrameReport report;
     const auto start = std::chrono::steady_clock::now();
     ControlContext context;
     context.brush = engine_.brush();
     context.settings = settings_;
+    context.menu = menu;
     if (const auto id = engine_.selected())
         if (const Layer* l = engine_.layer(*id)) context.layer = *l;
     ControlStep s = step_controls(input, context);

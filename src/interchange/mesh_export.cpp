@@ -156,7 +156,7 @@ std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden,
             VoxelStateSnapshot s;
             s.nodes = sl.nodes;
             Mesh m = extract_surface(leaf_voxels(s, 0, sl.depth), &sl.layer);
-            if (m.name.empty()) m.name = "layer " + std::to_string(sl.layer.id);
+            if (m.name.empty()) m.name = "layer " + to_string(sl.layer.id);
             if (!m.indices.empty()) out.push_back(std::move(m));
         }
         if (progress) progress(i + 1, scene.layers.size());

@@ -38,9 +38,9 @@ struct Reader {
         if (glm::length(q) < 1e-6f) fail(where, "the quaternion is zero");
         return glm::normalize(q);
     }
-    uint32_t layer_id(const json& j, const std::string& where) const {
+    LayerId layer_id(const json& j, const std::string& where) const {
         if (!j.is_number_unsigned()) fail(where, "expected a layer number (0, 1, ...)");
-        return j.get<uint32_t>();
+        return LayerId{j.get<uint32_t>()};
     }
     const json& field(const json& obj, const char* key, const std::string& where) const {
         if (!obj.is_object() || !obj.contains(key)) fail(where, std::string("missing \"") + key + "\"");
@@ -109,7 +109,10 @@ ReplayScript parse_replay(const json& script, const std::string& name) {
     const json& commands = r.field(script, "commands", "");
     if (!commands.is_array()) r.fail("/commands", "expected an array");
     Brush brush;
-    uint32_t selected = 0;
+    // Layers are numbered in the order the script creates them (a script runs on a new Engine), and
+    // new_layer selects the layer it creates, as the Engine does.
+    LayerId selected{0};
+    uint32_t next_layer = 0;
     for (size_t i = 0; i < commands.size(); ++i) {
         const std::string at = "/commands/" + std::to_string(i);
         const json& c = commands[i];
@@ -125,6 +128,7 @@ ReplayScript parse_replay(const json& script, const std::string& name) {
             if (v.contains("voxel_size")) l.voxel_size = r.number(v["voxel_size"], where + "/voxel_size");
             if (v.contains("depth")) l.depth = uint32_t(r.number(v["depth"], where + "/depth"));
             out.commands.push_back(l);
+            selected = LayerId{next_layer++};
         } else if (op == "brush") {
             brush = r.brush(v, brush, where);
             out.commands.push_back(SetBrush{brush});

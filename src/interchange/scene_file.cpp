@@ -7,6 +7,8 @@
 //   4. encode_scene / decode_scene
 #include "polyvox/interchange/scene_file.h"
 
+#include "polyvox/core/finite.h"
+
 #include <xxhash.h>
 #include <zstd.h>
 
@@ -131,13 +133,6 @@ class Reader {
 
 using Fail = Reader::Fail;
 
-bool finite3(const float* v, int n) {
-    for (int k = 0; k < n; ++k)
-        if (!std::isfinite(v[k])) return false;
-    return true;
-}
-bool finite(glm::vec3 v) { return finite3(&v.x, 3); }
-bool finite(glm::vec4 v) { return finite3(&v.x, 4); }
 
 }  // namespace
 
@@ -248,9 +243,9 @@ std::string check_scene(const SceneData& scene) {
         const Layer& l = sl.layer;
         const std::string which = "layer " + std::to_string(i) + " (\"" + l.name.substr(0, 80) + "\")";
         for (size_t j = 0; j < i; ++j)
-            if (scene.layers[j].layer.id == l.id) return which + " has the id " + std::to_string(l.id) + " of an earlier layer";
+            if (scene.layers[j].layer.id == l.id) return which + " has the id " + to_string(l.id) + " of an earlier layer";
         if (l.name.size() > kMaxNameBytes) return which + ": the name is longer than " + std::to_string(kMaxNameBytes) + " bytes";
-        if (!finite(l.position) || !finite(glm::vec4(l.orientation.w, l.orientation.x, l.orientation.y, l.orientation.z)))
+        if (!finite(l.position) || !finite(l.orientation))
             return which + ": the transform is not finite";
         if (glm::dot(l.orientation, l.orientation) < 1e-12f) return which + ": the orientation is a zero quaternion";
         if (!std::isfinite(l.voxel_size) || l.voxel_size <= 0.0f) return which + ": the voxel size is not a positive number";
@@ -263,7 +258,7 @@ std::string check_scene(const SceneData& scene) {
     if (total >= PV_NONE) return "the layers hold " + std::to_string(total) + " nodes, more than a Data Buffer can index";
     if (scene.selected &&
         std::none_of(scene.layers.begin(), scene.layers.end(), [&](const SceneLayer& l) { return l.layer.id == *scene.selected; }))
-        return "the selected layer id " + std::to_string(*scene.selected) + " is not a layer's id";
+        return "the selected layer id " + to_string(*scene.selected) + " is not a layer's id";
     return {};
 }
 
@@ -352,7 +347,7 @@ std::vector<uint8_t> encode_scene_unchecked(const SceneData& scene) {
     settings.u32(b.shape);
     settings.vec(&b.colour.x, 4);
     settings.vec(&b.params.x, 4);
-    settings.u32(scene.selected.value_or(PV_NONE));
+    settings.u32(scene.selected ? scene.selected->value : PV_NONE);
     settings.u32(uint32_t(scene.palette.size()));
     for (const glm::vec4& c : scene.palette) settings.vec(&c.x, 4);
 
@@ -360,7 +355,7 @@ std::vector<uint8_t> encode_scene_unchecked(const SceneData& scene) {
     table.u32(uint32_t(scene.layers.size()));
     for (const SceneLayer& sl : scene.layers) {
         const Layer& l = sl.layer;
-        table.u32(l.id);
+        table.u32(l.id.value);
         table.str(l.name);
         table.vec(&l.position.x, 3);
         const float q[4] = {l.orientation.w, l.orientation.x, l.orientation.y, l.orientation.z};
@@ -432,7 +427,7 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
         s.vec(&b.colour.x, 4, "the brush's colour");
         s.vec(&b.params.x, 4, "the brush's parameters");
         const uint32_t selected = s.u32("the selected layer");
-        if (selected != PV_NONE) scene.selected = selected;
+        if (selected != PV_NONE) scene.selected = LayerId{selected};
         const uint32_t colours = s.u32("the palette size");
         if (colours > kMaxPalette) throw Fail("the palette has " + std::to_string(colours) + " colours, more than allowed");
         scene.palette.resize(colours);
@@ -451,7 +446,7 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
         for (uint32_t i = 0; i < count; ++i) {
             SceneLayer sl;
             Layer& l = sl.layer;
-            l.id = t.u32("a layer id");
+            l.id = LayerId{t.u32("a layer id")};
             l.name = t.str(kMaxNameBytes, "a layer name");
             t.vec(&l.position.x, 3, "a layer position");
             float q[4];

@@ -53,7 +53,14 @@ Brush to_engine(const ui::Brush& b, const std::string& tool) {
     return out;
 }
 
-float weight_of(float trigger, const void* brush) { return ui::brush_weight(*static_cast<const ui::Brush*>(brush), trigger); }
+WeightResponse weight_response(const ui::Brush& b) {
+    WeightResponse r;
+    r.weight = b.weight;
+    r.curve = b.response == ui::WeightResponse::kConstant ? WeightCurve::kConstant
+              : b.response == ui::WeightResponse::kSoft   ? WeightCurve::kSoft
+                                                          : WeightCurve::kLinear;
+    return r;
+}
 
 }  // namespace
 
@@ -86,8 +93,7 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
     for (const ToolInfo& t : list_tools()) tool_names_.push_back(t.name);
     ControlSettings controls;
     controls.painting_hand = settings_.dominant_hand;
-    controls.trigger_to_weight = &weight_of;
-    controls.weight_user = &ui_brush_;
+    controls.weight = weight_response(ui_brush_);
     loop_.set_settings(controls);
     engine_->run(SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
 }
@@ -124,8 +130,8 @@ ui::MenuContext PaintingSession::menu_context() {
     c.tools = tool_names_;
     c.tool = engine_->brush().tool;
     for (const Layer& l : engine_->layers())
-        c.layers.push_back({ui::LayerId{l.id}, l.name, l.visible, l.voxel_size, int(engine_->state().depth(l.svo))});
-    if (const auto s = engine_->selected()) c.selected = ui::LayerId{*s};
+        c.layers.push_back({l.id, l.name, l.visible, l.voxel_size, int(engine_->state().depth(l.svo))});
+    if (const auto s = engine_->selected()) c.selected = *s;
     // The report costs a reduction and a read: twice a second is enough for a bar.
     if (frames_ % 45 == 0) memory_ = engine_->memory().report();
     c.memory.capacity_bytes = memory_.capacity_bytes;
@@ -142,8 +148,6 @@ ui::MenuContext PaintingSession::menu_context() {
     c.history_entries = static_cast<uint32_t>(engine_->history().undo_count());
     c.brush = ui_brush_;
     c.settings = settings_;
-    c.backends.undo = c.backends.redo = true;
-    c.backends.save = c.backends.open = c.backends.export_mesh = true;
     return c;
 }
 
@@ -161,10 +165,13 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
             continue;
         }
         std::visit(Overloaded{
-                       [&](const ui::action::SetTool& t) { out.push_back(SetBrush{to_engine(ui_brush_, t.name)}); },
+                       [&](const ui::action::SetTool& t) { out.emplace_back(std::in_place_type<SetBrush>, SetBrush{to_engine(ui_brush_, t.name)}); },
                        [&](const ui::action::SetBrush& b) {
                            ui_brush_ = b.brush;
-                           out.push_back(SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
+                           ControlSettings controls = loop_.settings();
+                           controls.weight = weight_response(ui_brush_);
+                           loop_.set_settings(controls);
+                           out.emplace_back(std::in_place_type<SetBrush>, SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
                        },
                        [&](const ui::action::NewLayer& l) {
                            // Centred 0.7 m in front of the head, axis-aligned.
@@ -173,25 +180,25 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                            const glm::vec3 centre = (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
                                                     0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f);
                            const float half = 0.5f * l.voxel_size * float(1u << l.depth);
-                           out.push_back(CreateLayer{"", centre - glm::vec3(half), {1, 0, 0, 0},
+                           out.emplace_back(std::in_place_type<CreateLayer>, CreateLayer{"", centre - glm::vec3(half), {1, 0, 0, 0},
                                                                   l.voxel_size, uint32_t(l.depth)});
                        },
-                       [&](const ui::action::SelectLayer& l) { out.push_back(SelectLayer{l.layer.value}); },
-                       [&](const ui::action::DeleteLayer& l) { out.push_back(DeleteLayer{l.layer.value}); },
+                       [&](const ui::action::SelectLayer& l) { out.emplace_back(std::in_place_type<SelectLayer>, SelectLayer{l.layer}); },
+                       [&](const ui::action::DeleteLayer& l) { out.emplace_back(std::in_place_type<DeleteLayer>, DeleteLayer{l.layer}); },
                        [&](const ui::action::SetLayerVisible& l) {
-                           out.push_back(SetLayerVisible{l.layer.value, l.visible});
+                           out.emplace_back(std::in_place_type<SetLayerVisible>, SetLayerVisible{l.layer, l.visible});
                        },
                        [&](const ui::action::SetLayerVoxelSize& l) {
-                           if (const Layer* layer = engine_->layer(l.layer.value))
-                               out.push_back(TransformLayer{layer->id, layer->position, layer->orientation,
+                           if (const Layer* layer = engine_->layer(l.layer))
+                               out.emplace_back(std::in_place_type<TransformLayer>, TransformLayer{layer->id, layer->position, layer->orientation,
                                                                          l.voxel_size});
                        },
                        [&](const ui::action::SetLayerDepth&) {
                            menu_.toast(ui::Severity::kInfo, "changing a layer's depth is not available yet");
                        },
                        [&](const ui::action::MovePanel&) { placement_.begin_move(); },
-                       [&](const ui::action::Undo&) { out.push_back(Undo{}); },
-                       [&](const ui::action::Redo&) { out.push_back(Redo{}); },
+                       [&](const ui::action::Undo&) { out.emplace_back(std::in_place_type<Undo>, Undo{}); },
+                       [&](const ui::action::Redo&) { out.emplace_back(std::in_place_type<Redo>, Redo{}); },
                        // Files: here, above the Engine (the scene library depends on it).
                        [&](const ui::action::Save&) {
                            try {
@@ -243,11 +250,12 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
             actions.insert(actions.end(), a.begin(), a.end());
         }
     }
-    // The panel follows the head; in move mode, the dominant hand carries it until its grip.
-    input::InputFrame paint_input = input;
-    input::HandInput& dominant = paint_input.hand(settings_.dominant_hand);
+    // The panel follows the head; in move mode, the dominant hand carries it until its trigger.
+    const input::HandInput& dominant = input.hand(settings_.dominant_hand);
     if (input.head_valid) panel_pose_ = placement_.update(input.head);
+    MenuFocus focus;
     if (placement_.moving()) {
+        focus.panel_moving = true;  // the trigger places the panel; it does not paint
         placement_.update_move(dominant.aim);
         if (dominant.trigger > 0.6f && input.head_valid) {
             placement_.end_move(input.head);
@@ -255,18 +263,17 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
             if (const std::string error = ui::save_settings(settings_path_, settings_); !error.empty())
                 menu_.toast(ui::Severity::kWarning, error);
         }
-        dominant.trigger = 0.0f;  // the trigger places the panel; it does not paint
     }
     // The laser: while it is on the panel, the trigger clicks the menu instead of painting.
-    pointer_ = ui::laser_pointer(panel_pose_, input.hand(settings_.dominant_hand), input.hand(settings_.dominant_hand).trigger > 0.55f);
+    pointer_ = ui::laser_pointer(panel_pose_, dominant, dominant.trigger > 0.55f);
     if (panel_) {
         const std::vector<ui::Action> a = panel_->render_texture(menu_, pointer_, dt_s);
         actions.insert(actions.end(), a.begin(), a.end());
     }
-    if (pointer_.hovering) dominant.trigger = 0.0f;
+    focus.pointer_on_panel = pointer_.hovering;
 
     const std::vector<Command> commands = carry_out(actions, input);
-    FrameReport report = loop_.step(paint_input, commands);
+    FrameReport report = loop_.step(input, commands, focus);
     for (const std::string& w : report.warnings) menu_.toast(ui::Severity::kWarning, w, 6.0f);
     for (const std::string& e : report.errors) menu_.toast(ui::Severity::kError, e, 6.0f);
     if (report.stroke_began) menu_.close();

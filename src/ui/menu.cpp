@@ -11,7 +11,6 @@ namespace pv::ui {
 
 namespace {
 
-constexpr const char* kIssue9 = "arrives with issue 9 (keeping the work)";
 constexpr float kMinExtent = 0.005f, kMaxExtent = 0.5f;
 constexpr float kMinVoxel = 0.0005f, kMaxVoxel = 0.05f;
 constexpr int kMinDepth = 4, kMaxDepth = 16;  // within PV_MIN_DEPTH..PV_MAX_DEPTH, and sensible
@@ -247,16 +246,16 @@ void Menu::build_page(Page page, uint32_t arg) {
         }
         case Page::kEdit: {
             Element undo = button(Control::kUndo, "Undo"), redo = button(Control::kRedo, "Redo");
-            add(c.backends.undo ? undo : disabled(undo, std::string("Undo ") + kIssue9), "undo");
-            add(c.backends.redo ? redo : disabled(redo, std::string("Redo ") + kIssue9), "redo");
+            add(std::move(undo), "undo");
+            add(std::move(redo), "redo");
             break;
         }
         case Page::kFile: {
             Element save = button(Control::kSave, "Save"), open = button(Control::kOpen, "Open"),
                     exp = button(Control::kExport, "Export");
-            add(c.backends.save ? save : disabled(save, std::string("Save ") + kIssue9), "save");
-            add(c.backends.open ? open : disabled(open, std::string("Open ") + kIssue9), "open");
-            add(c.backends.export_mesh ? exp : disabled(exp, std::string("Export ") + kIssue9), "export");
+            add(std::move(save), "save");
+            add(std::move(open), "open");
+            add(std::move(exp), "export");
             break;
         }
         case Page::kMemory: {
@@ -617,16 +616,6 @@ glm::vec3 hsv_to_rgb(glm::vec3 hsv) {
 }
 
 // ---- brush weight ------------------------------------------------------------------------------
-
-float brush_weight(const Brush& brush, float trigger) {
-    const float t = std::clamp(trigger, 0.0f, 1.0f);
-    switch (brush.response) {
-        case WeightResponse::kConstant: return brush.weight;
-        case WeightResponse::kLinear: return brush.weight * t;
-        case WeightResponse::kSoft: return brush.weight * t * t;
-    }
-    return brush.weight;
-}
 
 // ---- PadNavigator -----------------------------------------------------------------------------
 

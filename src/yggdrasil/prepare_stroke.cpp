@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "polyvox/core/finite.h"
 #include "polyvox/gpu/swept_tip.h"
 #include "polyvox/yggdrasil/tool_executer.h"
 
@@ -20,12 +21,6 @@ std::string components(const float* v, int n) {
     return out.str();
 }
 
-bool all_finite(const float* v, int n) {
-    for (int k = 0; k < n; ++k)
-        if (!std::isfinite(v[k])) return false;
-    return true;
-}
-
 // The message for PV_STROKE_NOT_FINITE: names the first field pv_stroke_prepare rejected.
 std::string not_finite_message(const pv_stroke& s) {
     struct Field {
@@ -36,9 +31,9 @@ std::string not_finite_message(const pv_stroke& s) {
     for (const Field& f : {Field{"p0", s.p0, 3}, Field{"p1", s.p1, 3}, Field{"extent", s.extent, 3},
                            Field{"orientation quaternion", s.orientation, 4}, Field{"colour", s.colour, 4},
                            Field{"params", s.params, 4}}) {
-        if (all_finite(f.v, 4)) continue;
+        if (pv::finite(f.v, 4)) continue;
         // An unused w component that is not finite is shown too, so the message explains itself.
-        const int n = all_finite(f.v, f.shown) ? 4 : f.shown;
+        const int n = pv::finite(f.v, f.shown) ? 4 : f.shown;
         return std::string("stroke ") + f.name + " is not finite " + components(f.v, n);
     }
     std::ostringstream out;

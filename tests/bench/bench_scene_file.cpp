@@ -91,7 +91,7 @@ SceneData sphere_scene(uint64_t target) {
     l.depth = depth;
     l.nodes = std::move(b.nodes);
     s.layers.push_back(std::move(l));
-    s.selected = 0;
+    s.selected = LayerId{0};
     return s;
 }
 

@@ -11,7 +11,7 @@
 namespace pv::interchange {
 namespace {
 
-using Painting = std::vector<std::pair<uint32_t, std::vector<LeafVoxel>>>;
+using Painting = std::vector<std::pair<LayerId, std::vector<LeafVoxel>>>;
 
 Painting painting(Engine& e) {
     Painting out;
@@ -88,7 +88,7 @@ TEST(History, AfterACullUndoGoesBackToTheCulledPainting) {
     Engine e(test::runtime(), {.voxel_state = {.capacity_nodes = 12000, .heap_sets = 4}, .memory = {.max_capacity_nodes = 12000}, .history_bytes = kDefaultHistoryBytes});
     ASSERT_TRUE(e.run(CreateLayer{"canvas", {0, 0, 0}, {1, 0, 0, 0}, 0.005f, 8}).ok);
     PaintSegment big;
-    big.layer = 0;
+    big.layer = LayerId{0};
     big.brush.extent = glm::vec3(0.18f);
     big.p0 = {0.15f, 0.2f, 0.25f};
     big.p1 = {1.0f, 0.95f, 0.6f};
@@ -119,11 +119,11 @@ TEST(History, LayersComeAndGoAndMovesAreOneEntryPerGrab) {
     EXPECT_EQ(painting(e), painted);
     PV_EXPECT_VALID(e.state());
 
-    const glm::vec3 start = e.layer(0)->position;
+    const glm::vec3 start = e.layer(LayerId{0})->position;
     for (int f = 1; f <= 30; ++f) ASSERT_TRUE(e.run(TransformLayer{0, start + glm::vec3(0.01f * float(f), 0, 0), {1, 0, 0, 0}, 0.01f}).ok);
     const size_t entries = e.history().undo_count();
     ASSERT_TRUE(e.run(Undo{}).ok);
-    EXPECT_EQ(e.layer(0)->position, start) << "one undo takes back the whole grab";
+    EXPECT_EQ(e.layer(LayerId{0})->position, start) << "one undo takes back the whole grab";
     EXPECT_EQ(e.history().undo_count(), entries - 1);
 
     ASSERT_TRUE(e.run(CreateLayer{"second", {1, 0, 0}, {1, 0, 0, 0}, 0.02f, 6}).ok);

@@ -54,7 +54,7 @@ std::vector<std::vector<ReferenceVoxel>> reference_painting(const ReplayScript& 
             layer.voxel_size = l->voxel_size;
             layers.push_back(layer);
         } else if (const auto* p = std::get_if<PaintSegment>(&c)) {
-            svos[p->layer].apply(p->brush.tool, layer_stroke(layers[p->layer], *p));
+            svos[p->layer.value].apply(p->brush.tool, layer_stroke(layers[p->layer.value], *p));
         }
     }
     EXPECT_EQ(layers.size(), engine.layers().size());
@@ -111,11 +111,11 @@ TEST(Interchange, AStrokeInARotatedScaledLayerLandsWhereTheTipWasInTheWorld) {
     const glm::quat turn = glm::angleAxis(glm::radians(35.0f), glm::normalize(glm::vec3(1, 2, 0.5f)));
     ASSERT_TRUE(engine.run(CreateLayer{"turned", {0.4f, -0.2f, 0.1f}, turn, 0.004f, 8}).ok);
     PaintSegment dab;
-    dab.layer = 0;
+    dab.layer = LayerId{0};
     dab.brush.extent = glm::vec3(0.05f);
     dab.p0 = dab.p1 = {0.6f, 0.2f, 0.5f};
     ASSERT_TRUE(engine.run(dab).ok);
-    const Layer& layer = *engine.layer(0);
+    const Layer& layer = *engine.layer(LayerId{0});
     const auto voxels = leaf_voxels(engine.state().snapshot(), engine.state().root(layer.svo), 8);
     ASSERT_GT(voxels.size(), 100u);
     glm::vec3 centre(0.0f);
@@ -139,7 +139,7 @@ TEST(Interchange, AMirroredLayerPaintsEachSegmentTwice) {
     const CommandResult r = engine.run(s);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_EQ(r.segments_applied, 2u);
-    const auto voxels = leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(0)->svo), 7);
+    const auto voxels = leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(LayerId{0})->svo), 7);
     size_t left = 0, right = 0;
     for (const LeafVoxel& v : voxels) (v.i < 64 ? left : right)++;
     EXPECT_GT(left, 100u);
@@ -155,15 +155,14 @@ TEST(Interchange, BadCommandsAreRefusedWithAReasonAndPaintNothing) {
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.error.find("NaN"), std::string::npos) << r.error;
     PaintSegment missing;
-    missing.layer = 7;
+    missing.layer = LayerId{7};
     EXPECT_NE(engine.run(missing).error.find("no layer 7"), std::string::npos);
     PaintSegment unknown;
     unknown.brush.tool = "nonesuch";
     r = engine.run(unknown);
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.error.find("unknown tool"), std::string::npos) << r.error;
-    EXPECT_NE(engine.run(Save{"x.pvox"}).error.find("the application saves"), std::string::npos);
-    EXPECT_TRUE(leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(0)->svo), 6).empty());
+    EXPECT_TRUE(leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(LayerId{0})->svo), 6).empty());
     PV_EXPECT_VALID(engine.state());
 }
 

@@ -71,7 +71,7 @@ struct Painting {
         std::vector<LeafVoxel> voxels;
     };
     std::vector<L> layers;
-    std::optional<uint32_t> selected;
+    std::optional<LayerId> selected;
     Brush brush;
 };
 
@@ -240,7 +240,7 @@ TEST(SceneIo, CorruptFilesLeaveTheOpenPaintingUntouched) {
     SceneData crowded = scene;
     while (crowded.layers.size() <= engine.state().max_svos()) {
         crowded.layers.push_back(scene.layers[1]);
-        crowded.layers.back().layer.id = uint32_t(100 + crowded.layers.size());
+        crowded.layers.back().layer.id = LayerId{uint32_t(100 + crowded.layers.size())};
     }
     EXPECT_THROW(open_scene_into(engine, crowded), SceneFileError);
     expect_same(before, painting(engine));

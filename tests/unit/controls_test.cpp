@@ -16,7 +16,7 @@ struct Session {
 
     Session() {
         Layer l;
-        l.id = 3;
+        l.id = LayerId{3};
         context.layer = l;
         context.brush.extent = glm::vec3(0.02f);
     }
@@ -54,7 +54,7 @@ TEST(Controls, PressHoldReleaseMakesABeginDabMiddleSegmentsAndAnEnd) {
     EXPECT_EQ(s.segments[0].phase, PV_PHASE_BEGIN);
     EXPECT_EQ(s.segments[0].p0, s.segments[0].p1);
     EXPECT_NEAR(s.segments[0].p0.y, 1.0f, 1e-6f);
-    EXPECT_EQ(s.segments[0].layer, 3u);
+    EXPECT_EQ(s.segments[0].layer, LayerId{3});
     s.feed(s.frame({0.005f, 1, 0}, 0.8f));
     s.feed(s.frame({0.010f, 1, 0}, 0.7f));
     ASSERT_EQ(s.segments.size(), 3u);
@@ -68,6 +68,39 @@ TEST(Controls, PressHoldReleaseMakesABeginDabMiddleSegmentsAndAnEnd) {
     EXPECT_EQ(s.segments[3].phase, PV_PHASE_END);
     s.feed(s.frame({0.02f, 1, 0}, 0.1f));
     EXPECT_EQ(s.segments.size(), 4u) << "nothing is painted after the release";
+}
+
+TEST(Controls, TheWeightFollowsTheBrushResponse) {
+    // Hand-computed: weight 0.8 at half travel is 0.8 (constant), 0.4 (linear), 0.2 (soft: 0.8 * 0.25).
+    const WeightResponse constant{WeightCurve::kConstant, 0.8f}, linear{WeightCurve::kLinear, 0.8f},
+        soft{WeightCurve::kSoft, 0.8f};
+    EXPECT_FLOAT_EQ(stroke_weight(constant, 0.5f), 0.8f);
+    EXPECT_FLOAT_EQ(stroke_weight(linear, 0.5f), 0.4f);
+    EXPECT_FLOAT_EQ(stroke_weight(soft, 0.5f), 0.2f);
+    EXPECT_FLOAT_EQ(stroke_weight(soft, 2.0f), 0.8f) << "the trigger is clamped to 0..1";
+    Session s;
+    s.context.settings.weight = soft;
+    s.feed(s.frame({0, 1, 0}, 0.9f));
+    ASSERT_EQ(s.segments.size(), 1u);
+    EXPECT_NEAR(s.segments[0].weight, 0.8f * 0.81f, 1e-6f);
+}
+
+TEST(Controls, TheMenuHoldsTheTriggerWhileThePointerIsOnThePanelOrThePanelMoves) {
+    for (const MenuFocus focus : {MenuFocus{true, false}, MenuFocus{false, true}}) {
+        Session s;
+        s.context.menu = focus;
+        s.feed(s.frame({0, 1, 0}, 0.9f));
+        s.feed(s.frame({0.004f, 1, 0}, 0.9f));
+        EXPECT_TRUE(s.segments.empty()) << "the trigger clicks the menu instead of painting";
+        s.context.menu = {};
+        s.feed(s.frame({0.008f, 1, 0}, 0.9f));
+        ASSERT_EQ(s.segments.size(), 1u) << "off the panel, a held trigger begins a stroke";
+        EXPECT_EQ(s.segments[0].phase, PV_PHASE_BEGIN);
+        s.context.menu = focus;
+        s.feed(s.frame({0.012f, 1, 0}, 0.9f));
+        ASSERT_EQ(s.segments.size(), 2u);
+        EXPECT_EQ(s.segments[1].phase, PV_PHASE_END) << "back on the panel, the stroke ends as if released";
+    }
 }
 
 TEST(Controls, TheTriggerHasHysteresis) {

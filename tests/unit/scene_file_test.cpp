@@ -32,7 +32,7 @@ pv_node node(uint8_t meta, uint32_t rgba) {
 SceneData sample_scene() {
     SceneData s;
     SceneLayer a;
-    a.layer.id = 3;
+    a.layer.id = LayerId{3};
     a.layer.name = "Body";
     a.layer.position = {0.1f, -0.2f, 0.3f};
     a.layer.orientation = glm::normalize(glm::quat(0.9f, 0.1f, 0.3f, -0.2f));
@@ -50,14 +50,14 @@ SceneData sample_scene() {
     a.nodes[4].surface[2] = 17;
     a.nodes[3].attr[PV_ATTR_TOOL] = 42;
     SceneLayer b;
-    b.layer.id = 7;
+    b.layer.id = LayerId{7};
     b.layer.name = "Hidden \xc3\xa9";
     b.layer.visible = false;
     b.depth = 2;
     b.nodes = {node(PV_META_MIXED, 0xFF808080u), node(PV_META_SOLID, 0xFF808080u)};
     b.nodes[0].child[6] = 1;
     s.layers = {a, b};
-    s.selected = 7;
+    s.selected = LayerId{7};
     s.brush.tool = "paint";
     s.brush.extent = {0.03f, 0.02f, 0.01f};
     s.brush.shape = PV_TIP_BOX;
@@ -257,7 +257,7 @@ TEST(SceneFile, BrokenTreesWithValidChecksumsAreNamed) {
     s.layers[0].depth = 1;  // the sample's tree reaches level 2
     expect_error(detail::encode_scene_unchecked(s), "leaf level", "tree deeper than the depth");
     s = sample_scene();
-    s.selected = 999;
+    s.selected = LayerId{999};
     expect_error(detail::encode_scene_unchecked(s), "selected", "selection");
     s = sample_scene();
     s.brush.shape = 9;

@@ -197,33 +197,24 @@ TEST(UiMenu, EveryElementIsReachableByTheTrackpadAlone) {
     for (const std::string& key : expected) EXPECT_TRUE(seen.count(key)) << key << " is not reachable";
 }
 
-TEST(UiMenu, MissingBackEndsAreDisabledAndSayWhy) {
+TEST(UiMenu, EditAndFileEntriesActTheLayerDepthIsDisabledAndSaysWhy) {
     Menu m = menu_with();
     run(m, {E::kPress});
     press_key(m, "top/edit");
-    for (const char* key : {"edit/undo", "edit/redo"}) {
-        focus_key(m, key);
-        EXPECT_FALSE(m.focused().enabled) << key;
-        EXPECT_NE(m.focused().note.find("issue 9"), std::string::npos) << m.focused().note;
-        EXPECT_TRUE(m.navigate(E::kPress).empty()) << key << " must not pretend to work";
-    }
-    ASSERT_FALSE(m.toasts().empty());
-    EXPECT_NE(m.toasts().back().text.find("Redo"), std::string::npos);
+    only<action::Undo>(press_key(m, "edit/undo"));
+    only<action::Redo>(press_key(m, "edit/redo"));
     run(m, {E::kLeft});
     press_key(m, "top/file");
-    for (const char* key : {"file/save", "file/open", "file/export"}) {
-        focus_key(m, key);
-        EXPECT_FALSE(m.focused().enabled) << key;
-        EXPECT_FALSE(m.focused().note.empty()) << key;
-    }
-
-    MenuContext c = context();
-    c.backends.undo = c.backends.save = true;
-    m.set_context(c);
     only<action::Save>(press_key(m, "file/save"));
+    only<action::Open>(press_key(m, "file/open"));
+    only<action::Export>(press_key(m, "file/export"));
     run(m, {E::kLeft});
-    press_key(m, "top/edit");
-    only<action::Undo>(press_key(m, "edit/undo"));
+    press_key(m, "top/layers");
+    press_key(m, "layers/layer7");
+    focus_key(m, "layer/depth");
+    EXPECT_FALSE(m.focused().enabled);
+    EXPECT_NE(m.focused().note.find("depth"), std::string::npos) << m.focused().note;
+    EXPECT_TRUE(m.navigate(E::kRight).empty()) << "a disabled slider must not pretend to work";
 }
 
 TEST(UiMenu, LockedBrushExtentScalesAllThreeSeparateOnlyOne) {
@@ -406,17 +397,6 @@ TEST(UiMenu, PadNavigatorFiresOnEntryRepeatsAndPressesOnce) {
     EXPECT_EQ(pad.update(D::kDown, false, 0.1f), std::vector<NavEvent>{E::kDown});
 }
 
-TEST(UiMenu, BrushWeightFollowsTheResponse) {
-    Brush b;
-    b.weight = 0.8f;
-    b.response = WeightResponse::kConstant;
-    EXPECT_FLOAT_EQ(brush_weight(b, 0.5f), 0.8f);
-    b.response = WeightResponse::kLinear;
-    EXPECT_FLOAT_EQ(brush_weight(b, 0.5f), 0.4f);
-    b.response = WeightResponse::kSoft;
-    EXPECT_FLOAT_EQ(brush_weight(b, 0.5f), 0.2f);
-    EXPECT_FLOAT_EQ(brush_weight(b, 2.0f), 0.8f);
-}
 
 TEST(UiMenu, HsvRoundTrip) {
     for (glm::vec3 rgb : {glm::vec3(0.9f, 0.55f, 0.2f), glm::vec3(0.1f, 0.2f, 0.8f), glm::vec3(0.3f, 0.9f, 0.4f)}) {

@@ -7,6 +7,7 @@ polyvox_add_test(NAME xr_tests LABEL xr
 target_compile_definitions(xr_tests PRIVATE POLYVOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(xr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_property(TEST xr_tests APPEND PROPERTY LABELS unit)
+add_dependencies(polyvox_unit_tests xr_tests)
 
 # The end-to-end harness's helpers: the remote-driver client and the checker.
 add_executable(polyvox_xr_remote_client remote_client.cpp)

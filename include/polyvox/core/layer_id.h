@@ -6,6 +6,8 @@
 #include <compare>
 #include <cstdint>
 #include <functional>
+#include <ostream>
+#include <string>
 
 namespace pv {
 
@@ -13,6 +15,10 @@ struct LayerId {
     uint32_t value = 0;
     friend auto operator<=>(LayerId, LayerId) = default;
 };
+
+// "3": for messages and logs.
+inline std::string to_string(LayerId id) { return std::to_string(id.value); }
+inline std::ostream& operator<<(std::ostream& out, LayerId id) { return out << id.value; }
 
 }  // namespace pv
 

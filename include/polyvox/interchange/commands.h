@@ -26,7 +26,7 @@ struct Brush {
 
 // One segment of a stroke: the tip swept from p0 to p1 with one orientation.
 struct PaintSegment {
-    uint32_t layer = 0;
+    LayerId layer;
     Brush brush;
     glm::vec3 p0{0.0f}, p1{0.0f};
     glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  // tip axes -> world
@@ -42,25 +42,24 @@ struct CreateLayer {
     float voxel_size = 0.005f;
     uint32_t depth = PV_DEFAULT_DEPTH;
 };
-struct DeleteLayer { uint32_t layer = 0; };
-struct SelectLayer { uint32_t layer = 0; };
+struct DeleteLayer { LayerId layer; };
+struct SelectLayer { LayerId layer; };
 struct TransformLayer {
-    uint32_t layer = 0;
+    LayerId layer;
     glm::vec3 position{0.0f};
     glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};
     float voxel_size = 0.005f;
 };
-struct SetLayerVisible { uint32_t layer = 0; bool visible = true; };
-struct SetMirror { uint32_t layer = 0; std::optional<MirrorPlane> plane; };
+struct SetLayerVisible { LayerId layer; bool visible = true; };
+struct SetMirror { LayerId layer; std::optional<MirrorPlane> plane; };
 struct SetBrush { Brush brush; };
 struct Undo {};
 struct Redo {};
-struct Save { std::string path; };
-struct Open { std::string path; };
-struct Export { std::string path; };
 
+// Only what the Engine runs. Saving, opening and exporting are the session's (session.h): they
+// read or write files around the Engine, and the Engine knows no files.
 using Command = std::variant<PaintSegment, CreateLayer, DeleteLayer, SelectLayer, TransformLayer, SetLayerVisible,
-                             SetMirror, SetBrush, Undo, Redo, Save, Open, Export>;
+                             SetMirror, SetBrush, Undo, Redo>;
 
 // "paint segment (layer 1, add) ...": for logs and test failures.
 std::string describe(const Command& command);

@@ -21,19 +21,39 @@
 
 namespace pv::interchange {
 
+// How the trigger's travel becomes the stroke's weight (the brush's response on the menu).
+enum class WeightCurve : uint8_t {
+    kConstant,  // always `weight`
+    kLinear,    // weight * trigger
+    kSoft,      // weight * trigger^2: fine control near the start of the travel
+};
+struct WeightResponse {
+    WeightCurve curve = WeightCurve::kLinear;
+    float weight = 1.0f;
+};
+// The weight for a trigger value (clamped to 0..1).
+float stroke_weight(const WeightResponse& response, float trigger);
+
 struct ControlSettings {
     input::Hand painting_hand = input::Hand::kRight;
-    // The stroke's weight for a trigger value (the brush's weight response); default: the value.
-    float (*trigger_to_weight)(float trigger, const void* user) = nullptr;
-    const void* weight_user = nullptr;
+    WeightResponse weight;            // default: the trigger's value
     float tip_offset = 0.06f;         // metres ahead of the aim pose along its -z
     float max_segment_share = 0.5f;   // longest segment, as a share of the tip's smallest extent
+};
+
+// What the menu does with the painting hand this frame. While the laser points at the panel or
+// the panel is being carried, the painting hand's trigger belongs to the menu: it does not paint
+// (a stroke under way ends as if released).
+struct MenuFocus {
+    bool pointer_on_panel = false;
+    bool panel_moving = false;
 };
 
 struct ControlContext {
     Brush brush;
     std::optional<Layer> layer;  // the selected layer as it is now (for painting and grabs)
     ControlSettings settings;
+    MenuFocus menu;
 };
 
 struct ControlState {

@@ -50,9 +50,9 @@ class Engine {
     CommandResult run(const Command& command);
 
     const std::vector<Layer>& layers() const { return layers_; }
-    const Layer* layer(uint32_t id) const;
+    const Layer* layer(LayerId id) const;
     // The selected layer's id, or none when there are no layers.
-    std::optional<uint32_t> selected() const { return selected_; }
+    std::optional<LayerId> selected() const { return selected_; }
     const Brush& brush() const { return brush_; }
     const EngineTotals& totals() const { return totals_; }
     const History& history() const { return history_; }
@@ -60,7 +60,7 @@ class Engine {
     // Replaces the layer table wholesale (opening a scene file): every layer's SVO must exist in
     // state(); ids are kept, and new layers get ids above the largest. The undo history is
     // cleared (its records name the nodes of the painting that was replaced).
-    void replace_layers(std::vector<Layer> layers, std::optional<uint32_t> selected, const Brush& brush);
+    void replace_layers(std::vector<Layer> layers, std::optional<LayerId> selected, const Brush& brush);
 
     VoxelState& state() { return state_; }
     MemoryManager& memory() { return memory_; }
@@ -75,19 +75,19 @@ class Engine {
     void apply_entry(const HistoryEntry& entry, bool forwards);
     void finish_stroke();
     void record_layer_change(const Layer& before, const Layer& after);
-    Layer* find(uint32_t id);
+    Layer* find(LayerId id);
 
     VoxelState state_;
     ToolExecuter executer_;
     MemoryManager memory_;
     MemoryPolicy policy_;
     std::vector<Layer> layers_;
-    std::optional<uint32_t> selected_;
+    std::optional<LayerId> selected_;
     uint32_t next_id_ = 0;
     Brush brush_;
     EngineTotals totals_;
     History history_;
-    std::optional<uint32_t> last_moved_;  // consecutive moves of one layer (a grab) are one entry
+    std::optional<LayerId> last_moved_;  // consecutive moves of one layer (a grab) are one entry
 };
 
 // The segment in the layer's leaf-voxel coordinates, as the Tool Executer takes it.

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "polyvox/core/layer_id.h"
 #include "polyvox/voxel_state/voxel_state.h"
 
 namespace pv::interchange {
@@ -23,7 +24,7 @@ struct MirrorPlane {
 };
 
 struct Layer {
-    uint32_t id = 0;  // stable for the session; commands name layers by it
+    LayerId id;  // stable for the session; commands name layers by it
     std::string name;
     SvoId svo;
     glm::vec3 position{0.0f};

@@ -27,7 +27,7 @@ class MainLoop {
 
     // Runs the controls on this frame's input, then every command they (and `extra`, e.g. the
     // menu's actions) produced, in order.
-    FrameReport step(const input::InputFrame& input, const std::vector<Command>& extra = {});
+    FrameReport step(const input::InputFrame& input, const std::vector<Command>& extra = {}, MenuFocus menu = {});
 
     // Where each hand's brush tip is now (for the preview), when tracked.
     std::optional<input::Pose> tip(input::Hand hand) const;

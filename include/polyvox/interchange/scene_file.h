@@ -46,7 +46,7 @@ struct SceneLayer {
 // \brief A whole painting: layers in table order, the selected one, the brush and the palette.
 struct SceneData {
     std::vector<SceneLayer> layers;
-    std::optional<uint32_t> selected;  // a layer id
+    std::optional<LayerId> selected;
     Brush brush;
     std::vector<glm::vec4> palette;    // recent colours, most recent first (linear RGBA)
     uint64_t total_nodes() const;

@@ -2,7 +2,7 @@
  * trace_constants.h — the cone trace's constants, declared once for C++ and GLSL.
  *
  * The shaders include this file (and node_layout.h) through the shader loader, which inlines the
- * object-like `#define PV_...` lines of a C header (src/render/shader_source.cpp), so only plain
+ * object-like `#define PV_...` lines of a C header (src/gl/shader_program.cpp), so only plain
  * #define lines with literal values belong here: no types, no functions. The CPU reference ray
  * caster (reference_tracer.h) includes it as C++. docs/renderer.md explains each rule.
  */

@@ -9,20 +9,16 @@
 
 #include <glm/glm.hpp>
 
+#include "polyvox/core/layer_id.h"
 #include "polyvox/input/input_frame.h"
 
 namespace pv::ui {
 
 // A layer (one SVO) as the UI names it; the Interchange maps it to its SvoId.
-struct LayerId {
-    uint32_t value = 0;
-    friend bool operator==(LayerId a, LayerId b) { return a.value == b.value; }
-    friend bool operator!=(LayerId a, LayerId b) { return a.value != b.value; }
-};
 
 enum class TipShape : uint8_t { kEllipsoid = 0, kBox = 1 };  // PV_TIP_ELLIPSOID, PV_TIP_BOX
 
-// How the trigger's travel (0..1) becomes the stroke's weight: see brush_weight().
+// How the trigger's travel (0..1) becomes the stroke's weight (the Interchange's stroke_weight()).
 enum class WeightResponse : uint8_t {
     kConstant,  // weight, whatever the trigger (the trigger is only on/off)
     kLinear,    // weight * trigger
@@ -38,10 +34,6 @@ struct Brush {
     glm::vec4 colour{0.90f, 0.55f, 0.20f, 1.0f};  // linear RGBA 0..1
 };
 
-// The stroke weight for a trigger value under the brush's response (what the Interchange puts in
-// StrokeDesc::weight).
-float brush_weight(const Brush& brush, float trigger);
-
 namespace action {
 struct SetTool { std::string name; };          // a tool of kernels/tools by name
 struct SetBrush { Brush brush; };               // the whole brush after one change
@@ -56,11 +48,11 @@ struct MovePanel {};                            // start the move mode: Placemen
 struct SetDominantHand { input::Hand hand; };      // ui::apply() handles it
 struct SetPanelDistance { float metres; };      // ui::apply() handles it
 struct SetPanelScale { float scale; };          // ui::apply() handles it
-struct Undo {};                                 // issue 9
-struct Redo {};                                 // issue 9
-struct Save {};                                 // issue 9
-struct Open {};                                 // issue 9
-struct Export {};                               // issue 9
+struct Undo {};
+struct Redo {};
+struct Save {};
+struct Open {};
+struct Export {};
 }  // namespace action
 
 using Action = std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,

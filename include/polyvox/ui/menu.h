@@ -34,11 +34,6 @@ struct LayerInfo {
 
 // Which back ends exist yet. An element whose back end is missing is shown disabled with a note.
 struct Backends {
-    bool undo = false;         // issue 9
-    bool redo = false;         // issue 9
-    bool save = false;         // issue 9
-    bool open = false;         // issue 9
-    bool export_mesh = false;  // issue 9
     bool layer_depth = false;  // changing an existing SVO's depth (not only culling's)
 };
 

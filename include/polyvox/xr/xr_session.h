@@ -1,8 +1,8 @@
 // xr_session.h — PolyVox on an OpenXR runtime: instance (XR_KHR_opengl_enable), HMD system, stereo
 // views, session, STAGE (or LOCAL) space, per-eye colour and depth swapchains, the action set, and
 // the frame loop. Shaped like hello_xr: the app creates it from a GLX context, then per iteration
-// calls poll_events() and, while running, begin_frame() .. end_frame(); it rebuilds one after
-// LOSS_PENDING.
+// calls poll_events() and, while running, begin_frame() .. end_frame(). After LOSS_PENDING the
+// app destroys this runner and makes a new one (src/app/xr_mode.cpp).
 //
 // The OpenXR code never touches GL: it hands the swapchain images to the caller, who draws.
 #pragma once
