@@ -22,17 +22,19 @@ InputLog::InputLog(const std::string& path) {
 void InputLog::write(const input::InputFrame& f, const std::string& state) {
     for (int h = 0; h < input::kHandCount; ++h) mappings_[h].update(f.hands[h], f.focused);
     if (!out_) return;
-    *out_ << input::input_log_line(f, state, input::to_string(mappings_[0].event), input::to_string(mappings_[1].event))
+    *out_ << input::input_log_line(f, state, input::to_string(mappings_[0].event),
+                                   input::to_string(mappings_[1].event))
           << '\n';
     out_->flush();  // a killed run still leaves what it saw
 }
 
-std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene, const std::string& cl_device,
-                                                           bool recover) {
+std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene,
+                                                           const std::string& cl_device, bool recover) {
     if (scene.rfind("builtin:", 0) == 0)
-        throw std::invalid_argument("--scene " + scene +
-                                    ": built-in scenes are for `polyvox render`; a session starts from a stroke script "
-                                    "(e.g. assets/strokes/sphere.json), a .pvox file, or an empty canvas");
+        throw std::invalid_argument(
+            "--scene " + scene +
+            ": built-in scenes are for `polyvox render`; a session starts from a stroke script "
+            "(e.g. assets/strokes/sphere.json), a .pvox file, or an empty canvas");
     interchange::PaintingSessionDesc desc;
     desc.cl_device = cl_device;
     desc.script = scene;
@@ -48,10 +50,11 @@ void write_voxels(interchange::PaintingSession& session, const std::string& path
     say("polyvox: wrote " + path);
     for (const interchange::Layer& l : session.engine().layers()) {
         char line[256];
-        std::snprintf(line, sizeof line,
-                      "polyvox: layer %u position %.6f %.6f %.6f orientation %.6f %.6f %.6f %.6f voxel_size %.6f",
-                      l.id, l.position.x, l.position.y, l.position.z, l.orientation.w, l.orientation.x,
-                      l.orientation.y, l.orientation.z, l.voxel_size);
+        std::snprintf(
+            line, sizeof line,
+            "polyvox: layer %u position %.6f %.6f %.6f orientation %.6f %.6f %.6f %.6f voxel_size %.6f",
+            l.id.value, l.position.x, l.position.y, l.position.z, l.orientation.w, l.orientation.x,
+            l.orientation.y, l.orientation.z, l.voxel_size);
         say(line);
     }
 }
