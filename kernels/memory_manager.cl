@@ -22,7 +22,8 @@
 /* Swaps the links after a's middle with those after b's. The middle links stay where they were
  * (each keeps its head..middle run); an empty list keeps nothing and takes the other's tail,
  * with that tail's first link as its middle. 0 when the journal is full (nothing changed). */
-PV_INLINE int pv_swap_tails(global pv_node* nodes, global pv_heap_set* a, global pv_heap_set* b, pv_journal* j) {
+PV_INLINE int pv_swap_tails(global pv_node* nodes, global pv_heap_set* a, global pv_heap_set* b,
+                            pv_journal* j) {
     const uint a_tail = a->length ? nodes[a->middle].child[PV_LINK_TAILWARD] : PV_NONE;
     const uint b_tail = b->length ? nodes[b->middle].child[PV_LINK_TAILWARD] : PV_NONE;
     const uint a_after = a->length ? a->after_middle : 0u;
@@ -74,7 +75,8 @@ PV_INLINE int pv_swap_tails(global pv_node* nodes, global pv_heap_set* a, global
 /* `journal` may be null (no journal): balancing outside a stroke is not undone. Inside one (the
  * Tool Executer balancing before a segment) it is part of the segment's transaction. */
 kernel void mm_balance(global pv_node* nodes, global pv_heap_set* heap, uint sets, uint parity, uint walk,
-                       global pv_journal_entry* journal, uint journal_capacity, volatile global uint* counters) {
+                       global pv_journal_entry* journal, uint journal_capacity,
+                       volatile global uint* counters) {
     const uint s = get_global_id(0);
     if (s >= sets || pv_operation_failed(counters)) return;
     pv_journal j = pv_operation_journal(journal, journal_capacity, counters);
@@ -132,7 +134,8 @@ kernel void mm_expand(global const pv_node* nodes, global const uint* in, uint c
 /* A node just above the deepest level becomes a leaf with the summary it already holds: SOLID in
  * its colour and aggregated surface when at least half its cube was material, else EMPTY. Its
  * children (leaves) go back to work item g's heap set. */
-kernel void mm_cull(global pv_node* nodes, global pv_heap_set* heap, global const uint* list, uint count, uint items) {
+kernel void mm_cull(global pv_node* nodes, global pv_heap_set* heap, global const uint* list, uint count,
+                    uint items) {
     const uint g = get_global_id(0);
     if (g >= items) return;
     for (uint i = g; i < count; i += items) {
@@ -152,8 +155,8 @@ kernel void mm_cull(global pv_node* nodes, global pv_heap_set* heap, global cons
     }
 }
 
-kernel void mm_cull_aggregate(global pv_node* nodes, global pv_heap_set* heap, global const uint* list, uint count,
-                              uint items) {
+kernel void mm_cull_aggregate(global pv_node* nodes, global pv_heap_set* heap, global const uint* list,
+                              uint count, uint items) {
     const uint g = get_global_id(0);
     if (g >= items) return;
     pv_journal none = pv_no_journal();

@@ -58,7 +58,8 @@ PV_INLINE pv_cube pv_child_cube(const pv_cube* parent, uint c) {
 
 /* A childless node stands for its whole cube; copies of it make eight children with the same state.
  * 0 when the set or the journal ran out (the caller raises the status and stops). */
-PV_INLINE int pv_split(global pv_node* nodes, global pv_heap_set* heap, uint set, pv_node* node, pv_journal* j) {
+PV_INLINE int pv_split(global pv_node* nodes, global pv_heap_set* heap, uint set, pv_node* node,
+                       pv_journal* j) {
     uint made[8];
     for (int c = 0; c < 8; ++c) {
         made[c] = pv_heap_alloc_journalled(nodes, heap, set, j);
@@ -127,8 +128,9 @@ kernel void te_descend(global pv_node* nodes, global pv_heap_set* heap, global c
     }
 }
 
-kernel void te_leaf(global const pv_node* nodes, global const pv_stroke* stroke, global const pv_cube_ref* apply_list,
-                    uint count, global pv_node* results, uint items, volatile global const uint* counters) {
+kernel void te_leaf(global const pv_node* nodes, global const pv_stroke* stroke,
+                    global const pv_cube_ref* apply_list, uint count, global pv_node* results, uint items,
+                    volatile global const uint* counters) {
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
     const pv_stroke s = *stroke;
@@ -186,9 +188,10 @@ kernel void te_commit(global pv_node* nodes, global pv_heap_set* heap, global co
     }
 }
 
-kernel void te_aggregate(global pv_node* nodes, global pv_heap_set* heap, global const pv_cube_ref* level_list,
-                         uint count, global const uchar* decisions, uint items, volatile global uint* counters,
-                         global pv_journal_entry* journal, uint journal_capacity, uint set_base, uint sets) {
+kernel void te_aggregate(global pv_node* nodes, global pv_heap_set* heap,
+                         global const pv_cube_ref* level_list, uint count, global const uchar* decisions,
+                         uint items, volatile global uint* counters, global pv_journal_entry* journal,
+                         uint journal_capacity, uint set_base, uint sets) {
     const uint g = get_global_id(0);
     if (g >= items || PV_SEGMENT_FAILED) return;
     const uint set = (g + set_base) % sets;

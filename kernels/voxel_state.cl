@@ -63,7 +63,8 @@ kernel void heap_init_sets(global pv_heap_set* heap, uint first, uint count, uin
     s->after_middle = length - 1u - before;
 }
 
-kernel void heap_append_runs(global pv_node* nodes, global pv_heap_set* heap, uint first, uint count, uint sets) {
+kernel void heap_append_runs(global pv_node* nodes, global pv_heap_set* heap, uint first, uint count,
+                             uint sets) {
     const uint set = get_global_id(0);
     if (set >= sets) return;
     const uint run = pv_init_length(set, count, sets);
@@ -136,7 +137,8 @@ kernel void svo_delete(global pv_node* nodes, global pv_heap_set* heap, global u
     heads[slot] = PV_NONE;
 }
 
-kernel void nodes_gather(global const pv_node* nodes, global const uint* indices, uint count, global pv_node* out) {
+kernel void nodes_gather(global const pv_node* nodes, global const uint* indices, uint count,
+                         global pv_node* out) {
     const uint i = get_global_id(0);
     if (i >= count) return;
     out[i] = nodes[indices[i]];

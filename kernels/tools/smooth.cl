@@ -18,7 +18,8 @@ pv_node tool_leaf(const pv_node* node, const pv_cube* cube, const pv_stroke* s, 
     for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
-                const pv_node v = pv_tree_voxel(tree, (int)cube->x + dx, (int)cube->y + dy, (int)cube->z + dz);
+                const pv_node v =
+                    pv_tree_voxel(tree, (int)cube->x + dx, (int)cube->y + dy, (int)cube->z + dz);
                 if (v.meta != PV_META_SOLID) {
                     /* Material grows away from empty neighbours: accumulate the outward direction. */
                     normal[0] += (float)dx;

@@ -27,7 +27,9 @@ pv_stroke stroke(vec3 p0, vec3 p1, vec3 extent, glm::vec4 colour, uint32_t shape
 pv_stroke dab(vec3 p, float diameter, glm::vec4 colour) { return stroke(p, p, vec3(diameter), colour); }
 pv_stroke box(vec3 p, vec3 extent, glm::vec4 colour) { return stroke(p, p, extent, colour, PV_TIP_BOX); }
 
-glm::quat about(vec3 axis, float degrees) { return glm::angleAxis(glm::radians(degrees), glm::normalize(axis)); }
+glm::quat about(vec3 axis, float degrees) {
+    return glm::angleAxis(glm::radians(degrees), glm::normalize(axis));
+}
 
 }  // namespace
 
@@ -79,10 +81,12 @@ Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecut
         ex.apply(svo, "add", stroke({120, 60, 380}, {400, 200, 140}, vec3(36), {0.95f, 0.8f, 0.2f, 1.0f}));
         pv_stroke tilted = box({300, 150, 150}, {80, 60, 80}, {0.3f, 0.75f, 0.35f, 1.0f});
         const glm::quat q = about({1, 1, 0}, 30.0f);
-        tilted.orientation[0] = q.x, tilted.orientation[1] = q.y, tilted.orientation[2] = q.z, tilted.orientation[3] = q.w;
+        tilted.orientation[0] = q.x, tilted.orientation[1] = q.y, tilted.orientation[2] = q.z,
+        tilted.orientation[3] = q.w;
         ex.apply(svo, "add", tilted);
         ex.apply(svo, "remove", dab({215, 150, 235}, 50, {1, 1, 1, 1}));
-        ex.apply(svo, "paint", stroke({120, 140, 180}, {240, 140, 180}, vec3(30), {0.95f, 0.95f, 0.9f, 1.0f}));
+        ex.apply(svo, "paint",
+                 stroke({120, 140, 180}, {240, 140, 180}, vec3(30), {0.95f, 0.95f, 0.9f, 1.0f}));
         scene.svos.push_back(place(svo, 9, {0.0f, 1.024f, 0.0f}, identity, 0.004f));
         scene.eye = {1.4f, 1.5f, 2.0f};
         scene.target = {0.0f, 0.5f, 0.0f};
@@ -97,7 +101,8 @@ Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecut
 
 Scene load_scene(const std::string& spec, VoxelState& state, ToolExecuter& ex) {
     if (spec.rfind("builtin:", 0) != 0)
-        throw std::invalid_argument("\"" + spec + "\" is not builtin:NAME (stroke scripts and scene files go through "
+        throw std::invalid_argument("\"" + spec +
+                                    "\" is not builtin:NAME (stroke scripts and scene files go through "
                                     "the Interchange: polyvox render --scene FILE)");
     return build_builtin_scene(spec.substr(8), state, ex);
 }

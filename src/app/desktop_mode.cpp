@@ -22,8 +22,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 class DesktopFrames final : public interchange::FrameSource, public interchange::Presenter {
-  public:
-    DesktopFrames(const SessionOptions& o, gl::WindowGl& window) : o_(o), window_(window), log_(o.input_log) {}
+public:
+    DesktopFrames(const SessionOptions& o, gl::WindowGl& window)
+        : o_(o), window_(window), log_(o.input_log) {}
 
     std::optional<interchange::FrameStart> begin_frame() override {
         if (window_.should_close() || (o_.frames > 0 && frames_done_ >= o_.frames)) return std::nullopt;
@@ -68,7 +69,7 @@ class DesktopFrames final : public interchange::FrameSource, public interchange:
         say("polyvox: wrote " + o_.eye_shots + "-desktop.png");
     }
 
-  private:
+private:
     const SessionOptions& o_;
     gl::WindowGl& window_;
     InputLog log_;
@@ -83,7 +84,8 @@ class DesktopFrames final : public interchange::FrameSource, public interchange:
 }  // namespace
 
 int run_desktop(const SessionOptions& o, gl::WindowGl& window, interchange::PaintingSession& world) {
-    say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space trackpad, "
+    say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space "
+        "trackpad, "
         "G grip, M menu, Esc quits");
     DesktopFrames frames(o, window);
     interchange::run_frames(frames, frames, world);

@@ -2,10 +2,10 @@
 
 #include <iomanip>
 
+#include "polyvox/cl/cl_device.h"
 #include "polyvox/render/node_mirror.h"
 #include "polyvox/voxel_state/voxel_state.h"
 #include "polyvox/xr/runtime_probe.h"
-#include "polyvox/cl/cl_device.h"
 
 namespace pv::app {
 namespace {
@@ -22,21 +22,22 @@ int print_device_report(std::ostream& out, const InfoOptions& options) {
         if (devices.empty()) out << "  (none)\n";
         for (const cl::DeviceInfo& d : devices)
             out << "  - " << d.platform_name << " / " << d.device_name << " [" << d.type_name() << ", "
-                << d.compute_units << " compute units, " << mebibytes(d.global_mem_bytes) << ", " << d.device_version
-                << ", " << d.c_version << (d.gl_sharing ? ", cl_khr_gl_sharing" : "") << "]\n";
+                << d.compute_units << " compute units, " << mebibytes(d.global_mem_bytes) << ", "
+                << d.device_version << ", " << d.c_version << (d.gl_sharing ? ", cl_khr_gl_sharing" : "")
+                << "]\n";
 
         const std::string preference =
             options.cl_device.empty() ? cl::preference_from_environment() : options.cl_device;
         const cl::DeviceChoice choice = cl::choose_device(devices, preference);
         const uint32_t sets = options.heap_sets ? options.heap_sets : default_heap_sets(choice.device);
-        out << "\nChosen: " << choice.device.platform_name << " / " << choice.device.device_name << ", because "
-            << choice.reason << ".\n";
+        out << "\nChosen: " << choice.device.platform_name << " / " << choice.device.device_name
+            << ", because " << choice.reason << ".\n";
         out << "Heap sets: " << sets
-            << (options.heap_sets ? " (from --heap-sets)"
-                                  : " (" + std::to_string(choice.device.compute_units) + " compute units x " +
-                                        std::to_string(choice.device.is_gpu() ? kHeapSetsPerGpuUnit
-                                                                              : kHeapSetsPerCpuUnit) +
-                                        " per " + choice.device.type_name() + " unit)")
+            << (options.heap_sets
+                    ? " (from --heap-sets)"
+                    : " (" + std::to_string(choice.device.compute_units) + " compute units x " +
+                          std::to_string(choice.device.is_gpu() ? kHeapSetsPerGpuUnit : kHeapSetsPerCpuUnit) +
+                          " per " + choice.device.type_name() + " unit)")
             << "\n";
         out << "Data Buffer default: " << kDefaultCapacityNodes << " nodes ("
             << mebibytes(cl_ulong{kDefaultCapacityNodes} * sizeof(pv_node)) << ")\n";

@@ -7,8 +7,8 @@
 namespace pv::app {
 
 struct InfoOptions {
-    std::string cl_device;     // --cl-device, else POLYVOX_CL_DEVICE
-    uint32_t heap_sets = 0;    // --heap-sets, 0 = derived from the device
+    std::string cl_device;   // --cl-device, else POLYVOX_CL_DEVICE
+    uint32_t heap_sets = 0;  // --heap-sets, 0 = derived from the device
 };
 
 // Returns the process exit code: 0 when a device was chosen, 1 when none can be used.

@@ -19,19 +19,19 @@ void say(const std::string& line);
 
 // One JSON line a frame: the input, the source's state and each hand's stroke event.
 class InputLog {
-  public:
+public:
     explicit InputLog(const std::string& path);  // empty: no log
     void write(const input::InputFrame& frame, const std::string& state);
 
-  private:
+private:
     std::optional<std::ofstream> out_;
     std::array<input::HandMapping, input::kHandCount> mappings_{};
 };
 
 // The painting session, made with the GL context current. It lives outside any XR session, so
 // rebuilding a lost session keeps the painting. `scene`: a stroke script, a .pvox, or empty.
-std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene, const std::string& cl_device,
-                                                           bool recover);
+std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene,
+                                                           const std::string& cl_device, bool recover);
 
 // --voxels: every filled voxel as CSV, and where each layer is (so a reader can place them).
 void write_voxels(interchange::PaintingSession& session, const std::string& path);

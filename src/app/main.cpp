@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "device_report.h"
-#include "polyvox/xr/runtime_probe.h"
 #include "polyvox/core/data_root.h"
+#include "polyvox/xr/runtime_probe.h"
 #include "render_command.h"
 #include "scene_commands.h"
 #include "script_replay.h"
@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
             demo.script = pv::data_root() + "/assets/strokes/demo.json";
             demo.png = "demo.png";
             demo.cl_device = fallback_info.cl_device;
-            std::cout << "PolyVox " << POLYVOX_VERSION << ": no headset and no display; replaying the demo painting\n";
+            std::cout << "PolyVox " << POLYVOX_VERSION
+                      << ": no headset and no display; replaying the demo painting\n";
             return pv::app::run_script_replay(demo);
         });
     } catch (const std::exception& e) {

@@ -11,15 +11,15 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "cli_numbers.h"
-#include "script_replay.h"
 #include "builtin_scenes.h"
+#include "cli_numbers.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/offscreen_target.h"
 #include "polyvox/gl/png_writer.h"
+#include "polyvox/gl/window_gl.h"
 #include "polyvox/render/renderer.h"
 #include "polyvox/render/trace_constants.h"
-#include "polyvox/gl/window_gl.h"
+#include "script_replay.h"
 
 namespace pv::app {
 namespace {
@@ -33,7 +33,8 @@ void parse_size(const std::string& text, int& w, int& h) {
     } catch (const std::exception&) {
         throw std::invalid_argument("--size must be WxH, e.g. 960x540, not \"" + text + "\"");
     }
-    if (w <= 0 || h <= 0 || w > 16384 || h > 16384) throw std::invalid_argument("--size " + text + " is out of range");
+    if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        throw std::invalid_argument("--size " + text + " is out of range");
 }
 
 struct Camera {
@@ -95,7 +96,8 @@ int run_window(render::Renderer& renderer, const render::FrameDesc& frame, Camer
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless into a PNG (or in a window)");
-    cmd->add_option("--scene", o.scene, "builtin:NAME (voxel, sphere, room, pair, painted) or a stroke script (JSON)")
+    cmd->add_option("--scene", o.scene,
+                    "builtin:NAME (voxel, sphere, room, pair, painted) or a stroke script (JSON)")
         ->capture_default_str();
     cmd->add_option("--camera", o.camera, "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]: eye and target in metres");
     cmd->add_option("--size", o.size, "Image size per eye, WxH")->capture_default_str();
@@ -138,12 +140,14 @@ int run_render_command(const RenderOptions& o) {
         scene = painting_scene(*engine);
     }
     VoxelState& state = own_state ? *own_state : engine->state();
-    const double paint_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_paint).count();
+    const double paint_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_paint).count();
 
     Camera cam{scene.eye, scene.target, scene.fovy};
     if (!o.camera.empty()) {
         const std::vector<float> c = parse_numbers(o.camera, "--camera");
-        if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs 6 or 7 numbers: EX,EY,EZ,TX,TY,TZ[,FOV]");
+        if (c.size() != 6 && c.size() != 7)
+            throw std::invalid_argument("--camera needs 6 or 7 numbers: EX,EY,EZ,TX,TY,TZ[,FOV]");
         cam.eye = {c[0], c[1], c[2]};
         cam.target = {c[3], c[4], c[5]};
         if (c.size() == 7) cam.fovy = glm::radians(c[6]);
@@ -155,7 +159,8 @@ int run_render_command(const RenderOptions& o) {
     frame.output = o.visits ? PV_OUTPUT_VISITS : PV_OUTPUT_SHADED;
     if (!o.brush.empty()) {
         const std::vector<float> b = parse_numbers(o.brush, "--brush");
-        if (b.size() != 4 && b.size() != 7) throw std::invalid_argument("--brush needs X,Y,Z,DIAMETER[,R,G,B]");
+        if (b.size() != 4 && b.size() != 7)
+            throw std::invalid_argument("--brush needs X,Y,Z,DIAMETER[,R,G,B]");
         render::BrushPreview p;
         p.position = {b[0], b[1], b[2]};
         p.extent = glm::vec3(b[3]);
@@ -177,13 +182,14 @@ int run_render_command(const RenderOptions& o) {
     for (const render::View& v : views) renderer.draw(v, frame);
     renderer.end_frame();
     glFinish();
-    const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double frame_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const render::TraceCounters counters = renderer.counters();
     gl::write_png_rgba8(o.out, target.width(), target.height(), target.read_rgba(), true);
-    std::cout << "Wrote " << o.out << " (" << target.width() << "x" << target.height() << ", " << scene.svos.size()
-              << " SVOs, painted in " << paint_ms << " ms, uploaded " << (up.bytes >> 10) << " KiB, frame "
-              << frame_ms << " ms on " << headless->gl_renderer() << ", " << counters.rays << " rays, "
-              << counters.visits_per_ray() << " nodes per ray)\n";
+    std::cout << "Wrote " << o.out << " (" << target.width() << "x" << target.height() << ", "
+              << scene.svos.size() << " SVOs, painted in " << paint_ms << " ms, uploaded " << (up.bytes >> 10)
+              << " KiB, frame " << frame_ms << " ms on " << headless->gl_renderer() << ", " << counters.rays
+              << " rays, " << counters.visits_per_ray() << " nodes per ray)\n";
     return 0;
 }
 

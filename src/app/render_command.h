@@ -14,13 +14,13 @@ struct RenderOptions {
     std::string camera;                     // EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]; empty: the scene's own
     std::string size = "960x540";           // WxH, per eye
     std::string out = "render.png";
-    std::string brush;                      // X,Y,Z,DIAMETER[,R,G,B]: a brush preview, world metres
-    int selected = -1;                      // SVO whose box outline is drawn
-    bool stereo = false;                    // two eyes side by side, 64 mm apart
+    std::string brush;    // X,Y,Z,DIAMETER[,R,G,B]: a brush preview, world metres
+    int selected = -1;    // SVO whose box outline is drawn
+    bool stereo = false;  // two eyes side by side, 64 mm apart
     bool no_grid = false;
-    bool visits = false;                    // nodes visited per pixel instead of colour
-    bool window = false;                    // show in a window (needs a display) instead of a PNG
-    std::string cl_device;                  // as --cl-device
+    bool visits = false;    // nodes visited per pixel instead of colour
+    bool window = false;    // show in a window (needs a display) instead of a PNG
+    std::string cl_device;  // as --cl-device
 };
 
 // Adds the `render` subcommand to `app`, filling `options`.

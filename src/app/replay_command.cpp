@@ -20,7 +20,7 @@ namespace pv::app {
 namespace {
 
 class TimelineFrames final : public interchange::FrameSource, public interchange::Presenter {
-  public:
+public:
     TimelineFrames(const input::InputTimeline& timeline, double fps, int frames, int width, int height,
                    const std::string& input_log)
         : timeline_(timeline), fps_(fps), frames_(frames), target_(width, height), log_(input_log) {}
@@ -47,7 +47,7 @@ class TimelineFrames final : public interchange::FrameSource, public interchange
     }
     const gl::OffscreenTarget& target() const { return target_; }
 
-  private:
+private:
     const input::InputTimeline& timeline_;
     double fps_;
     int frames_;
@@ -67,12 +67,14 @@ CLI::App* add_replay_command(CLI::App& app, ReplayOptions& o) {
     cmd->add_option("--fps", o.fps, "Timeline: frames per second of timeline time")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--input-log", o.input_log, "Timeline: write each frame's input (JSON lines) to this file");
+    cmd->add_option("--input-log", o.input_log,
+                    "Timeline: write each frame's input (JSON lines) to this file");
     cmd->add_option("--png", o.png, "Write a PNG of the painting (a timeline: seen from the scripted head)");
     cmd->add_option("--camera", o.camera, "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES] for --png (default: framed)");
     cmd->add_option("--voxels", o.voxels, "Write every filled voxel as CSV (layer,i,j,k,r,g,b,a)");
     cmd->add_option("--out", o.out, "Save the painting as a scene file (.pvox)");
-    cmd->add_option("--scene", o.scene, "Timeline: the stroke script or .pvox to start from (default: an empty canvas)");
+    cmd->add_option("--scene", o.scene,
+                    "Timeline: the stroke script or .pvox to start from (default: an empty canvas)");
     cmd->add_option("--size", o.size, "Image size WxH")->capture_default_str();
     cmd->add_option("--cl-device", o.cl_device, "OpenCL device (as for --info)");
     return cmd;
@@ -102,8 +104,8 @@ int run_replay_command(const ReplayOptions& o) {
     if (!o.png.empty()) gl::write_png_rgba8(o.png, w, h, source.target().read_rgba(), true);
     write_voxels(*world, o.voxels);
     if (!o.out.empty()) interchange::save_engine_scene(world->engine(), o.out);
-    say("polyvox: replayed " + std::to_string(frames) + " frames of " + o.timeline + " (" + std::to_string(segments) +
-        " segments painted)" + (o.png.empty() ? "" : "; wrote " + o.png));
+    say("polyvox: replayed " + std::to_string(frames) + " frames of " + o.timeline + " (" +
+        std::to_string(segments) + " segments painted)" + (o.png.empty() ? "" : "; wrote " + o.png));
     return 0;
 }
 

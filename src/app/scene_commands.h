@@ -15,15 +15,15 @@ class App;
 namespace pv::app {
 
 struct ExportOptions {
-    std::string scene;          // .pvox to read
-    std::string out;            // .glb, .obj or .ply to write
+    std::string scene;  // .pvox to read
+    std::string out;    // .glb, .obj or .ply to write
     bool include_hidden = false;
     bool quiet = false;
 };
 
 struct ImportOptions {
-    std::string mesh;   // anything Assimp reads: .obj, .glb/.gltf, .ply, ...
-    std::string out;    // .pvox to write
+    std::string mesh;  // anything Assimp reads: .obj, .glb/.gltf, .ply, ...
+    std::string out;   // .pvox to write
     uint32_t depth = 8;
     bool quiet = false;
 };

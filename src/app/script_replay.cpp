@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "cli_numbers.h"
-#include "polyvox/interchange/replay.h"
-#include "polyvox/interchange/scene_io.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/offscreen_target.h"
 #include "polyvox/gl/png_writer.h"
+#include "polyvox/interchange/replay.h"
+#include "polyvox/interchange/scene_io.h"
 #include "polyvox/render/renderer.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 
@@ -26,7 +26,8 @@ void write_png(interchange::Engine& engine, const ScriptReplayOptions& o) {
     float fovy = scene.fovy;
     if (!o.camera.empty()) {
         const std::vector<float> c = parse_numbers(o.camera, "--camera");
-        if (c.size() != 6 && c.size() != 7) throw std::invalid_argument("--camera needs EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]");
+        if (c.size() != 6 && c.size() != 7)
+            throw std::invalid_argument("--camera needs EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]");
         eye = {c[0], c[1], c[2]};
         target = {c[3], c[4], c[5]};
         if (c.size() == 7) fovy = glm::radians(c[6]);
@@ -54,7 +55,8 @@ render::Scene painting_scene(interchange::Engine& engine) {
     const VoxelStateSnapshot snapshot = engine.state().snapshot();
     for (const interchange::Layer& l : engine.layers()) {
         if (!l.visible) continue;
-        for (const LeafVoxel& v : leaf_voxels(snapshot, engine.state().root(l.svo), engine.state().depth(l.svo))) {
+        for (const LeafVoxel& v :
+             leaf_voxels(snapshot, engine.state().root(l.svo), engine.state().depth(l.svo))) {
             const glm::vec3 p = interchange::world_from_layer(l, glm::vec3(v.i, v.j, v.k) + 0.5f);
             lo = glm::min(lo, p);
             hi = glm::max(hi, p);
@@ -64,7 +66,8 @@ render::Scene painting_scene(interchange::Engine& engine) {
     scene.target = 0.5f * (lo + hi);
     scene.fovy = 1.0f;
     const float radius = std::max(0.5f * glm::length(hi - lo), 0.05f);
-    scene.eye = scene.target + glm::normalize(glm::vec3(0.35f, 0.45f, 1.0f)) * (radius / std::tan(0.5f) * 1.15f);
+    scene.eye =
+        scene.target + glm::normalize(glm::vec3(0.35f, 0.45f, 1.0f)) * (radius / std::tan(0.5f) * 1.15f);
     return scene;
 }
 
@@ -97,10 +100,13 @@ int run_script_replay(const ScriptReplayOptions& o) {
     interchange::Engine engine(runtime, script.engine);  // not load_painting: this run reports its summary
     std::ostream& log = std::cerr;
     const interchange::ReplaySummary s = interchange::replay(engine, script, log, !o.quiet);
-    std::cout << "polyvox replay: " << o.script << ": " << s.strokes << " strokes, " << s.segments << " segments in "
-              << s.seconds << " s (" << s.ms_per_segment() << " ms per segment), " << s.used_nodes
-              << " nodes used of " << engine.state().capacity() << ", " << engine.layers().size() << " layers"
-              << (s.failed ? ", " + std::to_string(s.failed) + " commands refused (see above)" : std::string()) << '\n';
+    std::cout << "polyvox replay: " << o.script << ": " << s.strokes << " strokes, " << s.segments
+              << " segments in " << s.seconds << " s (" << s.ms_per_segment() << " ms per segment), "
+              << s.used_nodes << " nodes used of " << engine.state().capacity() << ", "
+              << engine.layers().size() << " layers"
+              << (s.failed ? ", " + std::to_string(s.failed) + " commands refused (see above)"
+                           : std::string())
+              << '\n';
     if (!o.voxels.empty()) {
         std::ofstream out(o.voxels);
         if (!out) throw std::runtime_error("--voxels: cannot write " + o.voxels);

@@ -6,18 +6,18 @@
 #include <memory>
 #include <string>
 
-#include "polyvox/interchange/engine.h"
 #include "builtin_scenes.h"
+#include "polyvox/interchange/engine.h"
 
 namespace pv::app {
 
 struct ScriptReplayOptions {
     std::string script;
-    std::string voxels;   // CSV path; empty: none
-    std::string png;      // PNG path; empty: none
-    std::string camera;   // EX,EY,EZ,TX,TY,TZ[,FOV]; empty: framed automatically
+    std::string voxels;  // CSV path; empty: none
+    std::string png;     // PNG path; empty: none
+    std::string camera;  // EX,EY,EZ,TX,TY,TZ[,FOV]; empty: framed automatically
     std::string size = "960x540";
-    std::string out;      // scene file (.pvox) to save the painting to
+    std::string out;  // scene file (.pvox) to save the painting to
     std::string cl_device;
     bool quiet = false;
 };

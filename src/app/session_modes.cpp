@@ -71,7 +71,7 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
     if (!use_xr) say("polyvox: OpenXR not used (" + why_not_xr + "); using the desktop simulator");
 
     gl::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720,
-                            use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
+                        use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
     const std::unique_ptr<interchange::PaintingSession> world = make_session(o.scene, o.cl_device, o.recover);
     int rc = 0;
     if (!use_xr) {
@@ -88,6 +88,5 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
     write_voxels(*world, o.voxels);
     return rc;
 }
-
 
 }  // namespace pv::app

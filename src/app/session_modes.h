@@ -22,10 +22,10 @@ struct SessionOptions {
     std::string input_log;                  // JSON lines, one per frame
     std::string eye_shots;                  // PREFIX: PREFIX-left.png / -right.png of the last frame drawn
     std::string scene;                      // a stroke script or .pvox to start from; empty: a canvas
-    int eye_width = 0;  // XR: cap the swapchain width (0: runtime's recommendation)
+    int eye_width = 0;                      // XR: cap the swapchain width (0: runtime's recommendation)
     std::string cl_device;
-    std::string voxels;                     // CSV of every filled voxel, written on exit
-    bool recover = false;                   // start from the autosaved recovery file
+    std::string voxels;    // CSV of every filled voxel, written on exit
+    bool recover = false;  // start from the autosaved recovery file
 };
 
 // Adds --frames, --input-log, --desktop, --xr, --eye-shots, --scene, --eye-width to `app`.
@@ -38,14 +38,14 @@ int run_session(const SessionOptions& options, int (*fallback)());
 
 struct ReplayOptions {
     std::string timeline;  // a stroke script or an input timeline
-    int frames = 0;  // 0: the timeline's length at `fps`
+    int frames = 0;        // 0: the timeline's length at `fps`
     double fps = 20.0;
     std::string input_log;
-    std::string png;       // the painting (a timeline: the last frame, seen from the scripted head)
+    std::string png;  // the painting (a timeline: the last frame, seen from the scripted head)
     std::string camera;
     std::string voxels;
-    std::string out;       // scene file
-    std::string scene;     // a timeline's starting painting
+    std::string out;    // scene file
+    std::string scene;  // a timeline's starting painting
     std::string size = "960x540";
     std::string cl_device;
 };

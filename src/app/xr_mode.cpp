@@ -41,10 +41,17 @@ struct EyeShots {
 };
 
 class XrFrames final : public interchange::FrameSource, public interchange::Presenter {
-  public:
-    XrFrames(const SessionOptions& o, gl::WindowGl& window, xr::XrSessionRunner& xr, interchange::PaintingSession& world,
-             InputLog& log, EyeShots& shots, int& frames_done, bool& quit)
-        : o_(o), window_(window), xr_(xr), world_(world), log_(log), shots_(shots), frames_done_(frames_done),
+public:
+    XrFrames(const SessionOptions& o, gl::WindowGl& window, xr::XrSessionRunner& xr,
+             interchange::PaintingSession& world, InputLog& log, EyeShots& shots, int& frames_done,
+             bool& quit)
+        : o_(o),
+          window_(window),
+          xr_(xr),
+          world_(world),
+          log_(log),
+          shots_(shots),
+          frames_done_(frames_done),
           quit_(quit) {}
 
     std::optional<interchange::FrameStart> begin_frame() override {
@@ -59,7 +66,8 @@ class XrFrames final : public interchange::FrameSource, public interchange::Pres
             if (xr_.exit_pending() || xr_.rebuild_pending()) return std::nullopt;
             const auto now = Clock::now();
             if (t_quit_ && now - *t_quit_ > std::chrono::seconds(15))
-                throw std::runtime_error("the OpenXR runtime did not end the session within 15 s of the exit request");
+                throw std::runtime_error(
+                    "the OpenXR runtime did not end the session within 15 s of the exit request");
             if (!xr_.running()) {
                 if (!t_quit_ && frames_done_ == 0 && now - t_start > std::chrono::seconds(60))
                     throw std::runtime_error("the OpenXR session did not become READY within 60 s");
@@ -121,7 +129,7 @@ class XrFrames final : public interchange::FrameSource, public interchange::Pres
         }
     }
 
-  private:
+private:
     const SessionOptions& o_;
     gl::WindowGl& window_;
     xr::XrSessionRunner& xr_;

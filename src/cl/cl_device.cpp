@@ -86,7 +86,8 @@ std::vector<DeviceInfo> list_devices() {
             info.correctly_rounded_divide_sqrt =
                 (device_value<cl_device_fp_config>(id, CL_DEVICE_SINGLE_FP_CONFIG) &
                  CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) != 0;
-            info.gl_sharing = device_string(id, CL_DEVICE_EXTENSIONS).find("cl_khr_gl_sharing") != std::string::npos;
+            info.gl_sharing =
+                device_string(id, CL_DEVICE_EXTENSIONS).find("cl_khr_gl_sharing") != std::string::npos;
             devices.push_back(std::move(info));
         }
     }

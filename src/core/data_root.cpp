@@ -14,7 +14,8 @@ namespace {
 
 bool is_data_root(const fs::path& dir) {
     std::error_code ec;
-    return fs::is_directory(dir / "kernels", ec) && fs::is_regular_file(dir / "include/polyvox/gpu/node_layout.h", ec);
+    return fs::is_directory(dir / "kernels", ec) &&
+           fs::is_regular_file(dir / "include/polyvox/gpu/node_layout.h", ec);
 }
 
 fs::path executable_dir() {

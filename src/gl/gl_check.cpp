@@ -8,14 +8,22 @@ namespace pv::gl {
 
 std::string gl_error_name(unsigned code) {
     switch (code) {
-        case GL_NO_ERROR: return "GL_NO_ERROR";
-        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-        case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
-        case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+        case GL_NO_ERROR:
+            return "GL_NO_ERROR";
+        case GL_INVALID_ENUM:
+            return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE:
+            return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION:
+            return "GL_INVALID_OPERATION";
+        case GL_INVALID_FRAMEBUFFER_OPERATION:
+            return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        case GL_OUT_OF_MEMORY:
+            return "GL_OUT_OF_MEMORY";
+        case GL_STACK_UNDERFLOW:
+            return "GL_STACK_UNDERFLOW";
+        case GL_STACK_OVERFLOW:
+            return "GL_STACK_OVERFLOW";
         default: {
             char buf[32];
             std::snprintf(buf, sizeof buf, "GL error 0x%04x", code);
@@ -44,7 +52,8 @@ std::string gl45_core_problem(const char* version_string, int version, bool core
 
 void require_gl45_core() {
     // glad's pointers are null until some context loaded them: that too means "no context".
-    const char* version = glGetString != nullptr ? reinterpret_cast<const char*>(glGetString(GL_VERSION)) : nullptr;
+    const char* version =
+        glGetString != nullptr ? reinterpret_cast<const char*>(glGetString(GL_VERSION)) : nullptr;
     GLint major = 0, minor = 0, profile = 0;
     if (version != nullptr) {
         glGetIntegerv(GL_MAJOR_VERSION, &major);

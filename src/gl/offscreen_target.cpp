@@ -20,8 +20,9 @@ OffscreenTarget::OffscreenTarget(int width, int height) : width_(width), height_
     PV_CHECK_GL(glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth_.get(), 0));
     const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError("glCheckNamedFramebufferStatus: the " + std::to_string(width) + "x" + std::to_string(height) +
-                      " RGBA8 + DEPTH32F framebuffer is incomplete (status " + std::to_string(status) + ")");
+        throw GlError("glCheckNamedFramebufferStatus: the " + std::to_string(width) + "x" +
+                      std::to_string(height) + " RGBA8 + DEPTH32F framebuffer is incomplete (status " +
+                      std::to_string(status) + ")");
 }
 
 void OffscreenTarget::bind() const {
@@ -31,7 +32,8 @@ void OffscreenTarget::bind() const {
 
 std::vector<uint8_t> OffscreenTarget::read_rgba() const {
     std::vector<uint8_t> pixels(size_t(width_) * size_t(height_) * 4);
-    PV_CHECK_GL(glGetTextureImage(colour_.get(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(pixels.size()), pixels.data()));
+    PV_CHECK_GL(glGetTextureImage(colour_.get(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(pixels.size()),
+                                  pixels.data()));
     return pixels;
 }
 

@@ -67,7 +67,8 @@ struct Expander {
 
 std::string legend(const std::vector<std::string>& files) {
     std::string text;
-    for (size_t k = 0; k < files.size(); ++k) text += "  source " + std::to_string(k) + " = " + files[k] + "\n";
+    for (size_t k = 0; k < files.size(); ++k)
+        text += "  source " + std::to_string(k) + " = " + files[k] + "\n";
     return text;
 }
 
@@ -85,8 +86,8 @@ GlShader compile(GLenum type, const ShaderSource& source) {
     glGetShaderInfoLog(shader.get(), length, nullptr, log.data());
     while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
     throw BuildError(source.files.front(), log,
-                      "shader " + source.files.front() + " failed to compile:\n" + log + "\n(where\n" +
-                          legend(source.files) + ")");
+                     "shader " + source.files.front() + " failed to compile:\n" + log + "\n(where\n" +
+                         legend(source.files) + ")");
 }
 
 }  // namespace

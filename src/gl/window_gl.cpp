@@ -63,6 +63,8 @@ void WindowGl::make_current() const { glfwMakeContextCurrent(window_); }
 bool WindowGl::should_close() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
 void WindowGl::swap_buffers() const { glfwSwapBuffers(window_); }
 void WindowGl::poll_events() const { glfwPollEvents(); }
-void WindowGl::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+void WindowGl::framebuffer_size(int& width, int& height) const {
+    glfwGetFramebufferSize(window_, &width, &height);
+}
 
 }  // namespace pv::gl

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 
-
-
 namespace pv::input {
 
 DesktopControls read_glfw_controls(GLFWwindow* w) {

@@ -25,7 +25,9 @@ std::string describe(const Command& command) {
             [](const CreateLayer& c) { return "new layer \"" + c.name + "\" at " + vec(c.position); },
             [](const DeleteLayer& c) { return "delete layer " + to_string(c.layer); },
             [](const SelectLayer& c) { return "select layer " + to_string(c.layer); },
-            [](const TransformLayer& c) { return "move layer " + to_string(c.layer) + " to " + vec(c.position); },
+            [](const TransformLayer& c) {
+                return "move layer " + to_string(c.layer) + " to " + vec(c.position);
+            },
             [](const SetLayerVisible& c) {
                 return std::string(c.visible ? "show" : "hide") + " layer " + to_string(c.layer);
             },

@@ -21,8 +21,8 @@ Layer follow_one_hand(const Layer& start, const input::Pose& before, const input
 }
 
 // The layer moved, turned and scaled as the segment between two hands was.
-Layer follow_two_hands(const Layer& start, const input::Pose& l0, const input::Pose& r0, const input::Pose& l1,
-                       const input::Pose& r1) {
+Layer follow_two_hands(const Layer& start, const input::Pose& l0, const input::Pose& r0,
+                       const input::Pose& l1, const input::Pose& r1) {
     const glm::vec3 v0 = r0.position - l0.position, v1 = r1.position - l1.position;
     const float d0 = glm::length(v0), d1 = glm::length(v1);
     if (d0 < 1e-4f || d1 < 1e-4f) return start;
@@ -59,16 +59,20 @@ std::vector<PaintSegment> split_segment(const PaintSegment& segment, glm::quat f
         if (i > 0) piece.phase = PV_PHASE_MIDDLE;
         out.push_back(piece);
     }
-    if (segment.phase == PV_PHASE_END && pieces > 1) out.back().phase = PV_PHASE_END, out.front().phase = PV_PHASE_MIDDLE;
+    if (segment.phase == PV_PHASE_END && pieces > 1)
+        out.back().phase = PV_PHASE_END, out.front().phase = PV_PHASE_MIDDLE;
     return out;
 }
 
 float stroke_weight(const WeightResponse& response, float trigger) {
     const float t = std::clamp(trigger, 0.0f, 1.0f);
     switch (response.curve) {
-        case WeightCurve::kConstant: return response.weight;
-        case WeightCurve::kLinear: return response.weight * t;
-        case WeightCurve::kSoft: return response.weight * t * t;
+        case WeightCurve::kConstant:
+            return response.weight;
+        case WeightCurve::kLinear:
+            return response.weight * t;
+        case WeightCurve::kSoft:
+            return response.weight * t * t;
     }
     return response.weight;
 }
@@ -99,7 +103,8 @@ ControlStep step(ControlState state, const input::InputFrame& input, const Contr
         const double dt = double(input.time_ns - state.last_time_ns) * 1e-9;
         s.speed = dt > 0.0 ? float(glm::length(s.p1 - s.p0) / dt) : 0.0f;
         s.phase = phase;
-        for (PaintSegment& piece : split_segment(s, state.last_orientation, max_length)) out.commands.push_back(piece);
+        for (PaintSegment& piece : split_segment(s, state.last_orientation, max_length))
+            out.commands.push_back(piece);
     };
 
     const bool can_paint = context.layer.has_value() && hand_tracked(hand);
@@ -148,12 +153,12 @@ ControlStep step(ControlState state, const input::InputFrame& input, const Contr
             for (int h = 0; h < input::kHandCount; ++h) state.grab_hand[h] = input.hands[h].grip;
         } else {
             const Layer moved =
-                now_count == 2
-                    ? follow_two_hands(state.grab_layer, state.grab_hand[0], state.grab_hand[1], input.hands[0].grip,
-                                       input.hands[1].grip)
-                    : follow_one_hand(state.grab_layer, state.grab_hand[gripping[0] ? 0 : 1],
-                                      input.hands[gripping[0] ? 0 : 1].grip);
-            out.commands.push_back(TransformLayer{moved.id, moved.position, moved.orientation, moved.voxel_size});
+                now_count == 2 ? follow_two_hands(state.grab_layer, state.grab_hand[0], state.grab_hand[1],
+                                                  input.hands[0].grip, input.hands[1].grip)
+                               : follow_one_hand(state.grab_layer, state.grab_hand[gripping[0] ? 0 : 1],
+                                                 input.hands[gripping[0] ? 0 : 1].grip);
+            out.commands.push_back(
+                TransformLayer{moved.id, moved.position, moved.orientation, moved.voxel_size});
         }
     }
     state.gripping = gripping;

@@ -6,8 +6,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "polyvox/voxel_state/free_lists.h"
 #include "polyvox/core/overloaded.h"
+#include "polyvox/voxel_state/free_lists.h"
 
 namespace pv::interchange {
 namespace {
@@ -18,7 +18,6 @@ CommandResult failed(std::string why) {
     r.error = std::move(why);
     return r;
 }
-
 
 }  // namespace
 
@@ -86,7 +85,8 @@ void Engine::apply_entry(const HistoryEntry& entry, bool forwards) {
         if (present) {
             state_.set_depth(layer->layer.svo, layer->depth);
             layers_.push_back(layer->layer);
-            std::sort(layers_.begin(), layers_.end(), [](const Layer& a, const Layer& b) { return a.id < b.id; });
+            std::sort(layers_.begin(), layers_.end(),
+                      [](const Layer& a, const Layer& b) { return a.id < b.id; });
             selected_ = layer->layer.id;
         } else if (selected_ == layer->layer.id) {
             selected_ = layers_.empty() ? std::nullopt : std::optional<LayerId>(layers_.back().id);
@@ -136,26 +136,30 @@ void Engine::replace_layers(std::vector<Layer> layers, std::optional<LayerId> se
     history_.clear();  // the records name nodes of the painting that was replaced
     last_moved_.reset();
     selected_ = selected && layer(*selected) ? selected
-                : layers_.empty()          ? std::nullopt
-                                           : std::optional<LayerId>(layers_.front().id);
+                : layers_.empty()            ? std::nullopt
+                                             : std::optional<LayerId>(layers_.front().id);
     brush_ = brush;
 }
 
 CommandResult Engine::paint(const PaintSegment& segment) {
     Layer* layer = find(segment.layer);
     if (!layer) return failed("paint: there is no layer " + to_string(segment.layer));
-    if (!finite(segment.p0) || !finite(segment.p1) || !finite(segment.orientation) || !std::isfinite(segment.weight))
-        return failed("paint: the segment has a NaN or infinite position, orientation or weight (a lost pose?)");
+    if (!finite(segment.p0) || !finite(segment.p1) || !finite(segment.orientation) ||
+        !std::isfinite(segment.weight))
+        return failed(
+            "paint: the segment has a NaN or infinite position, orientation or weight (a lost pose?)");
     CommandResult result;
     std::vector<pv_stroke> strokes{layer_stroke(*layer, segment)};
     if (layer->mirror) {
         PaintSegment mirrored = segment;
         // Reflect in the layer's frame: world -> layer, reflect, back.
-        const auto reflect_world = [&](glm::vec3 p) { return world_from_layer(*layer, reflect(*layer->mirror, layer_from_world(*layer, p))); };
+        const auto reflect_world = [&](glm::vec3 p) {
+            return world_from_layer(*layer, reflect(*layer->mirror, layer_from_world(*layer, p)));
+        };
         mirrored.p0 = reflect_world(segment.p0);
         mirrored.p1 = reflect_world(segment.p1);
-        mirrored.orientation =
-            glm::normalize(layer->orientation * reflect(*layer->mirror, layer_from_world(*layer, segment.orientation)));
+        mirrored.orientation = glm::normalize(
+            layer->orientation * reflect(*layer->mirror, layer_from_world(*layer, segment.orientation)));
         strokes.push_back(layer_stroke(*layer, mirrored));
     }
     if (segment.phase == PV_PHASE_BEGIN || !history_.stroke_open()) {
@@ -215,7 +219,8 @@ CommandResult Engine::run(const Command& command) {
             [&](const CreateLayer& c) {
                 if (!(c.voxel_size > 0.0f) || !std::isfinite(c.voxel_size))
                     return failed("new layer: the voxel size must be a positive number of metres");
-                if (!finite(c.position) || !finite(c.orientation)) return failed("new layer: a NaN position or orientation");
+                if (!finite(c.position) || !finite(c.orientation))
+                    return failed("new layer: a NaN position or orientation");
                 Layer l;
                 try {
                     l.svo = state_.create_svo(c.depth);
@@ -230,7 +235,8 @@ CommandResult Engine::run(const Command& command) {
                 layers_.push_back(l);
                 selected_ = l.id;
                 const uint32_t root = state_.root(l.svo);
-                history_.push(LayerRecord{true, l, c.depth, root, {{root, state_.read_nodes({root}).front()}}});
+                history_.push(
+                    LayerRecord{true, l, c.depth, root, {{root, state_.read_nodes({root}).front()}}});
                 return CommandResult{};
             },
             [&](const DeleteLayer& c) {
@@ -262,7 +268,8 @@ CommandResult Engine::run(const Command& command) {
             [&](const TransformLayer& c) {
                 Layer* l = find(c.layer);
                 if (!l) return failed("move layer: there is no layer " + to_string(c.layer));
-                if (!finite(c.position) || !finite(c.orientation) || !(c.voxel_size > 0.0f) || !std::isfinite(c.voxel_size))
+                if (!finite(c.position) || !finite(c.orientation) || !(c.voxel_size > 0.0f) ||
+                    !std::isfinite(c.voxel_size))
                     return failed("move layer: a NaN or non-positive transform");
                 const Layer before = *l;
                 l->position = c.position;
@@ -284,7 +291,8 @@ CommandResult Engine::run(const Command& command) {
             [&](const SetMirror& c) {
                 Layer* l = find(c.layer);
                 if (!l) return failed("mirror: there is no layer " + to_string(c.layer));
-                if (c.plane && glm::length(c.plane->normal) < 1e-6f) return failed("mirror: the plane's normal is zero");
+                if (c.plane && glm::length(c.plane->normal) < 1e-6f)
+                    return failed("mirror: the plane's normal is zero");
                 const Layer before = *l;
                 l->mirror = c.plane;
                 record_layer_change(before, *l);
@@ -296,8 +304,7 @@ CommandResult Engine::run(const Command& command) {
                 brush_ = c.brush;
                 return CommandResult{};
             },
-            [&](const Undo&) { return undo(); },
-            [&](const Redo&) { return redo(); },
+            [&](const Undo&) { return undo(); }, [&](const Redo&) { return redo(); },
             // Files belong to the application (polyvox_scene sits above the Engine: scene_io.h).
         },
         command);

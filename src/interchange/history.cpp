@@ -5,7 +5,8 @@ namespace pv::interchange {
 size_t entry_bytes(const HistoryEntry& entry) {
     if (const auto* s = std::get_if<StrokeRecord>(&entry))
         return sizeof(StrokeRecord) + sizeof(NodeImage) * (s->before.size() + s->after.size());
-    if (const auto* l = std::get_if<LayerRecord>(&entry)) return sizeof(LayerRecord) + sizeof(NodeImage) * l->tree.size();
+    if (const auto* l = std::get_if<LayerRecord>(&entry))
+        return sizeof(LayerRecord) + sizeof(NodeImage) * l->tree.size();
     return sizeof(LayerChangeRecord);
 }
 
@@ -29,7 +30,8 @@ void History::end_stroke(const std::vector<pv_node>& after_images) {
         const uint32_t n = open_->order[i];
         const pv_node& before = open_->first.at(n);
         if (before.meta != PV_META_FREE) record.before.push_back({n, before});
-        if (i < after_images.size() && after_images[i].meta != PV_META_FREE) record.after.push_back({n, after_images[i]});
+        if (i < after_images.size() && after_images[i].meta != PV_META_FREE)
+            record.after.push_back({n, after_images[i]});
     }
     open_.reset();
     if (!record.before.empty() || !record.after.empty()) push(std::move(record));

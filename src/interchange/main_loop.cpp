@@ -6,7 +6,8 @@ namespace pv::interchange {
 
 MainLoop::MainLoop(Engine& engine, ControlSettings settings) : engine_(engine), settings_(settings) {}
 
-FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Command>& extra, MenuFocus menu) {
+FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Command>& extra,
+                           MenuFocus menu) {
     FrameReport report;
     const auto start = std::chrono::steady_clock::now();
     ControlContext context;
@@ -26,7 +27,8 @@ FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Com
         report.warnings.insert(report.warnings.end(), r.warnings.begin(), r.warnings.end());
         if (!r.ok) report.errors.push_back(describe(c) + ": " + r.error);
     }
-    report.engine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    report.engine_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     last_input_ = input;
     return report;
 }

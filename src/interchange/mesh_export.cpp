@@ -6,8 +6,8 @@
 //   3. Assimp writers
 #include "polyvox/interchange/mesh_export.h"
 
-#include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
 
 #include <algorithm>
 #include <array>
@@ -21,7 +21,9 @@ namespace pv::interchange {
 namespace {
 
 // Voxel and corner coordinates are in 0..2^20; neighbours reach -1. 21 bits each, offset by one.
-uint64_t key(int64_t i, int64_t j, int64_t k) { return uint64_t(i + 1) | uint64_t(j + 1) << 21 | uint64_t(k + 1) << 42; }
+uint64_t key(int64_t i, int64_t j, int64_t k) {
+    return uint64_t(i + 1) | uint64_t(j + 1) << 21 | uint64_t(k + 1) << 42;
+}
 
 struct Plane {
     glm::vec3 point, normal;
@@ -34,7 +36,8 @@ struct Plane {
 Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
     std::unordered_map<uint64_t, uint32_t> filled;
     filled.reserve(voxels.size() * 2);
-    for (uint32_t v = 0; v < voxels.size(); ++v) filled.emplace(key(voxels[v].i, voxels[v].j, voxels[v].k), v);
+    for (uint32_t v = 0; v < voxels.size(); ++v)
+        filled.emplace(key(voxels[v].i, voxels[v].j, voxels[v].k), v);
     const auto is_filled = [&](int64_t i, int64_t j, int64_t k) { return filled.count(key(i, j, k)) != 0; };
 
     // Exposed faces: bit 2a is the -a face, bit 2a + 1 the +a face.
@@ -168,7 +171,8 @@ std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden,
 
 std::string mesh_format_for(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == ".glb") return "glb2";
     if (ext == ".obj") return "obj";
     if (ext == ".ply") return "ply";
@@ -181,7 +185,7 @@ void write_meshes(const std::string& path, const std::vector<Mesh>& meshes) {
     auto scene = std::make_unique<aiScene>();
     scene->mRootNode = new aiNode("PolyVox");
     scene->mNumMaterials = 1;
-    scene->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+    scene->mMaterials = new aiMaterial* [1] { new aiMaterial() };
     const aiString material_name("painted");
     scene->mMaterials[0]->AddProperty(&material_name, AI_MATKEY_NAME);
     const aiColor4D white(1.0f, 1.0f, 1.0f, 1.0f);
@@ -214,7 +218,8 @@ void write_meshes(const std::string& path, const std::vector<Mesh>& meshes) {
         dst->mFaces = new aiFace[nf];
         for (uint32_t f = 0; f < nf; ++f) {
             dst->mFaces[f].mNumIndices = 3;
-            dst->mFaces[f].mIndices = new unsigned[3]{src.indices[3 * f], src.indices[3 * f + 1], src.indices[3 * f + 2]};
+            dst->mFaces[f].mIndices =
+                new unsigned[3]{src.indices[3 * f], src.indices[3 * f + 1], src.indices[3 * f + 2]};
         }
     }
     Assimp::Exporter exporter;

@@ -6,16 +6,18 @@
 #include <functional>
 #include <unordered_map>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "polyvox/gpu/surface.h"
 
 namespace pv::interchange {
 namespace {
 
-uint64_t key(uint32_t i, uint32_t j, uint32_t k) { return uint64_t(i) | uint64_t(j) << 21 | uint64_t(k) << 42; }
+uint64_t key(uint32_t i, uint32_t j, uint32_t k) {
+    return uint64_t(i) | uint64_t(j) << 21 | uint64_t(k) << 42;
+}
 
 struct Hit {
     float z;
@@ -24,7 +26,7 @@ struct Hit {
 
 // Builds the octree of `voxels` (leaf key -> RGBA8) bottom-up into a node pool, root first.
 class OctreeBuilder {
-  public:
+public:
     OctreeBuilder(const std::unordered_map<uint64_t, uint32_t>& voxels,
                   const std::unordered_map<uint64_t, glm::vec3>& normals, uint32_t depth)
         : voxels_(voxels), normals_(normals), depth_(depth) {}
@@ -37,7 +39,7 @@ class OctreeBuilder {
         return nodes_;
     }
 
-  private:
+private:
     static pv_node empty() {
         pv_node n{};
         n.meta = PV_META_EMPTY;
@@ -64,7 +66,8 @@ class OctreeBuilder {
         pv_node children[8];
         bool any = false;
         for (uint32_t c = 0; c < 8; ++c) {
-            children[c] = subtree(level + 1, x + (c & 1 ? half : 0), y + (c & 2 ? half : 0), z + (c & 4 ? half : 0));
+            children[c] =
+                subtree(level + 1, x + (c & 1 ? half : 0), y + (c & 2 ? half : 0), z + (c & 4 ? half : 0));
             any |= children[c].meta != PV_META_EMPTY || has_children(children[c]);
         }
         pv_node n = empty();
@@ -72,7 +75,8 @@ class OctreeBuilder {
         bool uniform = true;
         for (uint32_t c = 0; c < 8 && uniform; ++c)
             uniform = children[c].meta == PV_META_SOLID && !has_children(children[c]) &&
-                      !pv_surface_present(children[c].surface) && children[c].attr[PV_ATTR_COLOUR] == children[0].attr[PV_ATTR_COLOUR];
+                      !pv_surface_present(children[c].surface) &&
+                      children[c].attr[PV_ATTR_COLOUR] == children[0].attr[PV_ATTR_COLOUR];
         if (uniform) return children[0];  // eight identical solid leaves collapse into one
         // A summary as pv_default_aggregate makes it: coverage-weighted colour, mean coverage.
         double coverage = 0.0, colour[4] = {0, 0, 0, 0};
@@ -81,9 +85,11 @@ class OctreeBuilder {
             if (children[c].meta == PV_META_EMPTY && !has_children(children[c])) continue;
             const double w = double(children[c].attr[PV_ATTR_COVERAGE]) / PV_COVERAGE_FULL;
             coverage += w;
-            for (int k = 0; k < 4; ++k) colour[k] += w * pv_rgba8_channel(children[c].attr[PV_ATTR_COLOUR], k);
+            for (int k = 0; k < 4; ++k)
+                colour[k] += w * pv_rgba8_channel(children[c].attr[PV_ATTR_COLOUR], k);
             float nn[3], offset;
-            if (pv_surface_decode(children[c].surface, nn, &offset)) normal += float(w) * glm::vec3(nn[0], nn[1], nn[2]);
+            if (pv_surface_decode(children[c].surface, nn, &offset))
+                normal += float(w) * glm::vec3(nn[0], nn[1], nn[2]);
             const uint32_t index = static_cast<uint32_t>(nodes_.size());
             nodes_.push_back(children[c]);
             n.child[c] = index;
@@ -113,11 +119,12 @@ class OctreeBuilder {
 
 }  // namespace
 
-ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec4>& colours,
-                                 const ImportOptions& options) {
+ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions,
+                                 const std::vector<glm::vec4>& colours, const ImportOptions& options) {
     if (options.depth < PV_MIN_DEPTH || options.depth > 12)
         throw MeshImportError("import: depth " + std::to_string(options.depth) + " is outside " +
-                              std::to_string(PV_MIN_DEPTH) + "..12 (a voxelised mesh is kept whole in memory)");
+                              std::to_string(PV_MIN_DEPTH) +
+                              "..12 (a voxelised mesh is kept whole in memory)");
     if (positions.empty() || positions.size() % 3 != 0 || colours.size() != positions.size())
         throw MeshImportError("import: the mesh has no triangles");
     glm::vec3 lo(INFINITY), hi(-INFINITY);
@@ -138,7 +145,9 @@ ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions, const 
     std::unordered_map<uint64_t, std::vector<Hit>> columns;
     // Edge function of a -> b at p (positive on the left), and the top-left rule, so a column
     // through an edge or a vertex shared by two triangles crosses exactly one of them.
-    const auto edge = [](glm::vec2 a, glm::vec2 b, glm::vec2 p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); };
+    const auto edge = [](glm::vec2 a, glm::vec2 b, glm::vec2 p) {
+        return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+    };
     const auto top_left = [](glm::vec2 a, glm::vec2 b) { return b.y < a.y || (b.y == a.y && b.x < a.x); };
     for (size_t t = 0; t < positions.size(); t += 3) {
         glm::vec3 a = grid(positions[t]), b = grid(positions[t + 1]), c = grid(positions[t + 2]);
@@ -163,7 +172,8 @@ ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions, const 
                 };
                 if (!inside(wa, b, c) || !inside(wb, c, a) || !inside(wc, a, b)) continue;
                 const float la = wa / area, lb = wb / area, lc = wc / area;
-                columns[key(uint32_t(i), uint32_t(j), 0)].push_back({la * a.z + lb * b.z + lc * c.z, la * ca + lb * cb + lc * cc});
+                columns[key(uint32_t(i), uint32_t(j), 0)].push_back(
+                    {la * a.z + lb * b.z + lc * c.z, la * ca + lb * cb + lc * cc});
             }
     }
     std::unordered_map<uint64_t, uint32_t> voxels;
@@ -176,7 +186,8 @@ ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions, const 
             for (int k = k0; k <= k1; ++k) {
                 // Colour from the nearer crossing, so both faces keep their own colours.
                 const bool nearer_entry = float(k) + 0.5f - hits[h].z <= hits[h + 1].z - float(k) - 0.5f;
-                const glm::vec4 c = glm::clamp(nearer_entry ? hits[h].colour : hits[h + 1].colour, 0.0f, 1.0f);
+                const glm::vec4 c =
+                    glm::clamp(nearer_entry ? hits[h].colour : hits[h + 1].colour, 0.0f, 1.0f);
                 const float rgba[4] = {c.r, c.g, c.b, c.a};
                 voxels[key(i, j, uint32_t(k))] = pv_pack_rgba8(rgba);
             }

@@ -7,9 +7,12 @@ namespace pv::interchange {
 
 const char* to_string(SegmentOutcome outcome) {
     switch (outcome) {
-        case SegmentOutcome::kApplied: return "applied";
-        case SegmentOutcome::kUnchanged: return "unchanged";
-        case SegmentOutcome::kRefused: return "refused";
+        case SegmentOutcome::kApplied:
+            return "applied";
+        case SegmentOutcome::kUnchanged:
+            return "unchanged";
+        case SegmentOutcome::kRefused:
+            return "refused";
     }
     return "?";
 }
@@ -45,7 +48,8 @@ PaintResult paint_segment(ToolExecuter& executer, MemoryManager& memory, SvoId s
         }
         // Enough for every heap set to hold the segment's estimated need, at least.
         const uint64_t need = uint64_t{result.stats.estimated_nodes_per_set} * memory.state().heap_sets();
-        const GrowResult grown = memory.grow(policy, static_cast<uint32_t>(std::min<uint64_t>(need, UINT32_MAX)));
+        const GrowResult grown =
+            memory.grow(policy, static_cast<uint32_t>(std::min<uint64_t>(need, UINT32_MAX)));
         if (grown.grown) {
             result.growths.push_back(grown);
             continue;
@@ -53,8 +57,8 @@ PaintResult paint_segment(ToolExecuter& executer, MemoryManager& memory, SvoId s
         const CullResult culled = memory.cull(svo, policy);
         if (culled.culled) {
             result.culls.push_back(culled);
-            result.warnings.push_back("memory is full (" + grown.reason + "): SVO " + std::to_string(svo.slot) +
-                                      " lost its finest level of detail (depth " +
+            result.warnings.push_back("memory is full (" + grown.reason + "): SVO " +
+                                      std::to_string(svo.slot) + " lost its finest level of detail (depth " +
                                       std::to_string(culled.depth_before) + " -> " +
                                       std::to_string(culled.depth_after) + ", " +
                                       std::to_string(culled.nodes_freed) + " nodes freed)");

@@ -27,7 +27,8 @@ struct Reader {
     }
     template <int N>
     glm::vec<N, float> vec(const json& j, const std::string& where) const {
-        if (!j.is_array() || j.size() != N) fail(where, "expected an array of " + std::to_string(N) + " numbers");
+        if (!j.is_array() || j.size() != N)
+            fail(where, "expected an array of " + std::to_string(N) + " numbers");
         glm::vec<N, float> v;
         for (int i = 0; i < N; ++i) v[i] = number(j[size_t(i)], where + "/" + std::to_string(i));
         return v;
@@ -59,21 +60,27 @@ struct Reader {
         if (j.contains("params")) b.params = vec<4>(j["params"], where + "/params");
         if (j.contains("shape")) {
             const std::string shape = j["shape"].is_string() ? j["shape"].get<std::string>() : "";
-            if (shape == "ellipsoid") b.shape = PV_TIP_ELLIPSOID;
-            else if (shape == "box") b.shape = PV_TIP_BOX;
-            else fail(where + "/shape", "expected \"ellipsoid\" or \"box\"");
+            if (shape == "ellipsoid")
+                b.shape = PV_TIP_ELLIPSOID;
+            else if (shape == "box")
+                b.shape = PV_TIP_BOX;
+            else
+                fail(where + "/shape", "expected \"ellipsoid\" or \"box\"");
         }
-        if (!(b.extent.x > 0 && b.extent.y > 0 && b.extent.z > 0)) fail(where, "the brush's extent must be positive");
+        if (!(b.extent.x > 0 && b.extent.y > 0 && b.extent.z > 0))
+            fail(where, "the brush's extent must be positive");
         return b;
     }
 };
 
 }  // namespace
 
-std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points, const PaintSegment& prototype) {
+std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points,
+                                          const PaintSegment& prototype) {
     std::vector<PaintSegment> out;
     if (points.empty()) return out;
-    const float smallest = std::min({prototype.brush.extent.x, prototype.brush.extent.y, prototype.brush.extent.z});
+    const float smallest =
+        std::min({prototype.brush.extent.x, prototype.brush.extent.y, prototype.brush.extent.z});
     const float max_length = ControlSettings{}.max_segment_share * smallest;
     PaintSegment dab = prototype;
     dab.p0 = dab.p1 = points.front();
@@ -99,9 +106,11 @@ ReplayScript parse_replay(const json& script, const std::string& name) {
     if (script.contains("memory")) {
         const json& m = script["memory"];
         if (m.contains("capacity_nodes"))
-            out.engine.voxel_state.capacity_nodes = uint32_t(r.number(m["capacity_nodes"], "/memory/capacity_nodes"));
+            out.engine.voxel_state.capacity_nodes =
+                uint32_t(r.number(m["capacity_nodes"], "/memory/capacity_nodes"));
         if (m.contains("max_capacity_nodes"))
-            out.engine.memory.max_capacity_nodes = uint64_t(r.number(m["max_capacity_nodes"], "/memory/max_capacity_nodes"));
+            out.engine.memory.max_capacity_nodes =
+                uint64_t(r.number(m["max_capacity_nodes"], "/memory/max_capacity_nodes"));
     }
     for (const auto& [key, value] : script.items())
         if (key != "polyvox_replay" && key != "memory" && key != "commands" && key != "about")
@@ -140,9 +149,11 @@ ReplayScript parse_replay(const json& script, const std::string& name) {
             prototype.layer = v.contains("layer") ? r.layer_id(v["layer"], where + "/layer") : selected;
             prototype.brush = v.contains("brush") ? r.brush(v["brush"], brush, where + "/brush") : brush;
             if (v.contains("weight")) prototype.weight = r.number(v["weight"], where + "/weight");
-            if (v.contains("orientation")) prototype.orientation = r.quat(v["orientation"], where + "/orientation");
+            if (v.contains("orientation"))
+                prototype.orientation = r.quat(v["orientation"], where + "/orientation");
             const json& points = r.field(v, "points", where);
-            if (!points.is_array() || points.empty()) r.fail(where + "/points", "expected an array of [x, y, z] points");
+            if (!points.is_array() || points.empty())
+                r.fail(where + "/points", "expected an array of [x, y, z] points");
             std::vector<glm::vec3> path;
             for (size_t p = 0; p < points.size(); ++p)
                 path.push_back(r.vec<3>(points[p], where + "/points/" + std::to_string(p)));
@@ -151,13 +162,15 @@ ReplayScript parse_replay(const json& script, const std::string& name) {
         } else if (op == "mirror") {
             SetMirror m{r.layer_id(r.field(v, "layer", where), where + "/layer"), std::nullopt};
             if (v.contains("normal"))
-                m.plane = MirrorPlane{v.contains("point") ? r.vec<3>(v["point"], where + "/point") : glm::vec3(0.0f),
-                                      r.vec<3>(v["normal"], where + "/normal")};
+                m.plane = MirrorPlane{
+                    v.contains("point") ? r.vec<3>(v["point"], where + "/point") : glm::vec3(0.0f),
+                    r.vec<3>(v["normal"], where + "/normal")};
             out.commands.push_back(m);
         } else if (op == "move") {
             TransformLayer t{r.layer_id(r.field(v, "layer", where), where + "/layer")};
             t.position = r.vec<3>(r.field(v, "position", where), where + "/position");
-            t.orientation = v.contains("orientation") ? r.quat(v["orientation"], where + "/orientation") : glm::quat(1, 0, 0, 0);
+            t.orientation = v.contains("orientation") ? r.quat(v["orientation"], where + "/orientation")
+                                                      : glm::quat(1, 0, 0, 0);
             t.voxel_size = r.number(r.field(v, "voxel_size", where), where + "/voxel_size");
             out.commands.push_back(t);
         } else if (op == "show" || op == "hide") {
@@ -218,7 +231,8 @@ void write_voxels_csv(Engine& engine, std::ostream& out) {
     out << "layer,i,j,k,r,g,b,a\n";
     const VoxelStateSnapshot snapshot = engine.state().snapshot();
     for (const Layer& layer : engine.layers())
-        for (const LeafVoxel& v : leaf_voxels(snapshot, engine.state().root(layer.svo), engine.state().depth(layer.svo)))
+        for (const LeafVoxel& v :
+             leaf_voxels(snapshot, engine.state().root(layer.svo), engine.state().depth(layer.svo)))
             out << layer.id << ',' << v.i << ',' << v.j << ',' << v.k << ',' << (v.rgba & 0xFF) << ','
                 << ((v.rgba >> 8) & 0xFF) << ',' << ((v.rgba >> 16) & 0xFF) << ',' << (v.rgba >> 24) << '\n';
 }

@@ -23,14 +23,15 @@
 
 namespace pv::interchange {
 
-static_assert(std::endian::native == std::endian::little, "scene files store nodes as little-endian pv_node bytes");
+static_assert(std::endian::native == std::endian::little,
+              "scene files store nodes as little-endian pv_node bytes");
 
 namespace {
 
 constexpr size_t kFileHeaderBytes = 32;
 constexpr size_t kSectionHeaderBytes = 32;
 constexpr uint32_t kSectionZstd = 1u;
-constexpr uint64_t kMaxTableBytes = 16u << 20;     // SETT and LAYR, raw
+constexpr uint64_t kMaxTableBytes = 16u << 20;  // SETT and LAYR, raw
 constexpr uint32_t kMaxLayers = 65536;
 constexpr uint32_t kMaxNameBytes = 4096;
 constexpr uint32_t kMaxToolBytes = 64;
@@ -81,14 +82,14 @@ struct Writer {
 };
 
 class Reader {
-  public:
+public:
     Reader(std::span<const uint8_t> bytes, std::string where) : b_(bytes), where_(std::move(where)) {}
     size_t left() const { return b_.size() - pos_; }
     size_t pos() const { return pos_; }
     const uint8_t* take(size_t n, const char* what) {
         if (n > left())
-            throw Fail(where_ + ": " + what + " needs " + std::to_string(n) + " bytes but only " + std::to_string(left()) +
-                       " are left (truncated)");
+            throw Fail(where_ + ": " + what + " needs " + std::to_string(n) + " bytes but only " +
+                       std::to_string(left()) + " are left (truncated)");
         const uint8_t* p = b_.data() + pos_;
         pos_ += n;
         return p;
@@ -110,8 +111,8 @@ class Reader {
     std::string str(uint32_t max, const char* what) {
         const uint32_t n = u32(what);
         if (n > max)
-            throw Fail(where_ + ": " + what + " is " + std::to_string(n) + " bytes long, more than the " + std::to_string(max) +
-                       " allowed");
+            throw Fail(where_ + ": " + what + " is " + std::to_string(n) + " bytes long, more than the " +
+                       std::to_string(max) + " allowed");
         const uint8_t* p = take(n, what);
         return std::string(reinterpret_cast<const char*>(p), n);
     }
@@ -125,14 +126,13 @@ class Reader {
         using std::runtime_error::runtime_error;
     };
 
-  private:
+private:
     std::span<const uint8_t> b_;
     size_t pos_ = 0;
     std::string where_;
 };
 
 using Fail = Reader::Fail;
-
 
 }  // namespace
 
@@ -144,12 +144,14 @@ uint64_t SceneData::total_nodes() const {
 
 // ---- 2. Compaction and checks ---------------------------------------------------------------
 
-std::vector<pv_node> compact_svo(const VoxelStateSnapshot& s, uint32_t root, uint32_t depth, const std::string& what) {
+std::vector<pv_node> compact_svo(const VoxelStateSnapshot& s, uint32_t root, uint32_t depth,
+                                 const std::string& what) {
     const size_t n = s.nodes.size();
-    if (root >= n) throw SceneFileError(what + ": root " + std::to_string(root) + " is outside the Data Buffer");
+    if (root >= n)
+        throw SceneFileError(what + ": root " + std::to_string(root) + " is outside the Data Buffer");
     if (depth < PV_MIN_DEPTH || depth > PV_MAX_DEPTH)
-        throw SceneFileError(what + ": depth " + std::to_string(depth) + " is outside " + std::to_string(PV_MIN_DEPTH) +
-                             ".." + std::to_string(PV_MAX_DEPTH));
+        throw SceneFileError(what + ": depth " + std::to_string(depth) + " is outside " +
+                             std::to_string(PV_MIN_DEPTH) + ".." + std::to_string(PV_MAX_DEPTH));
     std::vector<uint32_t> renumber(n, PV_NONE);
     std::vector<uint32_t> order{root};  // old indices in breadth-first order
     std::vector<uint8_t> level{0};
@@ -162,12 +164,14 @@ std::vector<pv_node> compact_svo(const VoxelStateSnapshot& s, uint32_t root, uin
         for (uint32_t c : node.child) {
             if (c == PV_NONE) continue;
             if (c >= n)
-                throw SceneFileError(what + ": node " + std::to_string(order[q]) + " has child " + std::to_string(c) +
-                                     ", outside the Data Buffer");
+                throw SceneFileError(what + ": node " + std::to_string(order[q]) + " has child " +
+                                     std::to_string(c) + ", outside the Data Buffer");
             if (renumber[c] != PV_NONE)
-                throw SceneFileError(what + ": node " + std::to_string(c) + " is reached twice (a cycle or a shared node)");
+                throw SceneFileError(what + ": node " + std::to_string(c) +
+                                     " is reached twice (a cycle or a shared node)");
             if (level[q] >= depth)
-                throw SceneFileError(what + ": node " + std::to_string(order[q]) + " at the leaf level has children");
+                throw SceneFileError(what + ": node " + std::to_string(order[q]) +
+                                     " at the leaf level has children");
             renumber[c] = uint32_t(order.size());
             order.push_back(c);
             level.push_back(uint8_t(level[q] + 1));
@@ -194,7 +198,8 @@ std::string check_compacted(const std::vector<pv_node>& nodes, uint32_t depth) {
     for (uint32_t i = 0; i < n; ++i) {
         const pv_node& node = nodes[i];
         if (i > 0 && parent[i] == PV_NONE)
-            return "node " + std::to_string(i) + " is not referenced by any node before it (a stray node, or out of order)";
+            return "node " + std::to_string(i) +
+                   " is not referenced by any node before it (a stray node, or out of order)";
         if (node.meta != PV_META_EMPTY && node.meta != PV_META_SOLID && node.meta != PV_META_MIXED)
             return "node " + std::to_string(i) + " has unknown meta value " + std::to_string(node.meta);
         bool has_children = false;
@@ -202,14 +207,14 @@ std::string check_compacted(const std::vector<pv_node>& nodes, uint32_t depth) {
             if (c == PV_NONE) continue;
             has_children = true;
             if (c >= n)
-                return "node " + std::to_string(i) + " has child index " + std::to_string(c) + ", out of range (" +
-                       std::to_string(n) + " nodes)";
+                return "node " + std::to_string(i) + " has child index " + std::to_string(c) +
+                       ", out of range (" + std::to_string(n) + " nodes)";
             if (c <= i)
                 return "node " + std::to_string(i) + " refers back to node " + std::to_string(c) +
                        " (a cycle, or a node shared or out of order)";
             if (parent[c] != PV_NONE)
-                return "node " + std::to_string(c) + " is referenced twice (by nodes " + std::to_string(parent[c]) + " and " +
-                       std::to_string(i) + ")";
+                return "node " + std::to_string(c) + " is referenced twice (by nodes " +
+                       std::to_string(parent[c]) + " and " + std::to_string(i) + ")";
             parent[c] = i;
             level[c] = uint8_t(level[i] + 1);
         }
@@ -217,7 +222,8 @@ std::string check_compacted(const std::vector<pv_node>& nodes, uint32_t depth) {
             return "node " + std::to_string(i) + " is " + (node.meta == PV_META_SOLID ? "SOLID" : "EMPTY") +
                    " but has children";
         if (has_children && level[i] >= depth)
-            return "node " + std::to_string(i) + " lies at the leaf level (" + std::to_string(depth) + ") but has children";
+            return "node " + std::to_string(i) + " lies at the leaf level (" + std::to_string(depth) +
+                   ") but has children";
     }
     return {};
 }
@@ -227,13 +233,17 @@ namespace detail {
 std::string check_scene(const SceneData& scene) {
     const Brush& b = scene.brush;
     if (b.tool.empty() || b.tool.size() > kMaxToolBytes ||
-        !std::all_of(b.tool.begin(), b.tool.end(), [](char c) { return std::isalnum(uint8_t(c)) || c == '_' || c == '-'; }))
-        return "the brush's tool \"" + b.tool.substr(0, 80) + "\" is not a tool name (letters, digits, _ and -)";
+        !std::all_of(b.tool.begin(), b.tool.end(),
+                     [](char c) { return std::isalnum(uint8_t(c)) || c == '_' || c == '-'; }))
+        return "the brush's tool \"" + b.tool.substr(0, 80) +
+               "\" is not a tool name (letters, digits, _ and -)";
     if (!finite(b.extent) || b.extent.x <= 0.0f || b.extent.y <= 0.0f || b.extent.z <= 0.0f)
         return "the brush's extent is not three positive numbers";
-    if (b.shape != PV_TIP_ELLIPSOID && b.shape != PV_TIP_BOX) return "the brush's shape " + std::to_string(b.shape) + " is unknown";
+    if (b.shape != PV_TIP_ELLIPSOID && b.shape != PV_TIP_BOX)
+        return "the brush's shape " + std::to_string(b.shape) + " is unknown";
     if (!finite(b.colour) || !finite(b.params)) return "the brush's colour or parameters are not finite";
-    if (scene.palette.size() > kMaxPalette) return "the palette has more than " + std::to_string(kMaxPalette) + " colours";
+    if (scene.palette.size() > kMaxPalette)
+        return "the palette has more than " + std::to_string(kMaxPalette) + " colours";
     for (const glm::vec4& c : scene.palette)
         if (!finite(c)) return "a palette colour is not finite";
     if (scene.layers.size() > kMaxLayers) return "more than " + std::to_string(kMaxLayers) + " layers";
@@ -243,21 +253,26 @@ std::string check_scene(const SceneData& scene) {
         const Layer& l = sl.layer;
         const std::string which = "layer " + std::to_string(i) + " (\"" + l.name.substr(0, 80) + "\")";
         for (size_t j = 0; j < i; ++j)
-            if (scene.layers[j].layer.id == l.id) return which + " has the id " + to_string(l.id) + " of an earlier layer";
-        if (l.name.size() > kMaxNameBytes) return which + ": the name is longer than " + std::to_string(kMaxNameBytes) + " bytes";
-        if (!finite(l.position) || !finite(l.orientation))
-            return which + ": the transform is not finite";
-        if (glm::dot(l.orientation, l.orientation) < 1e-12f) return which + ": the orientation is a zero quaternion";
-        if (!std::isfinite(l.voxel_size) || l.voxel_size <= 0.0f) return which + ": the voxel size is not a positive number";
-        if (l.mirror && (!finite(l.mirror->point) || !finite(l.mirror->normal) || glm::dot(l.mirror->normal, l.mirror->normal) <= 0.0f))
+            if (scene.layers[j].layer.id == l.id)
+                return which + " has the id " + to_string(l.id) + " of an earlier layer";
+        if (l.name.size() > kMaxNameBytes)
+            return which + ": the name is longer than " + std::to_string(kMaxNameBytes) + " bytes";
+        if (!finite(l.position) || !finite(l.orientation)) return which + ": the transform is not finite";
+        if (glm::dot(l.orientation, l.orientation) < 1e-12f)
+            return which + ": the orientation is a zero quaternion";
+        if (!std::isfinite(l.voxel_size) || l.voxel_size <= 0.0f)
+            return which + ": the voxel size is not a positive number";
+        if (l.mirror && (!finite(l.mirror->point) || !finite(l.mirror->normal) ||
+                         glm::dot(l.mirror->normal, l.mirror->normal) <= 0.0f))
             return which + ": the mirror plane is not finite or has a zero normal";
         const std::string tree = check_compacted(sl.nodes, sl.depth);
         if (!tree.empty()) return which + ": " + tree;
         total += sl.nodes.size();
     }
-    if (total >= PV_NONE) return "the layers hold " + std::to_string(total) + " nodes, more than a Data Buffer can index";
-    if (scene.selected &&
-        std::none_of(scene.layers.begin(), scene.layers.end(), [&](const SceneLayer& l) { return l.layer.id == *scene.selected; }))
+    if (total >= PV_NONE)
+        return "the layers hold " + std::to_string(total) + " nodes, more than a Data Buffer can index";
+    if (scene.selected && std::none_of(scene.layers.begin(), scene.layers.end(),
+                                       [&](const SceneLayer& l) { return l.layer.id == *scene.selected; }))
         return "the selected layer id " + to_string(*scene.selected) + " is not a layer's id";
     return {};
 }
@@ -302,10 +317,11 @@ std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint6
     const uint8_t* header = in.take(kSectionHeaderBytes, (what + "'s header").c_str());
     Reader h(std::span<const uint8_t>(header, kSectionHeaderBytes), what);
     const uint32_t got_tag = h.u32("tag"), flags = h.u32("flags");
-    const uint64_t stored_size = h.u64("stored size"), raw_size = h.u64("raw size"), checksum = h.u64("checksum");
+    const uint64_t stored_size = h.u64("stored size"), raw_size = h.u64("raw size"),
+                   checksum = h.u64("checksum");
     if (stored_size > in.left())
-        throw Fail(what + " says it holds " + std::to_string(stored_size) + " bytes but only " + std::to_string(in.left()) +
-                   " are left (truncated)");
+        throw Fail(what + " says it holds " + std::to_string(stored_size) + " bytes but only " +
+                   std::to_string(in.left()) + " are left (truncated)");
     const uint8_t* stored = in.take(size_t(stored_size), what.c_str());
 #ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // lets fuzzers' mutations reach what lies behind
     if (section_checksum(header, stored, size_t(stored_size)) != checksum)
@@ -317,7 +333,8 @@ std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint6
     if (flags & ~kSectionZstd) throw Fail(what + ": unknown section flags " + std::to_string(flags));
     if (raw_size > max_raw || (expect_raw && raw_size != *expect_raw))
         throw Fail(what + ": its size " + std::to_string(raw_size) + " bytes is not the " +
-                   (expect_raw ? std::to_string(*expect_raw) : "at most " + std::to_string(max_raw)) + " expected");
+                   (expect_raw ? std::to_string(*expect_raw) : "at most " + std::to_string(max_raw)) +
+                   " expected");
     std::vector<uint8_t> raw;
     if (!(flags & kSectionZstd)) {
         if (stored_size != raw_size) throw Fail(what + ": an uncompressed section whose sizes differ");
@@ -325,11 +342,14 @@ std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint6
         return raw;
     }
     const unsigned long long content = ZSTD_getFrameContentSize(stored, size_t(stored_size));
-    if (content != raw_size) throw Fail(what + ": the zstd frame does not hold the declared " + std::to_string(raw_size) + " bytes");
+    if (content != raw_size)
+        throw Fail(what + ": the zstd frame does not hold the declared " + std::to_string(raw_size) +
+                   " bytes");
     raw.resize(size_t(raw_size));
     const size_t n = ZSTD_decompress(raw.data(), raw.size(), stored, size_t(stored_size));
     if (ZSTD_isError(n) || n != raw_size)
-        throw Fail(what + ": zstd cannot decompress it (" + (ZSTD_isError(n) ? ZSTD_getErrorName(n) : "short") + ")");
+        throw Fail(what + ": zstd cannot decompress it (" +
+                   (ZSTD_isError(n) ? ZSTD_getErrorName(n) : "short") + ")");
     return raw;
 }
 
@@ -400,21 +420,26 @@ namespace {
 SceneData decode_unchecked(std::span<const uint8_t> bytes) {
     Reader in(bytes, "the file");
     const uint8_t* header = in.take(kFileHeaderBytes, "the file header");
-    if (std::memcmp(header, kSceneMagic, sizeof kSceneMagic) != 0) throw Fail("not a PolyVox scene file (wrong magic bytes)");
+    if (std::memcmp(header, kSceneMagic, sizeof kSceneMagic) != 0)
+        throw Fail("not a PolyVox scene file (wrong magic bytes)");
     Reader h(std::span<const uint8_t>(header + 8, kFileHeaderBytes - 8), "the file header");
     const uint32_t version = h.u32("version"), flags = h.u32("flags"), sections = h.u32("section count"),
                    reserved = h.u32("reserved");
     const uint64_t checksum = h.u64("checksum");
 #ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
-    if (XXH3_64bits(header, 24) != checksum) throw Fail("the file header's checksum does not match (the file is damaged)");
+    if (XXH3_64bits(header, 24) != checksum)
+        throw Fail("the file header's checksum does not match (the file is damaged)");
 #else
     (void)checksum;
 #endif
     if (version > kSceneFormatVersion)
         throw Fail("format version " + std::to_string(version) + " is newer than this PolyVox reads (" +
-                   std::to_string(kSceneOldestVersion) + ".." + std::to_string(kSceneFormatVersion) + "); update PolyVox");
-    if (version < kSceneOldestVersion) throw Fail("format version " + std::to_string(version) + " is not a valid version");
-    if (flags != 0 || reserved != 0) throw Fail("the header sets flags " + std::to_string(flags) + " this version does not know");
+                   std::to_string(kSceneOldestVersion) + ".." + std::to_string(kSceneFormatVersion) +
+                   "); update PolyVox");
+    if (version < kSceneOldestVersion)
+        throw Fail("format version " + std::to_string(version) + " is not a valid version");
+    if (flags != 0 || reserved != 0)
+        throw Fail("the header sets flags " + std::to_string(flags) + " this version does not know");
 
     SceneData scene;
     {
@@ -429,7 +454,8 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
         const uint32_t selected = s.u32("the selected layer");
         if (selected != PV_NONE) scene.selected = LayerId{selected};
         const uint32_t colours = s.u32("the palette size");
-        if (colours > kMaxPalette) throw Fail("the palette has " + std::to_string(colours) + " colours, more than allowed");
+        if (colours > kMaxPalette)
+            throw Fail("the palette has " + std::to_string(colours) + " colours, more than allowed");
         scene.palette.resize(colours);
         for (glm::vec4& c : scene.palette) s.vec(&c.x, 4, "a palette colour");
         s.expect_end();
@@ -439,10 +465,11 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
         const std::vector<uint8_t> raw = get_section(in, 1, kTagLayers, kMaxTableBytes, std::nullopt);
         Reader t(raw, "the layer table");
         const uint32_t count = t.u32("the layer count");
-        if (count > kMaxLayers) throw Fail("the layer table has " + std::to_string(count) + " layers, more than allowed");
+        if (count > kMaxLayers)
+            throw Fail("the layer table has " + std::to_string(count) + " layers, more than allowed");
         if (sections != 3 + uint64_t(count))
-            throw Fail("the header names " + std::to_string(sections) + " sections but " + std::to_string(count) +
-                       " layers need " + std::to_string(3 + uint64_t(count)));
+            throw Fail("the header names " + std::to_string(sections) + " sections but " +
+                       std::to_string(count) + " layers need " + std::to_string(3 + uint64_t(count)));
         for (uint32_t i = 0; i < count; ++i) {
             SceneLayer sl;
             Layer& l = sl.layer;
@@ -455,7 +482,8 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
             l.voxel_size = t.f32("a voxel size");
             sl.depth = t.u32("a layer depth");
             const uint32_t lf = t.u32("layer flags");
-            if (lf & ~(kLayerVisible | kLayerMirror)) throw Fail("layer " + std::to_string(i) + " has unknown flags " + std::to_string(lf));
+            if (lf & ~(kLayerVisible | kLayerMirror))
+                throw Fail("layer " + std::to_string(i) + " has unknown flags " + std::to_string(lf));
             l.visible = (lf & kLayerVisible) != 0;
             MirrorPlane m;
             t.vec(&m.point.x, 3, "a mirror point");
@@ -464,8 +492,9 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
             const uint32_t nodes = t.u32("a node count");
             if (nodes == 0) throw Fail("layer " + std::to_string(i) + " has no nodes (not even a root)");
             if (sl.depth < PV_MIN_DEPTH || sl.depth > PV_MAX_DEPTH)
-                throw Fail("layer " + std::to_string(i) + ": depth " + std::to_string(sl.depth) + " is outside " +
-                           std::to_string(PV_MIN_DEPTH) + ".." + std::to_string(PV_MAX_DEPTH));
+                throw Fail("layer " + std::to_string(i) + ": depth " + std::to_string(sl.depth) +
+                           " is outside " + std::to_string(PV_MIN_DEPTH) + ".." +
+                           std::to_string(PV_MAX_DEPTH));
             node_counts.push_back(nodes);
             scene.layers.push_back(std::move(sl));
         }
@@ -473,7 +502,8 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
     }
     uint64_t total = 0;
     for (uint64_t n : node_counts) total += n;
-    if (total >= PV_NONE) throw Fail("the layers hold " + std::to_string(total) + " nodes, more than a Data Buffer can index");
+    if (total >= PV_NONE)
+        throw Fail("the layers hold " + std::to_string(total) + " nodes, more than a Data Buffer can index");
     for (size_t i = 0; i < scene.layers.size(); ++i) {
         const uint64_t raw_bytes = node_counts[i] * sizeof(pv_node);
         const std::vector<uint8_t> raw = get_section(in, uint32_t(2 + i), kTagNodes, raw_bytes, raw_bytes);

@@ -40,10 +40,13 @@ void save_scene(const std::string& path, const SceneData& scene) {
     std::random_device rd;
     for (int attempt = 0; attempt < 16 && tmp.fd < 0; ++attempt) {
         const std::string candidate =
-            (folder / ("." + target.filename().string() + ".tmp-" + std::to_string(rd() % 1000000u))).string();
+            (folder / ("." + target.filename().string() + ".tmp-" + std::to_string(rd() % 1000000u)))
+                .string();
         tmp.fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-        if (tmp.fd >= 0) tmp.path = candidate;
-        else if (errno != EEXIST) throw SceneFileError(os_error(path, "cannot create a temporary file beside it"));
+        if (tmp.fd >= 0)
+            tmp.path = candidate;
+        else if (errno != EEXIST)
+            throw SceneFileError(os_error(path, "cannot create a temporary file beside it"));
     }
     if (tmp.fd < 0) throw SceneFileError(path + ": cannot create a temporary file beside it");
     size_t done = 0;
@@ -59,7 +62,8 @@ void save_scene(const std::string& path, const SceneData& scene) {
         throw SceneFileError(os_error(path, "closing failed"));
     }
     tmp.fd = -1;
-    if (::rename(tmp.path.c_str(), path.c_str()) != 0) throw SceneFileError(os_error(path, "renaming the new file over it failed"));
+    if (::rename(tmp.path.c_str(), path.c_str()) != 0)
+        throw SceneFileError(os_error(path, "renaming the new file over it failed"));
     tmp.path.clear();
     // Make the rename itself durable.
     const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -76,7 +80,8 @@ SceneData load_scene(const std::string& path) {
     if (size < 0) throw SceneFileError(os_error(path, "cannot tell its size"));
     std::vector<uint8_t> bytes(static_cast<size_t>(size));
     in.seekg(0);
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) throw SceneFileError(os_error(path, "reading failed"));
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), size))
+        throw SceneFileError(os_error(path, "reading failed"));
     return decode_scene(bytes, path);
 }
 

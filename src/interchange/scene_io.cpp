@@ -24,7 +24,8 @@ SceneData capture_scene(Engine& engine, std::vector<glm::vec4> palette) {
     return scene;
 }
 
-VoxelStateSnapshot scene_snapshot(const SceneData& scene, uint32_t capacity, uint32_t heap_sets, uint32_t max_svos) {
+VoxelStateSnapshot scene_snapshot(const SceneData& scene, uint32_t capacity, uint32_t heap_sets,
+                                  uint32_t max_svos) {
     const uint64_t total = scene.total_nodes();
     if (total > capacity || scene.layers.size() > max_svos || heap_sets == 0)
         throw std::invalid_argument("scene_snapshot: the scene does not fit the given sizes");
@@ -86,18 +87,23 @@ void open_scene_into(Engine& engine, const SceneData& scene) {
     // Room for the scene and a working margin, as after a growth; never less than now.
     uint64_t capacity = state.capacity();
     const uint64_t wanted = total + total / 2 + state.heap_sets();
-    if (wanted > capacity) capacity = std::min<uint64_t>(std::max<uint64_t>(wanted, capacity * 2), PV_NONE - 1);
-    if (capacity < total) throw SceneFileError("cannot open the scene: it needs " + std::to_string(total) + " nodes");
+    if (wanted > capacity)
+        capacity = std::min<uint64_t>(std::max<uint64_t>(wanted, capacity * 2), PV_NONE - 1);
+    if (capacity < total)
+        throw SceneFileError("cannot open the scene: it needs " + std::to_string(total) + " nodes");
     const VoxelStateSnapshot snapshot =
         scene_snapshot(scene, uint32_t(capacity), state.heap_sets(), state.max_svos());
     const ValidationReport report = validate(snapshot);
-    if (!report.ok()) throw SceneFileError("cannot open the scene: the rebuilt Voxel State is invalid:\n" + report.to_string());
+    if (!report.ok())
+        throw SceneFileError("cannot open the scene: the rebuilt Voxel State is invalid:\n" +
+                             report.to_string());
     if (capacity > state.capacity()) {
         try {
             state.grow(uint32_t(capacity));
         } catch (const std::exception& e) {
             throw SceneFileError("cannot open the scene: it needs " + std::to_string(total) +
-                                 " nodes and the Data Buffer cannot grow to " + std::to_string(capacity) + ": " + e.what());
+                                 " nodes and the Data Buffer cannot grow to " + std::to_string(capacity) +
+                                 ": " + e.what());
         }
     }
     state.restore(snapshot);

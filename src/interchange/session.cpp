@@ -5,11 +5,11 @@
 #include <sstream>
 
 #include "polyvox/core/overloaded.h"
+#include "polyvox/input/input_mapping.h"
 #include "polyvox/interchange/mesh_export.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
 #include "polyvox/ui/settings.h"
-#include "polyvox/input/input_mapping.h"
 
 namespace pv::interchange {
 namespace {
@@ -39,8 +39,8 @@ std::unique_ptr<Engine> make_engine(cl::Runtime& runtime, const std::string& scr
     std::ostringstream log;
     const ReplaySummary summary = replay(*engine, s, log, false);
     std::cerr << log.str();
-    std::cout << "polyvox: started from " << script << " (" << summary.strokes << " strokes, " << summary.segments
-              << " segments)\n";
+    std::cout << "polyvox: started from " << script << " (" << summary.strokes << " strokes, "
+              << summary.segments << " segments)\n";
     return engine;
 }
 
@@ -78,8 +78,8 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
         open_scene_file(*engine_, recovery_path().string());
         std::cout << "polyvox: restored the autosaved painting from " << recovery_path() << '\n';
     } else if (recovery_newer_than_save()) {
-        std::cout << "polyvox: an autosaved painting newer than your last save is waiting in " << recovery_path()
-                  << "; start with --recover to restore it\n";
+        std::cout << "polyvox: an autosaved painting newer than your last save is waiting in "
+                  << recovery_path() << "; start with --recover to restore it\n";
     }
     const ui::SettingsLoad loaded = ui::load_settings(settings_path_);
     settings_ = loaded.settings;
@@ -110,7 +110,8 @@ bool PaintingSession::recovery_newer_than_save() const {
     std::error_code ec;
     if (!std::filesystem::exists(recovery_path(), ec)) return false;
     if (!std::filesystem::exists(scene_path(), ec)) return true;
-    return std::filesystem::last_write_time(recovery_path(), ec) > std::filesystem::last_write_time(scene_path(), ec);
+    return std::filesystem::last_write_time(recovery_path(), ec) >
+           std::filesystem::last_write_time(scene_path(), ec);
 }
 
 void PaintingSession::save_to(const std::filesystem::path& path, const char* what) {
@@ -152,7 +153,7 @@ ui::MenuContext PaintingSession::menu_context() {
 }
 
 std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& actions,
-                                                             const input::InputFrame& input) {
+                                                const input::InputFrame& input) {
     std::vector<Command> out;
     for (const ui::Action& a : actions) {
         if (ui::apply(a, settings_)) {
@@ -164,73 +165,85 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                 menu_.toast(ui::Severity::kWarning, error);
             continue;
         }
-        std::visit(Overloaded{
-                       [&](const ui::action::SetTool& t) { out.emplace_back(std::in_place_type<SetBrush>, SetBrush{to_engine(ui_brush_, t.name)}); },
-                       [&](const ui::action::SetBrush& b) {
-                           ui_brush_ = b.brush;
-                           ControlSettings controls = loop_.settings();
-                           controls.weight = weight_response(ui_brush_);
-                           loop_.set_settings(controls);
-                           out.emplace_back(std::in_place_type<SetBrush>, SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
-                       },
-                       [&](const ui::action::NewLayer& l) {
-                           // Centred 0.7 m in front of the head, axis-aligned.
-                           const glm::vec3 forward = input.head_valid ? input.head.orientation * glm::vec3(0, 0, -1)
-                                                                      : glm::vec3(0, 0, -1);
-                           const glm::vec3 centre = (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
-                                                    0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f);
-                           const float half = 0.5f * l.voxel_size * float(1u << l.depth);
-                           out.emplace_back(std::in_place_type<CreateLayer>, CreateLayer{"", centre - glm::vec3(half), {1, 0, 0, 0},
-                                                                  l.voxel_size, uint32_t(l.depth)});
-                       },
-                       [&](const ui::action::SelectLayer& l) { out.emplace_back(std::in_place_type<SelectLayer>, SelectLayer{l.layer}); },
-                       [&](const ui::action::DeleteLayer& l) { out.emplace_back(std::in_place_type<DeleteLayer>, DeleteLayer{l.layer}); },
-                       [&](const ui::action::SetLayerVisible& l) {
-                           out.emplace_back(std::in_place_type<SetLayerVisible>, SetLayerVisible{l.layer, l.visible});
-                       },
-                       [&](const ui::action::SetLayerVoxelSize& l) {
-                           if (const Layer* layer = engine_->layer(l.layer))
-                               out.emplace_back(std::in_place_type<TransformLayer>, TransformLayer{layer->id, layer->position, layer->orientation,
-                                                                         l.voxel_size});
-                       },
-                       [&](const ui::action::SetLayerDepth&) {
-                           menu_.toast(ui::Severity::kInfo, "changing a layer's depth is not available yet");
-                       },
-                       [&](const ui::action::MovePanel&) { placement_.begin_move(); },
-                       [&](const ui::action::Undo&) { out.emplace_back(std::in_place_type<Undo>, Undo{}); },
-                       [&](const ui::action::Redo&) { out.emplace_back(std::in_place_type<Redo>, Redo{}); },
-                       // Files: here, above the Engine (the scene library depends on it).
-                       [&](const ui::action::Save&) {
-                           try {
-                               save_to(scene_path(), "save");
-                               dirty_ = false;
-                               menu_.toast(ui::Severity::kInfo, "saved " + scene_path().string());
-                           } catch (const std::exception& e) {
-                               menu_.toast(ui::Severity::kError, std::string("saving failed: ") + e.what(), 8.0f);
-                           }
-                       },
-                       [&](const ui::action::Open&) {
-                           try {
-                               open_scene_file(*engine_, scene_path().string());
-                               menu_.toast(ui::Severity::kInfo, "opened " + scene_path().string());
-                           } catch (const std::exception& e) {
-                               // The open scene is untouched: the file is checked before anything changes.
-                               menu_.toast(ui::Severity::kError, std::string("opening failed: ") + e.what(), 8.0f);
-                           }
-                       },
-                       [&](const ui::action::Export&) {
-                           try {
-                               std::filesystem::create_directories(export_path().parent_path());
-                               write_meshes(export_path().string(),
-                                                         scene_meshes(capture_scene(*engine_)));
-                               menu_.toast(ui::Severity::kInfo, "exported " + export_path().string());
-                           } catch (const std::exception& e) {
-                               menu_.toast(ui::Severity::kError, std::string("export failed: ") + e.what(), 8.0f);
-                           }
-                       },
-                       [&](const auto&) {},
-                   },
-                   a);
+        std::visit(
+            Overloaded{
+                [&](const ui::action::SetTool& t) {
+                    out.emplace_back(std::in_place_type<SetBrush>, SetBrush{to_engine(ui_brush_, t.name)});
+                },
+                [&](const ui::action::SetBrush& b) {
+                    ui_brush_ = b.brush;
+                    ControlSettings controls = loop_.settings();
+                    controls.weight = weight_response(ui_brush_);
+                    loop_.set_settings(controls);
+                    out.emplace_back(std::in_place_type<SetBrush>,
+                                     SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
+                },
+                [&](const ui::action::NewLayer& l) {
+                    // Centred 0.7 m in front of the head, axis-aligned.
+                    const glm::vec3 forward =
+                        input.head_valid ? input.head.orientation * glm::vec3(0, 0, -1) : glm::vec3(0, 0, -1);
+                    const glm::vec3 centre =
+                        (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
+                        0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f);
+                    const float half = 0.5f * l.voxel_size * float(1u << l.depth);
+                    out.emplace_back(
+                        std::in_place_type<CreateLayer>,
+                        CreateLayer{
+                            "", centre - glm::vec3(half), {1, 0, 0, 0}, l.voxel_size, uint32_t(l.depth)});
+                },
+                [&](const ui::action::SelectLayer& l) {
+                    out.emplace_back(std::in_place_type<SelectLayer>, SelectLayer{l.layer});
+                },
+                [&](const ui::action::DeleteLayer& l) {
+                    out.emplace_back(std::in_place_type<DeleteLayer>, DeleteLayer{l.layer});
+                },
+                [&](const ui::action::SetLayerVisible& l) {
+                    out.emplace_back(std::in_place_type<SetLayerVisible>,
+                                     SetLayerVisible{l.layer, l.visible});
+                },
+                [&](const ui::action::SetLayerVoxelSize& l) {
+                    if (const Layer* layer = engine_->layer(l.layer))
+                        out.emplace_back(
+                            std::in_place_type<TransformLayer>,
+                            TransformLayer{layer->id, layer->position, layer->orientation, l.voxel_size});
+                },
+                [&](const ui::action::SetLayerDepth&) {
+                    menu_.toast(ui::Severity::kInfo, "changing a layer's depth is not available yet");
+                },
+                [&](const ui::action::MovePanel&) { placement_.begin_move(); },
+                [&](const ui::action::Undo&) { out.emplace_back(std::in_place_type<Undo>, Undo{}); },
+                [&](const ui::action::Redo&) { out.emplace_back(std::in_place_type<Redo>, Redo{}); },
+                // Files: here, above the Engine (the scene library depends on it).
+                [&](const ui::action::Save&) {
+                    try {
+                        save_to(scene_path(), "save");
+                        dirty_ = false;
+                        menu_.toast(ui::Severity::kInfo, "saved " + scene_path().string());
+                    } catch (const std::exception& e) {
+                        menu_.toast(ui::Severity::kError, std::string("saving failed: ") + e.what(), 8.0f);
+                    }
+                },
+                [&](const ui::action::Open&) {
+                    try {
+                        open_scene_file(*engine_, scene_path().string());
+                        menu_.toast(ui::Severity::kInfo, "opened " + scene_path().string());
+                    } catch (const std::exception& e) {
+                        // The open scene is untouched: the file is checked before anything changes.
+                        menu_.toast(ui::Severity::kError, std::string("opening failed: ") + e.what(), 8.0f);
+                    }
+                },
+                [&](const ui::action::Export&) {
+                    try {
+                        std::filesystem::create_directories(export_path().parent_path());
+                        write_meshes(export_path().string(), scene_meshes(capture_scene(*engine_)));
+                        menu_.toast(ui::Severity::kInfo, "exported " + export_path().string());
+                    } catch (const std::exception& e) {
+                        menu_.toast(ui::Severity::kError, std::string("export failed: ") + e.what(), 8.0f);
+                    }
+                },
+                [&](const auto&) {},
+            },
+            a);
     }
     return out;
 }
@@ -243,8 +256,9 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     // The trackpads drive the menu: focus with directions, a press confirms.
     for (int h = 0; h < input::kHandCount; ++h) {
         const input::HandInput& hand = input.hands[h];
-        const input::PadDirection dir = input.focused ? input::pad_direction(hand.trackpad, hand.trackpad_touch || hand.trackpad_click)
-                                                   : input::PadDirection::kNone;
+        const input::PadDirection dir =
+            input.focused ? input::pad_direction(hand.trackpad, hand.trackpad_touch || hand.trackpad_click)
+                          : input::PadDirection::kNone;
         for (ui::NavEvent e : pads_[h].update(dir, input.focused && hand.trackpad_click, dt_s)) {
             const std::vector<ui::Action> a = menu_.navigate(e);
             actions.insert(actions.end(), a.begin(), a.end());
@@ -279,7 +293,8 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     if (report.stroke_began) menu_.close();
     if (report.segments > 0 || !commands.empty()) dirty_ = true;
     since_autosave_s_ += dt_s;
-    if (autosave_s_ > 0.0 && dirty_ && since_autosave_s_ >= autosave_s_ && !loop_.engine().history().stroke_open()) {
+    if (autosave_s_ > 0.0 && dirty_ && since_autosave_s_ >= autosave_s_ &&
+        !loop_.engine().history().stroke_open()) {
         try {
             save_recovery();
         } catch (const std::exception& e) {

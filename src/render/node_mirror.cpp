@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
+#include "polyvox/cl/cl_check.h"
 #include "polyvox/gl/gl_check.h"
 #include "polyvox/render/trace_constants.h"
-#include "polyvox/cl/cl_check.h"
 
 namespace pv::render {
 namespace {
@@ -33,18 +33,21 @@ std::vector<NodeRange> merge_close(const std::vector<NodeRange>& ranges) {
 DataPathChoice choose_data_path(const cl::DeviceInfo& device, bool context_shared) {
     if (!device.gl_sharing)
         return {DataPath::kCopyChangedRanges,
-                device.device_name + " does not offer cl_khr_gl_sharing, so each frame copies the changed node "
-                                     "ranges from OpenCL into the GL buffer"};
+                device.device_name +
+                    " does not offer cl_khr_gl_sharing, so each frame copies the changed node "
+                    "ranges from OpenCL into the GL buffer"};
     if (!context_shared)
         return {DataPath::kCopyChangedRanges,
-                device.device_name + " offers cl_khr_gl_sharing, but the OpenCL context was not created against "
-                                     "the renderer's GL context, so each frame copies the changed node ranges"};
+                device.device_name +
+                    " offers cl_khr_gl_sharing, but the OpenCL context was not created against "
+                    "the renderer's GL context, so each frame copies the changed node ranges"};
     return {DataPath::kSharedBuffer,
             device.device_name + " offers cl_khr_gl_sharing and the Data Buffer is a shared GL buffer"};
 }
 
 const char* to_string(DataPath path) {
-    return path == DataPath::kSharedBuffer ? "shared GL buffer (cl_khr_gl_sharing)" : "copy of changed node ranges";
+    return path == DataPath::kSharedBuffer ? "shared GL buffer (cl_khr_gl_sharing)"
+                                           : "copy of changed node ranges";
 }
 
 NodeMirror::NodeMirror() {
@@ -70,9 +73,9 @@ void NodeMirror::reallocate(uint32_t capacity) {
     }
     const uint64_t limit = uint64_t(max_chunk_nodes_) * PV_DATA_MAX_CHUNKS;
     if (capacity > limit)
-        throw gl::GlError("the Data Buffer's " + std::to_string(capacity) + " nodes exceed the " + std::to_string(limit) +
-                      " nodes that " + std::to_string(PV_DATA_MAX_CHUNKS) +
-                      " shader storage blocks of GL_MAX_SHADER_STORAGE_BLOCK_SIZE can hold");
+        throw gl::GlError("the Data Buffer's " + std::to_string(capacity) + " nodes exceed the " +
+                          std::to_string(limit) + " nodes that " + std::to_string(PV_DATA_MAX_CHUNKS) +
+                          " shader storage blocks of GL_MAX_SHADER_STORAGE_BLOCK_SIZE can hold");
     chunks_ = int((uint64_t(capacity) + max_chunk_nodes_ - 1) / max_chunk_nodes_);
     chunk_nodes_ = chunks_ == 1 ? capacity : max_chunk_nodes_;
     nodes_.reset();
@@ -112,8 +115,8 @@ void NodeMirror::copy(VoxelState& state, const std::vector<NodeRange>& ranges) {
         }
         staging_.resize(std::max(staging_.size(), used));
         for (const Piece& p : pieces)
-            PV_CHECK_CL(clEnqueueReadBuffer(state.runtime().queue(), state.data_buffer(), CL_FALSE, p.offset, p.bytes,
-                                            staging_.data() + p.staging, 0, nullptr, nullptr));
+            PV_CHECK_CL(clEnqueueReadBuffer(state.runtime().queue(), state.data_buffer(), CL_FALSE, p.offset,
+                                            p.bytes, staging_.data() + p.staging, 0, nullptr, nullptr));
         state.runtime().finish();
         for (const Piece& p : pieces)
             PV_CHECK_GL(glNamedBufferSubData(nodes_.get(), GLintptr(p.offset), GLsizeiptr(p.bytes),
@@ -151,7 +154,8 @@ UploadStats NodeMirror::sync(VoxelState& state) {
         GLuint name = 0;
         PV_CHECK_GL(glCreateBuffers(1, &name));
         heads_ = gl::GlBuffer(name);
-        PV_CHECK_GL(glNamedBufferStorage(name, GLsizeiptr(head_copy_.size() * 4), nullptr, GL_DYNAMIC_STORAGE_BIT));
+        PV_CHECK_GL(
+            glNamedBufferStorage(name, GLsizeiptr(head_copy_.size() * 4), nullptr, GL_DYNAMIC_STORAGE_BIT));
         max_svos_ = state.max_svos();
     }
     PV_CHECK_GL(glNamedBufferSubData(heads_.get(), 0, GLsizeiptr(head_copy_.size() * 4), head_copy_.data()));
@@ -163,7 +167,8 @@ void NodeMirror::bind() const {
         const uint64_t first = uint64_t(k) * chunk_nodes_;
         const uint64_t count = std::min<uint64_t>(chunk_nodes_, capacity_ - first);
         PV_CHECK_GL(glBindBufferRange(GL_SHADER_STORAGE_BUFFER, GLuint(PV_BINDING_NODES_0 + k), nodes_.get(),
-                                      GLintptr(first * sizeof(pv_node)), GLsizeiptr(count * sizeof(pv_node))));
+                                      GLintptr(first * sizeof(pv_node)),
+                                      GLsizeiptr(count * sizeof(pv_node))));
     }
     PV_CHECK_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PV_BINDING_HEADS, heads_.get()));
 }

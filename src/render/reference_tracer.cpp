@@ -38,7 +38,8 @@ TraceResult trace_svo(const std::vector<pv_node>& nodes, uint32_t root, uint32_t
     TraceResult r;
     glm::vec3 d = dir;
     for (int i = 0; i < 3; ++i)
-        if (std::fabs(d[i]) < PV_TRACE_MIN_DIRECTION) d[i] = d[i] < 0.0f ? -PV_TRACE_MIN_DIRECTION : PV_TRACE_MIN_DIRECTION;
+        if (std::fabs(d[i]) < PV_TRACE_MIN_DIRECTION)
+            d[i] = d[i] < 0.0f ? -PV_TRACE_MIN_DIRECTION : PV_TRACE_MIN_DIRECTION;
     const glm::vec3 inv = 1.0f / d;
     const float extent = float(1u << depth);
     const glm::vec3 ta = (glm::vec3(0.0f) - o) * inv, tb = (glm::vec3(extent) - o) * inv;
@@ -81,7 +82,8 @@ TraceResult trace_svo(const std::vector<pv_node>& nodes, uint32_t root, uint32_t
             for (int k = crossings; k >= 0; --k) {
                 const float sa = s[k], sb = k == crossings ? e.tb : s[k + 1];
                 const uint32_t child = n.child[c[k]];
-                if (child == PV_NONE || !(sa < sb) || sp >= PV_TRACE_STACK_SIZE || child >= nodes.size()) continue;
+                if (child == PV_NONE || !(sa < sb) || sp >= PV_TRACE_STACK_SIZE || child >= nodes.size())
+                    continue;
                 const glm::vec3 bits(float(c[k] & 1u), float((c[k] >> 1) & 1u), float((c[k] >> 2) & 1u));
                 stack[sp++] = {child, e.lo + bits * half, half, sa, sb};
             }
@@ -90,8 +92,8 @@ TraceResult trace_svo(const std::vector<pv_node>& nodes, uint32_t root, uint32_t
 
         float normal[3], offset = 0.0f;
         const bool has_surface = pv_surface_decode(n.surface, normal, &offset) != 0;
-        const glm::vec3 nrm = has_surface ? glm::vec3(normal[0], normal[1], normal[2])
-                                          : entry_normal(o, d, inv, e.lo, e.size);
+        const glm::vec3 nrm =
+            has_surface ? glm::vec3(normal[0], normal[1], normal[2]) : entry_normal(o, d, inv, e.lo, e.size);
         float alpha = 1.0f, t_hit = e.ta;
         if (meta == PV_META_MIXED) {
             const float coverage = float(n.attr[PV_ATTR_COVERAGE]) / float(PV_COVERAGE_FULL);
@@ -112,7 +114,8 @@ TraceResult trace_svo(const std::vector<pv_node>& nodes, uint32_t root, uint32_t
         }
         if (alpha <= 0.0f) continue;
         const uint32_t rgba = n.attr[PV_ATTR_COLOUR];
-        const glm::vec3 albedo(pv_rgba8_channel(rgba, 0), pv_rgba8_channel(rgba, 1), pv_rgba8_channel(rgba, 2));
+        const glm::vec3 albedo(pv_rgba8_channel(rgba, 0), pv_rgba8_channel(rgba, 1),
+                               pv_rgba8_channel(rgba, 2));
         r.colour += transmittance * alpha * shade(albedo, nrm, d, light, up);
         if (r.t_hit < 0.0f) r.t_hit = t_hit;
         transmittance *= 1.0f - alpha;
@@ -121,8 +124,8 @@ TraceResult trace_svo(const std::vector<pv_node>& nodes, uint32_t root, uint32_t
     return r;
 }
 
-ReferenceImage render_reference(const VoxelStateSnapshot& snapshot, const VoxelState& state, const FrameDesc& frame,
-                                const View& view) {
+ReferenceImage render_reference(const VoxelStateSnapshot& snapshot, const VoxelState& state,
+                                const FrameDesc& frame, const View& view) {
     ReferenceImage img;
     img.width = view.width;
     img.height = view.height;
@@ -150,7 +153,8 @@ ReferenceImage render_reference(const VoxelStateSnapshot& snapshot, const VoxelS
                 const glm::vec3 o = glm::vec3(svo_from_world * glm::vec4(eye_world, 1.0f));
                 const glm::vec3 d = glm::normalize(glm::vec3(svo_from_world * glm::vec4(target, 1.0f)) - o);
                 const float dn = glm::dot(glm::vec3(dr.near_svo), d);
-                const float t_start = dn > 0.0f ? -(glm::dot(glm::vec3(dr.near_svo), o) + dr.near_svo.w) / dn : 3.0e38f;
+                const float t_start =
+                    dn > 0.0f ? -(glm::dot(glm::vec3(dr.near_svo), o) + dr.near_svo.w) / dn : 3.0e38f;
                 // The proxy covers the pixel exactly when the ray meets the truncated box.
                 const glm::vec3 inv = 1.0f / d;
                 const glm::vec3 ta = -o * inv, tb = (glm::vec3(dr.extent) - o) * inv;
@@ -159,8 +163,8 @@ ReferenceImage render_reference(const VoxelStateSnapshot& snapshot, const VoxelS
                 const float t1 = std::min(std::min(tf.x, tf.y), tf.z);
                 if (!(t0 < t1)) continue;
                 const size_t p = size_t(y) * size_t(view.width) + size_t(x);
-                const TraceResult r =
-                    trace_svo(snapshot.nodes, root, dr.depth, o, d, t_start, dr.pixel_angle, dr.light_svo, dr.up_svo);
+                const TraceResult r = trace_svo(snapshot.nodes, root, dr.depth, o, d, t_start, dr.pixel_angle,
+                                                dr.light_svo, dr.up_svo);
                 ++img.rays;
                 img.total_visits += r.visits;
                 img.visits[p] += r.visits;

@@ -41,11 +41,14 @@ void build_meshes(std::vector<MeshVertex>& out, GLint& sphere_first, GLint& sphe
         for (int side = 0; side < 2; ++side) {
             glm::vec3 n(0.0f);
             n[axis] = side ? 1.0f : -1.0f;
-            const glm::vec3 u = glm::vec3(n.y != 0.0f || n.z != 0.0f ? 1.0f : 0.0f, n.x != 0.0f ? 1.0f : 0.0f, 0.0f);
+            const glm::vec3 u =
+                glm::vec3(n.y != 0.0f || n.z != 0.0f ? 1.0f : 0.0f, n.x != 0.0f ? 1.0f : 0.0f, 0.0f);
             const glm::vec3 v = glm::cross(n, u);
             const glm::vec3 c = 0.5f * n;
-            const MeshVertex q[4] = {{c - 0.5f * u - 0.5f * v, n}, {c + 0.5f * u - 0.5f * v, n},
-                                     {c + 0.5f * u + 0.5f * v, n}, {c - 0.5f * u + 0.5f * v, n}};
+            const MeshVertex q[4] = {{c - 0.5f * u - 0.5f * v, n},
+                                     {c + 0.5f * u - 0.5f * v, n},
+                                     {c + 0.5f * u + 0.5f * v, n},
+                                     {c - 0.5f * u + 0.5f * v, n}};
             out.insert(out.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
         }
     box_count = GLint(out.size()) - box_first;
@@ -74,9 +77,10 @@ void set_vec3(GLuint program, const char* name, const glm::vec3& v) {
 Renderer::Renderer(VoxelState& state)
     : state_(state), mirror_(), data_path_(choose_data_path(state.runtime().device(), false)) {
     build_trace_program(1);
-    overlay_ = gl::build_program(
-        {{GL_VERTEX_SHADER, gl::load_shader("overlay.vert")}, {GL_FRAGMENT_SHADER, gl::load_shader("overlay.frag")}});
-    grid_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("grid.vert")}, {GL_FRAGMENT_SHADER, gl::load_shader("grid.frag")}});
+    overlay_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("overlay.vert")},
+                                  {GL_FRAGMENT_SHADER, gl::load_shader("overlay.frag")}});
+    grid_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("grid.vert")},
+                               {GL_FRAGMENT_SHADER, gl::load_shader("grid.frag")}});
 
     GLuint names[2] = {0, 0};
     PV_CHECK_GL(glCreateVertexArrays(2, names));
@@ -105,7 +109,8 @@ Renderer::Renderer(VoxelState& state)
 
     std::vector<MeshVertex> mesh;
     build_meshes(mesh, sphere_first_, sphere_count_, box_first_, box_count_, edges_first_, edges_count_);
-    PV_CHECK_GL(glNamedBufferStorage(mesh_vbo_.get(), GLsizeiptr(mesh.size() * sizeof(MeshVertex)), mesh.data(), 0));
+    PV_CHECK_GL(
+        glNamedBufferStorage(mesh_vbo_.get(), GLsizeiptr(mesh.size() * sizeof(MeshVertex)), mesh.data(), 0));
     const GLuint mvao = mesh_vao_.get();
     PV_CHECK_GL(glVertexArrayVertexBuffer(mvao, 0, mesh_vbo_.get(), 0, sizeof(MeshVertex)));
     for (GLuint a = 0; a < 2; ++a) {
@@ -121,7 +126,7 @@ Renderer::~Renderer() = default;
 void Renderer::build_trace_program(int chunks) {
     const std::string defines = "#define PV_DATA_CHUNKS " + std::to_string(chunks) + "\n";
     trace_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("svo_proxy.vert")},
-                            {GL_FRAGMENT_SHADER, gl::load_shader("svo_trace.frag", defines)}});
+                                {GL_FRAGMENT_SHADER, gl::load_shader("svo_trace.frag", defines)}});
     trace_chunks_ = chunks;
 }
 
@@ -181,7 +186,8 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
         const size_t bytes = proxy_.size() * sizeof(ProxyVertex);
         if (bytes > proxy_capacity_) {
             proxy_capacity_ = std::max(bytes, size_t(4096));
-            PV_CHECK_GL(glNamedBufferData(proxy_vbo_.get(), GLsizeiptr(proxy_capacity_), nullptr, GL_STREAM_DRAW));
+            PV_CHECK_GL(
+                glNamedBufferData(proxy_vbo_.get(), GLsizeiptr(proxy_capacity_), nullptr, GL_STREAM_DRAW));
         }
         PV_CHECK_GL(glNamedBufferSubData(proxy_vbo_.get(), 0, GLsizeiptr(bytes), proxy_.data()));
         mirror_.bind();
@@ -211,7 +217,8 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     const glm::mat4 clip_from_world = view.projection * view.view;
     glDepthMask(GL_FALSE);
     if (frame.grid) draw_grid(view, clip_from_world);
-    if (frame.selected >= 0 && size_t(frame.selected) < draws.size()) draw_outline(draws[size_t(frame.selected)]);
+    if (frame.selected >= 0 && size_t(frame.selected) < draws.size())
+        draw_outline(draws[size_t(frame.selected)]);
     for (const BrushPreview& b : frame.brushes) draw_brush(clip_from_world, b);
     glDepthMask(GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
@@ -235,7 +242,8 @@ void Renderer::draw_outline(const SvoDraw& draw) {
     const GLuint p = overlay_.get();
     glUseProgram(p);
     // clip_from_svo already includes the eye; the outline's model is the box [0, extent]^3.
-    set_mat4(p, "u_clip_from_model", draw.clip_from_svo * glm::scale(glm::mat4(1.0f), glm::vec3(draw.extent)));
+    set_mat4(p, "u_clip_from_model",
+             draw.clip_from_svo * glm::scale(glm::mat4(1.0f), glm::vec3(draw.extent)));
     glProgramUniformMatrix3fv(p, gl::uniform_location(p, "u_world_normal"), 1, GL_FALSE,
                               glm::value_ptr(glm::mat3(1.0f)));
     glProgramUniform4f(p, gl::uniform_location(p, "u_colour"), 1.0f, 0.78f, 0.25f, 1.0f);
@@ -252,7 +260,8 @@ void Renderer::draw_brush(const glm::mat4& clip_from_world, const BrushPreview& 
                             glm::scale(glm::mat4(1.0f), b.extent);
     set_mat4(p, "u_clip_from_model", clip_from_world * model);
     const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(model)));
-    glProgramUniformMatrix3fv(p, gl::uniform_location(p, "u_world_normal"), 1, GL_FALSE, glm::value_ptr(normal));
+    glProgramUniformMatrix3fv(p, gl::uniform_location(p, "u_world_normal"), 1, GL_FALSE,
+                              glm::value_ptr(normal));
     // Translucent, so the painting under the tip stays visible.
     glProgramUniform4f(p, gl::uniform_location(p, "u_colour"), b.colour.r, b.colour.g, b.colour.b, 0.45f);
     glBindVertexArray(mesh_vao_.get());

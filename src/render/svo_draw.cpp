@@ -21,9 +21,12 @@ struct Face {
     int side;  // 0: the face at coordinate 0, outward -axis; 1: at extent, outward +axis
 };
 constexpr std::array<Face, 6> kFaces{{
-    {{0, 2, 6, 4}, 0, 0}, {{1, 3, 7, 5}, 0, 1},
-    {{0, 1, 5, 4}, 1, 0}, {{2, 3, 7, 6}, 1, 1},
-    {{0, 1, 3, 2}, 2, 0}, {{4, 5, 7, 6}, 2, 1},
+    {{0, 2, 6, 4}, 0, 0},
+    {{1, 3, 7, 5}, 0, 1},
+    {{0, 1, 5, 4}, 1, 0},
+    {{2, 3, 7, 6}, 1, 1},
+    {{0, 1, 3, 2}, 2, 0},
+    {{4, 5, 7, 6}, 2, 1},
 }};
 
 struct Clipper {

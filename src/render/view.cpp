@@ -12,7 +12,8 @@ glm::mat4 world_from_svo(const SvoInstance& svo) {
 View look_at(glm::vec3 eye, glm::vec3 target, float fovy, int width, int height, float near, float far) {
     glm::vec3 up(0.0f, 1.0f, 0.0f);
     // Looking straight up or down: any up that is not parallel to the view axis will do.
-    if (glm::length(glm::cross(target - eye, up)) < 1e-6f * glm::length(target - eye)) up = {0.0f, 0.0f, -1.0f};
+    if (glm::length(glm::cross(target - eye, up)) < 1e-6f * glm::length(target - eye))
+        up = {0.0f, 0.0f, -1.0f};
     View v;
     v.view = glm::lookAt(eye, target, up);
     v.projection = glm::perspective(fovy, float(width) / float(height), near, far);

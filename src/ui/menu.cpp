@@ -67,8 +67,8 @@ Element choice(Control control, const char* label, std::vector<std::string> opti
     return e;
 }
 
-Element slider(Control control, const char* label, float value, float min, float max, float step, bool log_steps,
-               const char* format) {
+Element slider(Control control, const char* label, float value, float min, float max, float step,
+               bool log_steps, const char* format) {
     Element e;
     e.kind = ElementKind::kSlider;
     e.control = control;
@@ -104,17 +104,28 @@ Element disabled(Element e, std::string note) {
 
 const char* page_key(Page page) {
     switch (page) {
-        case Page::kInactive: return "inactive";
-        case Page::kTop: return "top";
-        case Page::kTools: return "tools";
-        case Page::kBrush: return "brush";
-        case Page::kColour: return "colour";
-        case Page::kLayers: return "layers";
-        case Page::kLayer: return "layer";
-        case Page::kEdit: return "edit";
-        case Page::kFile: return "file";
-        case Page::kMemory: return "memory";
-        case Page::kSettings: return "settings";
+        case Page::kInactive:
+            return "inactive";
+        case Page::kTop:
+            return "top";
+        case Page::kTools:
+            return "tools";
+        case Page::kBrush:
+            return "brush";
+        case Page::kColour:
+            return "colour";
+        case Page::kLayers:
+            return "layers";
+        case Page::kLayer:
+            return "layer";
+        case Page::kEdit:
+            return "edit";
+        case Page::kFile:
+            return "file";
+        case Page::kMemory:
+            return "memory";
+        case Page::kSettings:
+            return "settings";
     }
     return "?";
 }
@@ -125,11 +136,16 @@ const char* to_string(Page page) { return page_key(page); }
 
 const char* to_string(NavEvent event) {
     switch (event) {
-        case NavEvent::kUp: return "up";
-        case NavEvent::kDown: return "down";
-        case NavEvent::kLeft: return "left";
-        case NavEvent::kRight: return "right";
-        case NavEvent::kPress: return "press";
+        case NavEvent::kUp:
+            return "up";
+        case NavEvent::kDown:
+            return "down";
+        case NavEvent::kLeft:
+            return "left";
+        case NavEvent::kRight:
+            return "right";
+        case NavEvent::kPress:
+            return "press";
     }
     return "?";
 }
@@ -183,17 +199,21 @@ void Menu::build_page(Page page, uint32_t arg) {
         case Page::kBrush: {
             const bool lock = b.extent_locked;
             add(toggle(Control::kBrushLock, "Width/height/depth locked", lock), "lock");
-            add(slider(Control::kBrushWidth, lock ? "Size (m)" : "Width (m)", b.extent.x, kMinExtent, kMaxExtent, 1.2f,
-                       true, "%.3f"),
+            add(slider(Control::kBrushWidth, lock ? "Size (m)" : "Width (m)", b.extent.x, kMinExtent,
+                       kMaxExtent, 1.2f, true, "%.3f"),
                 "width");
-            add(slider(Control::kBrushHeight, "Height (m)", b.extent.y, kMinExtent, kMaxExtent, 1.2f, true, "%.3f"),
+            add(slider(Control::kBrushHeight, "Height (m)", b.extent.y, kMinExtent, kMaxExtent, 1.2f, true,
+                       "%.3f"),
                 "height");
-            add(slider(Control::kBrushDepth, "Depth (m)", b.extent.z, kMinExtent, kMaxExtent, 1.2f, true, "%.3f"),
+            add(slider(Control::kBrushDepth, "Depth (m)", b.extent.z, kMinExtent, kMaxExtent, 1.2f, true,
+                       "%.3f"),
                 "depth");
             add(choice(Control::kBrushShape, "Tip", {"ellipsoid", "box"}, int(b.shape)), "shape");
-            add(choice(Control::kBrushResponse, "Trigger response", {"constant", "linear", "soft"}, int(b.response)),
+            add(choice(Control::kBrushResponse, "Trigger response", {"constant", "linear", "soft"},
+                       int(b.response)),
                 "response");
-            add(slider(Control::kBrushWeight, "Weight", b.weight, 0.0f, 1.0f, 0.05f, false, "%.2f"), "weight");
+            add(slider(Control::kBrushWeight, "Weight", b.weight, 0.0f, 1.0f, 0.05f, false, "%.2f"),
+                "weight");
             Element colour = page_node(Page::kColour, "Colour");
             colour.colour = b.colour;
             add(std::move(colour), "colour");
@@ -201,7 +221,8 @@ void Menu::build_page(Page page, uint32_t arg) {
         }
         case Page::kColour:
             add(slider(Control::kHue, "Hue", hsv_.x * 360.0f, 0.0f, 360.0f, 10.0f, false, "%.0f"), "hue");
-            add(slider(Control::kSaturation, "Saturation", hsv_.y, 0.0f, 1.0f, 0.05f, false, "%.2f"), "saturation");
+            add(slider(Control::kSaturation, "Saturation", hsv_.y, 0.0f, 1.0f, 0.05f, false, "%.2f"),
+                "saturation");
             add(slider(Control::kValue, "Value", hsv_.z, 0.0f, 1.0f, 0.05f, false, "%.2f"), "value");
             if (recent_.empty()) add(text(Control::kNone, "No recent colours yet"), "recent");
             for (size_t i = 0; i < recent_.size(); ++i) {
@@ -216,13 +237,15 @@ void Menu::build_page(Page page, uint32_t arg) {
             break;
         case Page::kLayers:
             add(button(Control::kNewLayer, "New layer"), "new");
-            add(slider(Control::kNewLayerVoxelSize, "New: voxel size (m)", new_voxel_size_, kMinVoxel, kMaxVoxel, 1.25f,
-                       true, "%.4f"),
+            add(slider(Control::kNewLayerVoxelSize, "New: voxel size (m)", new_voxel_size_, kMinVoxel,
+                       kMaxVoxel, 1.25f, true, "%.4f"),
                 "new_voxel_size");
-            add(int_slider(Control::kNewLayerDepth, "New: depth", new_depth_, kMinDepth, kMaxDepth), "new_depth");
+            add(int_slider(Control::kNewLayerDepth, "New: depth", new_depth_, kMinDepth, kMaxDepth),
+                "new_depth");
             for (const LayerInfo& l : c.layers) {
                 const bool selected = c.selected && *c.selected == l.id;
-                Element e = page_node(Page::kLayer, ((selected ? "* " : "") + l.name + (l.visible ? "" : " (hidden)")).c_str());
+                Element e = page_node(
+                    Page::kLayer, ((selected ? "* " : "") + l.name + (l.visible ? "" : " (hidden)")).c_str());
                 e.control = Control::kLayer;
                 e.arg = l.id.value;
                 add(std::move(e), "layer" + std::to_string(l.id.value));
@@ -235,11 +258,13 @@ void Menu::build_page(Page page, uint32_t arg) {
             Element select = button(Control::kLayerSelect, selected ? "Selected" : "Select");
             add(std::move(select), "select");
             add(toggle(Control::kLayerVisible, "Visible", l->visible), "visible");
-            add(slider(Control::kLayerVoxelSize, "Voxel size (m)", l->voxel_size, kMinVoxel, kMaxVoxel, 1.25f, true,
-                       "%.4f"),
+            add(slider(Control::kLayerVoxelSize, "Voxel size (m)", l->voxel_size, kMinVoxel, kMaxVoxel, 1.25f,
+                       true, "%.4f"),
                 "voxel_size");
             Element depth = int_slider(Control::kLayerDepth, "Depth", l->depth, kMinDepth, kMaxDepth);
-            add(c.backends.layer_depth ? depth : disabled(depth, "changing a layer's depth is not supported yet"), "depth");
+            add(c.backends.layer_depth ? depth
+                                       : disabled(depth, "changing a layer's depth is not supported yet"),
+                "depth");
             add(button(Control::kLayerDelete, "Delete layer"), "delete");
             for (Element& e : out) e.arg = arg;
             break;
@@ -267,31 +292,37 @@ void Menu::build_page(Page page, uint32_t arg) {
             bar.label = "used " + mib(m.used_bytes) + " of " + mib(m.capacity_bytes) +
                         fmt(" (%.1f %%)", double(bar.fraction) * 100.0);
             add(std::move(bar), "bar");
-            add(text(Control::kMemoryLine, "heap sets: " + std::to_string(m.heap_sets) + ", free nodes per set " +
-                                               std::to_string(m.min_set_length) + ".." +
-                                               std::to_string(m.max_set_length)),
+            add(text(Control::kMemoryLine, "heap sets: " + std::to_string(m.heap_sets) +
+                                               ", free nodes per set " + std::to_string(m.min_set_length) +
+                                               ".." + std::to_string(m.max_set_length)),
                 "sets");
             if (m.level == MemoryLevel::kLow)
-                add(text(Control::kMemoryLine, "Warning: memory low; the buffer grows between strokes"), "low");
+                add(text(Control::kMemoryLine, "Warning: memory low; the buffer grows between strokes"),
+                    "low");
             if (m.level == MemoryLevel::kCritical)
-                add(text(Control::kMemoryLine, "Warning: memory critical; large strokes may be refused"), "critical");
+                add(text(Control::kMemoryLine, "Warning: memory critical; large strokes may be refused"),
+                    "critical");
             if (c.history_max_bytes)
-                add(text(Control::kMemoryLine, "undo history: " + std::to_string(c.history_entries) + " steps, " +
-                                                   mib(c.history_bytes) + " of " + mib(c.history_max_bytes)),
+                add(text(Control::kMemoryLine, "undo history: " + std::to_string(c.history_entries) +
+                                                   " steps, " + mib(c.history_bytes) + " of " +
+                                                   mib(c.history_max_bytes)),
                     "history");
-            if (m.needs_balancing) add(text(Control::kMemoryLine, "Note: heap sets unbalanced; balancing is due"), "balance");
-            if (m.level == MemoryLevel::kOk && !m.needs_balancing) add(text(Control::kMemoryLine, "No warnings"), "ok");
+            if (m.needs_balancing)
+                add(text(Control::kMemoryLine, "Note: heap sets unbalanced; balancing is due"), "balance");
+            if (m.level == MemoryLevel::kOk && !m.needs_balancing)
+                add(text(Control::kMemoryLine, "No warnings"), "ok");
             break;
         }
         case Page::kSettings:
             add(toggle(Control::kRotationLock, "Rotation lock", c.settings.rotation_lock), "rotation_lock");
-            add(choice(Control::kDominantHand, "Dominant hand", {"left", "right"}, int(c.settings.dominant_hand)),
+            add(choice(Control::kDominantHand, "Dominant hand", {"left", "right"},
+                       int(c.settings.dominant_hand)),
                 "dominant_hand");
             add(slider(Control::kPanelDistance, "Panel distance (m)", c.settings.distance, kMinPanelDistance,
                        kMaxPanelDistance, 0.05f, false, "%.2f"),
                 "distance");
-            add(slider(Control::kPanelScale, "Panel scale", c.settings.scale, kMinPanelScale, kMaxPanelScale, 0.1f,
-                       false, "%.1f"),
+            add(slider(Control::kPanelScale, "Panel scale", c.settings.scale, kMinPanelScale, kMaxPanelScale,
+                       0.1f, false, "%.1f"),
                 "scale");
             break;
     }
@@ -312,7 +343,8 @@ void Menu::set_context(const MenuContext& context) {
     context_ = context;
     sync_hsv();
     // A Layer page whose layer is gone goes back to the Layers page.
-    while (!stack_.empty() && stack_.back().page == Page::kLayer && !layer(stack_.back().arg)) stack_.pop_back();
+    while (!stack_.empty() && stack_.back().page == Page::kLayer && !layer(stack_.back().arg))
+        stack_.pop_back();
     rebuild();
 }
 
@@ -345,20 +377,30 @@ void Menu::set_focus(int index) {
 
 std::string Menu::title() const {
     switch (page()) {
-        case Page::kInactive: return "PolyVox";
-        case Page::kTop: return "Menu";
-        case Page::kTools: return "Tools";
-        case Page::kBrush: return "Brush";
-        case Page::kColour: return "Brush colour";
-        case Page::kLayers: return "Layers";
+        case Page::kInactive:
+            return "PolyVox";
+        case Page::kTop:
+            return "Menu";
+        case Page::kTools:
+            return "Tools";
+        case Page::kBrush:
+            return "Brush";
+        case Page::kColour:
+            return "Brush colour";
+        case Page::kLayers:
+            return "Layers";
         case Page::kLayer: {
             const LayerInfo* l = layer(stack_.back().arg);
             return "Layer " + (l ? l->name : std::string("?"));
         }
-        case Page::kEdit: return "Edit";
-        case Page::kFile: return "File";
-        case Page::kMemory: return "Memory";
-        case Page::kSettings: return "Settings";
+        case Page::kEdit:
+            return "Edit";
+        case Page::kFile:
+            return "File";
+        case Page::kMemory:
+            return "Memory";
+        case Page::kSettings:
+            return "Settings";
     }
     return "?";
 }
@@ -387,8 +429,12 @@ std::vector<Action> Menu::navigate(NavEvent event) {
     const Element e = focused();  // a copy: acting on it rebuilds elements_
     const bool adjustable = e.enabled && (e.kind == ElementKind::kSlider || e.kind == ElementKind::kChoice);
     switch (event) {
-        case NavEvent::kUp: set_focus(focus() - 1); return {};
-        case NavEvent::kDown: set_focus(focus() + 1); return {};
+        case NavEvent::kUp:
+            set_focus(focus() - 1);
+            return {};
+        case NavEvent::kDown:
+            set_focus(focus() + 1);
+            return {};
         case NavEvent::kLeft:
             if (adjustable) return adjust(e, -1);
             pop();
@@ -397,7 +443,8 @@ std::vector<Action> Menu::navigate(NavEvent event) {
             if (adjustable) return adjust(e, +1);
             if (e.kind == ElementKind::kPage) return press(e);
             return {};
-        case NavEvent::kPress: return press(e);
+        case NavEvent::kPress:
+            return press(e);
     }
     return {};
 }
@@ -415,16 +462,25 @@ std::vector<Action> Menu::press(const Element& e) {
     }
     const MenuContext& c = context_;
     switch (e.control) {
-        case Control::kBack: pop(); return {};
-        case Control::kOpenMenu: push(Page::kTop, 0); return {};
-        case Control::kOpenPage: push(e.target, 0); return {};
-        case Control::kLayer: push(Page::kLayer, e.arg); return {};
+        case Control::kBack:
+            pop();
+            return {};
+        case Control::kOpenMenu:
+            push(Page::kTop, 0);
+            return {};
+        case Control::kOpenPage:
+            push(e.target, 0);
+            return {};
+        case Control::kLayer:
+            push(Page::kLayer, e.arg);
+            return {};
         case Control::kRotationLock: {
             context_.settings.rotation_lock = !c.settings.rotation_lock;
             rebuild();
             return {action::SetRotationLock{context_.settings.rotation_lock}};
         }
-        case Control::kMovePanel: return {action::MovePanel{}};
+        case Control::kMovePanel:
+            return {action::MovePanel{}};
         case Control::kTool: {
             context_.tool = c.tools[e.arg];
             rebuild();
@@ -437,13 +493,15 @@ std::vector<Action> Menu::press(const Element& e) {
         }
         case Control::kBrushShape:
         case Control::kBrushResponse:
-        case Control::kDominantHand: return adjust(e, +1);
+        case Control::kDominantHand:
+            return adjust(e, +1);
         case Control::kRecentColour: {
             Brush b = c.brush;
             b.colour = recent_[e.arg];
             return set_brush(b);
         }
-        case Control::kNewLayer: return {action::NewLayer{new_voxel_size_, new_depth_}};
+        case Control::kNewLayer:
+            return {action::NewLayer{new_voxel_size_, new_depth_}};
         case Control::kLayerSelect: {
             context_.selected = LayerId{e.arg};
             rebuild();
@@ -463,12 +521,18 @@ std::vector<Action> Menu::press(const Element& e) {
             pop();
             return {action::DeleteLayer{id}};
         }
-        case Control::kUndo: return {action::Undo{}};
-        case Control::kRedo: return {action::Redo{}};
-        case Control::kSave: return {action::Save{}};
-        case Control::kOpen: return {action::Open{}};
-        case Control::kExport: return {action::Export{}};
-        default: return {};  // sliders, bars and text: nothing to press
+        case Control::kUndo:
+            return {action::Undo{}};
+        case Control::kRedo:
+            return {action::Redo{}};
+        case Control::kSave:
+            return {action::Save{}};
+        case Control::kOpen:
+            return {action::Open{}};
+        case Control::kExport:
+            return {action::Export{}};
+        default:
+            return {};  // sliders, bars and text: nothing to press
     }
 }
 
@@ -479,7 +543,8 @@ std::vector<Action> Menu::adjust(const Element& e, int direction) {
         const int n = int(e.options.size());
         return apply_value(e, float(((e.choice + direction) % n + n) % n));
     }
-    float v = e.log_steps ? e.value * std::pow(e.step, float(direction)) : e.value + e.step * float(direction);
+    float v =
+        e.log_steps ? e.value * std::pow(e.step, float(direction)) : e.value + e.step * float(direction);
     // Additive steps land on multiples of the step, so repeated presses give round numbers.
     if (!e.log_steps) v = std::round(v / e.step) * e.step;
     return apply_value(e, v);
@@ -533,17 +598,35 @@ std::vector<Action> Menu::apply_value(const Element& e, float value) {
         rebuild();
     };
     switch (e.control) {
-        case Control::kBrushWidth: return extent(0);
-        case Control::kBrushHeight: return extent(1);
-        case Control::kBrushDepth: return extent(2);
-        case Control::kBrushShape: b.shape = TipShape(index); return set_brush(b);
-        case Control::kBrushResponse: b.response = WeightResponse(index); return set_brush(b);
-        case Control::kBrushWeight: b.weight = value; return set_brush(b);
-        case Control::kHue: return colour(0);
-        case Control::kSaturation: return colour(1);
-        case Control::kValue: return colour(2);
-        case Control::kNewLayerVoxelSize: new_voxel_size_ = value; rebuild(); return {};
-        case Control::kNewLayerDepth: new_depth_ = int(value); rebuild(); return {};
+        case Control::kBrushWidth:
+            return extent(0);
+        case Control::kBrushHeight:
+            return extent(1);
+        case Control::kBrushDepth:
+            return extent(2);
+        case Control::kBrushShape:
+            b.shape = TipShape(index);
+            return set_brush(b);
+        case Control::kBrushResponse:
+            b.response = WeightResponse(index);
+            return set_brush(b);
+        case Control::kBrushWeight:
+            b.weight = value;
+            return set_brush(b);
+        case Control::kHue:
+            return colour(0);
+        case Control::kSaturation:
+            return colour(1);
+        case Control::kValue:
+            return colour(2);
+        case Control::kNewLayerVoxelSize:
+            new_voxel_size_ = value;
+            rebuild();
+            return {};
+        case Control::kNewLayerDepth:
+            new_depth_ = int(value);
+            rebuild();
+            return {};
         case Control::kLayerVoxelSize:
             layer_value([&](LayerInfo& l) { l.voxel_size = value; });
             return {action::SetLayerVoxelSize{LayerId{e.arg}, value}};
@@ -564,7 +647,8 @@ std::vector<Action> Menu::apply_value(const Element& e, float value) {
             context_.settings.scale = value;
             rebuild();
             return {action::SetPanelScale{value}};
-        default: return {};
+        default:
+            return {};
     }
 }
 
@@ -581,7 +665,9 @@ void Menu::tick(float dt_s) {
 }
 
 void Menu::remember_colour(glm::vec4 colour) {
-    std::erase_if(recent_, [&](const glm::vec4& c) { return glm::all(glm::lessThan(glm::abs(c - colour), glm::vec4(1e-3f))); });
+    std::erase_if(recent_, [&](const glm::vec4& c) {
+        return glm::all(glm::lessThan(glm::abs(c - colour), glm::vec4(1e-3f)));
+    });
     recent_.insert(recent_.begin(), colour);
     if (recent_.size() > kMaxRecentColours) recent_.resize(kMaxRecentColours);
     if (page() == Page::kColour) rebuild();
@@ -591,9 +677,12 @@ glm::vec3 rgb_to_hsv(glm::vec3 c) {
     const float mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b}), d = mx - mn;
     float h = 0.0f;
     if (d > 0.0f) {
-        if (mx == c.r) h = std::fmod((c.g - c.b) / d, 6.0f);
-        else if (mx == c.g) h = (c.b - c.r) / d + 2.0f;
-        else h = (c.r - c.g) / d + 4.0f;
+        if (mx == c.r)
+            h = std::fmod((c.g - c.b) / d, 6.0f);
+        else if (mx == c.g)
+            h = (c.b - c.r) / d + 2.0f;
+        else
+            h = (c.r - c.g) / d + 4.0f;
         h /= 6.0f;
         if (h < 0.0f) h += 1.0f;
     }
@@ -605,12 +694,24 @@ glm::vec3 hsv_to_rgb(glm::vec3 hsv) {
     const float c = v * s, x = c * (1.0f - std::fabs(std::fmod(h, 2.0f) - 1.0f)), m = v - c;
     glm::vec3 rgb;
     switch (int(h)) {
-        case 0: rgb = {c, x, 0}; break;
-        case 1: rgb = {x, c, 0}; break;
-        case 2: rgb = {0, c, x}; break;
-        case 3: rgb = {0, x, c}; break;
-        case 4: rgb = {x, 0, c}; break;
-        default: rgb = {c, 0, x}; break;
+        case 0:
+            rgb = {c, x, 0};
+            break;
+        case 1:
+            rgb = {x, c, 0};
+            break;
+        case 2:
+            rgb = {0, c, x};
+            break;
+        case 3:
+            rgb = {0, x, c};
+            break;
+        case 4:
+            rgb = {x, 0, c};
+            break;
+        default:
+            rgb = {c, 0, x};
+            break;
     }
     return rgb + glm::vec3(m);
 }
@@ -623,8 +724,9 @@ std::vector<NavEvent> PadNavigator::update(input::PadDirection direction, bool c
     std::vector<NavEvent> out;
     if (click && !clicked_) out.push_back(NavEvent::kPress);
     clicked_ = click;
-    const bool is_direction = direction == input::PadDirection::kUp || direction == input::PadDirection::kDown ||
-                              direction == input::PadDirection::kLeft || direction == input::PadDirection::kRight;
+    const bool is_direction =
+        direction == input::PadDirection::kUp || direction == input::PadDirection::kDown ||
+        direction == input::PadDirection::kLeft || direction == input::PadDirection::kRight;
     // A press is a confirmation, not a step: while the pad is clicked the direction does not fire.
     if (!is_direction || click) {
         held_ = input::PadDirection::kNone;
@@ -632,10 +734,14 @@ std::vector<NavEvent> PadNavigator::update(input::PadDirection direction, bool c
     }
     auto event = [](input::PadDirection d) {
         switch (d) {
-            case input::PadDirection::kUp: return NavEvent::kUp;
-            case input::PadDirection::kDown: return NavEvent::kDown;
-            case input::PadDirection::kLeft: return NavEvent::kLeft;
-            default: return NavEvent::kRight;
+            case input::PadDirection::kUp:
+                return NavEvent::kUp;
+            case input::PadDirection::kDown:
+                return NavEvent::kDown;
+            case input::PadDirection::kLeft:
+                return NavEvent::kLeft;
+            default:
+                return NavEvent::kRight;
         }
     };
     if (direction != held_) {

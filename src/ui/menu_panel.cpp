@@ -22,7 +22,9 @@ namespace {
 // Makes our ImGui context current for a scope and puts back whatever was current before.
 class ContextScope {
 public:
-    explicit ContextScope(ImGuiContext* ours) : previous_(ImGui::GetCurrentContext()) { ImGui::SetCurrentContext(ours); }
+    explicit ContextScope(ImGuiContext* ours) : previous_(ImGui::GetCurrentContext()) {
+        ImGui::SetCurrentContext(ours);
+    }
     ~ContextScope() { ImGui::SetCurrentContext(previous_); }
     ContextScope(const ContextScope&) = delete;
     ContextScope& operator=(const ContextScope&) = delete;
@@ -59,7 +61,8 @@ ImVec4 to_imvec(glm::vec4 c) { return ImVec4(c.r, c.g, c.b, c.a); }
 // ---- construction -----------------------------------------------------------------------------
 
 MenuPanel::MenuPanel(const MenuPanelDesc& desc)
-    : width_(desc.width > 0 ? desc.width : kPanelPixelsX), height_(desc.height > 0 ? desc.height : kPanelPixelsY) {
+    : width_(desc.width > 0 ? desc.width : kPanelPixelsX),
+      height_(desc.height > 0 ? desc.height : kPanelPixelsY) {
     gl::require_gl45_core();
 
     quad_ = gl::build_program({
@@ -86,7 +89,7 @@ MenuPanel::MenuPanel(const MenuPanelDesc& desc)
     PV_CHECK_GL(glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, tex, 0));
     if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw gl::GlError("MenuPanel: the " + std::to_string(width_) + "x" + std::to_string(height_) +
-                              " RGBA8 panel framebuffer is incomplete");
+                          " RGBA8 panel framebuffer is incomplete");
 
     IMGUI_CHECKVERSION();
     ImGuiContext* previous = ImGui::GetCurrentContext();
@@ -137,9 +140,11 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
     float window_h = float(height_);
     if (!active) {
         const ImGuiStyle& style = ImGui::GetStyle();
-        window_h = style.WindowPadding.y * 2.0f + ImGui::GetTextLineHeightWithSpacing() + style.ItemSpacing.y + 1.0f;
+        window_h =
+            style.WindowPadding.y * 2.0f + ImGui::GetTextLineHeightWithSpacing() + style.ItemSpacing.y + 1.0f;
         for (const Element& e : menu.elements())
-            window_h += ImGui::GetFrameHeightWithSpacing() + (e.enabled ? 0.0f : ImGui::GetTextLineHeightWithSpacing());
+            window_h += ImGui::GetFrameHeightWithSpacing() +
+                        (e.enabled ? 0.0f : ImGui::GetTextLineHeightWithSpacing());
         window_h = std::min(window_h - style.ItemSpacing.y, float(height_));
     }
     ImGui::SetNextWindowSize(ImVec2(float(width_), window_h));
@@ -170,7 +175,8 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
             case ElementKind::kPage:
                 if (e.colour.a > 0.0f) {
                     const float side = ImGui::GetFrameHeight();
-                    ImGui::ColorButton("##swatch", to_imvec(e.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(side, side));
+                    ImGui::ColorButton("##swatch", to_imvec(e.colour), ImGuiColorEditFlags_NoTooltip,
+                                       ImVec2(side, side));
                     ImGui::SameLine();
                 }
                 if (ImGui::Button(e.label.c_str(), full)) clicked = i;
@@ -188,7 +194,8 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
                 break;
             }
             case ElementKind::kSwatch:
-                if (ImGui::ColorButton(e.label.c_str(), to_imvec(e.colour), 0, ImVec2(-FLT_MIN, ImGui::GetFrameHeight())))
+                if (ImGui::ColorButton(e.label.c_str(), to_imvec(e.colour), 0,
+                                       ImVec2(-FLT_MIN, ImGui::GetFrameHeight())))
                     clicked = i;
                 break;
             case ElementKind::kBar:
@@ -208,7 +215,8 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
         }
         if (i == focus) {
             // The trackpad's focus: a bright frame, kept in view.
-            ImGui::GetWindowDrawList()->AddRect(ImVec2(item_min.x - 3, item_min.y - 3), ImVec2(item_max.x + 3, item_max.y + 3),
+            ImGui::GetWindowDrawList()->AddRect(ImVec2(item_min.x - 3, item_min.y - 3),
+                                                ImVec2(item_max.x + 3, item_max.y + 3),
                                                 IM_COL32(255, 205, 60, 255), 4.0f, 0, 3.0f);
             if (focus_moved) ImGui::SetScrollHereY(0.5f);
         }
@@ -270,7 +278,8 @@ std::vector<Action> MenuPanel::render_texture(Menu& menu, const PointerInput& po
 
 std::vector<uint8_t> MenuPanel::read_texture() const {
     std::vector<uint8_t> pixels(size_t(width_) * size_t(height_) * 4);
-    PV_CHECK_GL(glGetTextureImage(colour_.get(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(pixels.size()), pixels.data()));
+    PV_CHECK_GL(glGetTextureImage(colour_.get(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(pixels.size()),
+                                  pixels.data()));
     return pixels;
 }
 
@@ -316,7 +325,8 @@ void MenuPanel::draw_in_world(const gl::EyeView& view, const PanelPose& pose) co
     glUseProgram(GLuint(program));
     glDepthFunc(GLenum(depth_func));
     glDepthMask(depth_mask);
-    glBlendFuncSeparate(GLenum(blend_src_rgb), GLenum(blend_dst_rgb), GLenum(blend_src_alpha), GLenum(blend_dst_alpha));
+    glBlendFuncSeparate(GLenum(blend_src_rgb), GLenum(blend_dst_rgb), GLenum(blend_src_alpha),
+                        GLenum(blend_dst_alpha));
     blend ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
     depth_test ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
     cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);

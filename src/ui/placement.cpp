@@ -37,7 +37,8 @@ glm::quat Placement::reference(const input::Pose& head) const {
 PanelPose Placement::facing(glm::vec3 centre, glm::vec3 head) const {
     PanelPose p;
     p.centre = centre;
-    p.size = glm::vec2(kPanelWidth, kPanelWidth * float(kPanelPixelsY) / float(kPanelPixelsX)) * settings_.scale;
+    p.size =
+        glm::vec2(kPanelWidth, kPanelWidth * float(kPanelPixelsY) / float(kPanelPixelsX)) * settings_.scale;
     glm::vec3 z = head - centre;  // the panel's face looks at the head
     if (glm::dot(z, z) < 1e-10f) z = glm::vec3(0.0f, 0.0f, 1.0f);
     z = glm::normalize(z);
@@ -62,7 +63,8 @@ PanelPose Placement::update(const input::Pose& head) {
     pose_ = facing(centre, head.position);
     if (settings_.rotation_lock) {
         // Fixed to the head: facing the eye in the head's frame, so it also rolls with the head.
-        pose_.orientation = head.orientation * facing(settings_.direction * settings_.distance, glm::vec3(0.0f)).orientation;
+        pose_.orientation =
+            head.orientation * facing(settings_.direction * settings_.distance, glm::vec3(0.0f)).orientation;
     }
     return pose_;
 }
@@ -102,8 +104,8 @@ std::optional<PanelHit> intersect_panel(const PanelPose& panel, glm::vec3 origin
 }
 
 std::optional<PanelHit> laser_hit(const PanelPose& panel, const input::Pose& aim, glm::ivec2 pixels) {
-    return intersect_panel(panel, aim.position, glm::normalize(aim.orientation * glm::vec3(0.0f, 0.0f, -1.0f)),
-                           pixels);
+    return intersect_panel(panel, aim.position,
+                           glm::normalize(aim.orientation * glm::vec3(0.0f, 0.0f, -1.0f)), pixels);
 }
 
 PointerInput laser_pointer(const PanelPose& panel, const input::HandInput& hand, bool trigger_pressed,

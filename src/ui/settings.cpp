@@ -12,13 +12,16 @@
 namespace pv::ui {
 
 bool apply(const Action& action, PanelSettings& s) {
-    if (const auto* a = std::get_if<action::SetRotationLock>(&action)) s.rotation_lock = a->on;
-    else if (const auto* h = std::get_if<action::SetDominantHand>(&action)) s.dominant_hand = h->hand;
+    if (const auto* a = std::get_if<action::SetRotationLock>(&action))
+        s.rotation_lock = a->on;
+    else if (const auto* h = std::get_if<action::SetDominantHand>(&action))
+        s.dominant_hand = h->hand;
     else if (const auto* d = std::get_if<action::SetPanelDistance>(&action))
         s.distance = std::clamp(d->metres, kMinPanelDistance, kMaxPanelDistance);
     else if (const auto* k = std::get_if<action::SetPanelScale>(&action))
         s.scale = std::clamp(k->scale, kMinPanelScale, kMaxPanelScale);
-    else return false;
+    else
+        return false;
     return true;
 }
 
@@ -36,7 +39,8 @@ using nlohmann::json;
 
 // Reads one field into `out`, adding to `errors` (and leaving the default) when it is wrong.
 template <typename T, typename Check>
-void field(const json& j, const char* name, T& out, std::vector<std::string>& errors, Check ok, const char* want) {
+void field(const json& j, const char* name, T& out, std::vector<std::string>& errors, Check ok,
+           const char* want) {
     if (!j.contains(name)) return;
     try {
         T v = j.at(name).get<T>();
@@ -72,23 +76,29 @@ SettingsLoad load_settings(const std::filesystem::path& path) {
     }
     std::vector<std::string> errors;
     PanelSettings& s = r.settings;
-    field(j, "rotation_lock", s.rotation_lock, errors, [](bool) { return true; }, "true or false");
+    field(
+        j, "rotation_lock", s.rotation_lock, errors, [](bool) { return true; }, "true or false");
     std::string hand = input::to_string(s.dominant_hand);
-    field(j, "dominant_hand", hand, errors, [](const std::string& h) { return h == "left" || h == "right"; },
-          "\"left\" or \"right\"");
+    field(
+        j, "dominant_hand", hand, errors, [](const std::string& h) { return h == "left" || h == "right"; },
+        "\"left\" or \"right\"");
     s.dominant_hand = hand == "left" ? input::Hand::kLeft : input::Hand::kRight;
     std::vector<float> dir{s.direction.x, s.direction.y, s.direction.z};
-    field(j, "panel_direction", dir, errors,
-          [](const std::vector<float>& d) {
-              return d.size() == 3 && std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]) &&
-                     d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1e-6f;
-          },
-          "three numbers, not all zero");
+    field(
+        j, "panel_direction", dir, errors,
+        [](const std::vector<float>& d) {
+            return d.size() == 3 && std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]) &&
+                   d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1e-6f;
+        },
+        "three numbers, not all zero");
     s.direction = glm::normalize(glm::vec3(dir[0], dir[1], dir[2]));
-    field(j, "panel_distance", s.distance, errors,
-          [](float d) { return d >= kMinPanelDistance && d <= kMaxPanelDistance; }, "a number of metres in 0.25..1.5");
-    field(j, "panel_scale", s.scale, errors, [](float k) { return k >= kMinPanelScale && k <= kMaxPanelScale; },
-          "a number in 0.5..2");
+    field(
+        j, "panel_distance", s.distance, errors,
+        [](float d) { return d >= kMinPanelDistance && d <= kMaxPanelDistance; },
+        "a number of metres in 0.25..1.5");
+    field(
+        j, "panel_scale", s.scale, errors, [](float k) { return k >= kMinPanelScale && k <= kMaxPanelScale; },
+        "a number in 0.5..2");
     if (!errors.empty()) {
         r.error = path.string() + ":";
         for (const std::string& e : errors) r.error += " " + e + ";";

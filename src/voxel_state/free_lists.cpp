@@ -34,8 +34,12 @@ uint64_t rebuild_free_lists(VoxelStateSnapshot& s) {
         while (!stack.empty()) {
             const uint32_t n = stack.back();
             stack.pop_back();
-            if (n >= capacity) throw std::invalid_argument("rebuild_free_lists: node " + std::to_string(n) + " is out of range");
-            if (used[n]) throw std::invalid_argument("rebuild_free_lists: node " + std::to_string(n) + " is reached twice");
+            if (n >= capacity)
+                throw std::invalid_argument("rebuild_free_lists: node " + std::to_string(n) +
+                                            " is out of range");
+            if (used[n])
+                throw std::invalid_argument("rebuild_free_lists: node " + std::to_string(n) +
+                                            " is reached twice");
             used[n] = 1;
             for (uint32_t c : s.nodes[n].child)
                 if (c != PV_NONE) stack.push_back(c);

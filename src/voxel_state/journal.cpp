@@ -13,7 +13,8 @@ void undo_on_host(VoxelStateSnapshot& after, const JournalRecord& record) {
     for (const pv_journal_entry& e : record.entries)
         if (e.node != PV_NONE && e.node >= after.nodes.size())
             throw std::invalid_argument("undo: the record names node " + std::to_string(e.node) +
-                                        ", past the state's " + std::to_string(after.nodes.size()) + " nodes");
+                                        ", past the state's " + std::to_string(after.nodes.size()) +
+                                        " nodes");
     for (auto e = record.entries.rbegin(); e != record.entries.rend(); ++e)
         if (e->node != PV_NONE) after.nodes[e->node] = e->before;
     after.heap = record.heap_before;
@@ -35,7 +36,8 @@ void Journal::reserve(uint32_t entries) {
 }
 
 void Journal::begin() {
-    state_.runtime().copy(state_.heap_buffer(), 0, heap_before_.get(), 0, sizeof(pv_heap_set) * state_.heap_sets());
+    state_.runtime().copy(state_.heap_buffer(), 0, heap_before_.get(), 0,
+                          sizeof(pv_heap_set) * state_.heap_sets());
 }
 
 void Journal::rollback(uint32_t count) {

@@ -9,8 +9,9 @@ namespace pv {
 namespace {
 
 class Walker {
-  public:
-    Walker(const VoxelStateSnapshot& s, uint32_t depth) : s_(s), depth_(depth), seen_(s.nodes.size(), false) {}
+public:
+    Walker(const VoxelStateSnapshot& s, uint32_t depth)
+        : s_(s), depth_(depth), seen_(s.nodes.size(), false) {}
 
     void visit(uint32_t n, uint32_t level, uint32_t x, uint32_t y, uint32_t z) {
         if (seen_[n]) fail(n, level, "is reached twice (a cycle or a shared node)");
@@ -21,8 +22,9 @@ class Walker {
             if (c == PV_NONE) continue;
             has_children = true;
             if (c >= s_.nodes.size())
-                fail(n, level, "has child index " + std::to_string(c) + ", out of range (" +
-                                   std::to_string(s_.nodes.size()) + " nodes)");
+                fail(n, level,
+                     "has child index " + std::to_string(c) + ", out of range (" +
+                         std::to_string(s_.nodes.size()) + " nodes)");
         }
         if (has_children && level == depth_) fail(n, level, "is at the leaf level but has children");
         switch (node.meta) {
@@ -50,10 +52,10 @@ class Walker {
 
     std::vector<LeafVoxel> take() { return std::move(out_); }
 
-  private:
+private:
     [[noreturn]] void fail(uint32_t n, uint32_t level, const std::string& what) const {
-        throw std::runtime_error("leaf_voxels: node " + std::to_string(n) + " (level " + std::to_string(level) +
-                                 ") " + what);
+        throw std::runtime_error("leaf_voxels: node " + std::to_string(n) + " (level " +
+                                 std::to_string(level) + ") " + what);
     }
 
     void fill(const pv_node& node, uint32_t x, uint32_t y, uint32_t z, uint32_t size) {
@@ -61,7 +63,8 @@ class Walker {
         for (uint32_t i = x; i < x + size; ++i)
             for (uint32_t j = y; j < y + size; ++j)
                 for (uint32_t k = z; k < z + size; ++k)
-                    out_.push_back(LeafVoxel{i, j, k, rgba, {node.surface[0], node.surface[1], node.surface[2]}});
+                    out_.push_back(
+                        LeafVoxel{i, j, k, rgba, {node.surface[0], node.surface[1], node.surface[2]}});
     }
 
     const VoxelStateSnapshot& s_;
@@ -81,8 +84,8 @@ void check_root(const VoxelStateSnapshot& s, uint32_t root) {
 std::vector<LeafVoxel> leaf_voxels(const VoxelStateSnapshot& s, uint32_t root, uint32_t depth) {
     check_root(s, root);
     if (depth < PV_MIN_DEPTH || depth > PV_MAX_DEPTH)
-        throw std::out_of_range("depth " + std::to_string(depth) + " is outside " + std::to_string(PV_MIN_DEPTH) +
-                                ".." + std::to_string(PV_MAX_DEPTH));
+        throw std::out_of_range("depth " + std::to_string(depth) + " is outside " +
+                                std::to_string(PV_MIN_DEPTH) + ".." + std::to_string(PV_MAX_DEPTH));
     Walker walker(s, depth);
     walker.visit(root, 0, 0, 0, 0);
     std::vector<LeafVoxel> out = walker.take();
@@ -108,8 +111,9 @@ uint64_t count_tree_nodes(const VoxelStateSnapshot& s, uint32_t root) {
         for (uint32_t c : s.nodes[n].child) {
             if (c == PV_NONE) continue;
             if (c >= s.nodes.size())
-                throw std::out_of_range("node " + std::to_string(n) + " has child index " + std::to_string(c) +
-                                        ", out of range (" + std::to_string(s.nodes.size()) + " nodes)");
+                throw std::out_of_range("node " + std::to_string(n) + " has child index " +
+                                        std::to_string(c) + ", out of range (" +
+                                        std::to_string(s.nodes.size()) + " nodes)");
             if (seen[c])
                 throw std::runtime_error("node " + std::to_string(c) + " is reached twice from root " +
                                          std::to_string(root) + " (a cycle or a shared node)");

@@ -14,7 +14,7 @@ struct Owner {
 };
 
 class Checker {
-  public:
+public:
     explicit Checker(const VoxelStateSnapshot& s) : s_(s), owners_(s.nodes.size()) {}
 
     ValidationReport run() {
@@ -26,7 +26,8 @@ class Checker {
         for (uint32_t n = 0; n < owners_.size(); ++n)
             if (owners_[n].kind == Owner::kNobody && leaked++ == 0) first_leak = n;
         if (leaked)
-            report() << leaked << " node(s) are neither reachable from a head nor on a free list (first: node "
+            report() << leaked
+                     << " node(s) are neither reachable from a head nor on a free list (first: node "
                      << first_leak << ")";
         if (report_.used_nodes + report_.free_nodes != s_.nodes.size())
             report() << "used (" << report_.used_nodes << ") + free (" << report_.free_nodes
@@ -35,7 +36,7 @@ class Checker {
         return std::move(report_);
     }
 
-  private:
+private:
     // A sentence under construction; it is appended when the temporary dies.
     struct Line {
         Checker* owner;
@@ -49,8 +50,10 @@ class Checker {
     };
     Line report() { return Line{this, {}}; }
     void add(std::string line) {
-        if (report_.violations.size() < kMaxViolations) report_.violations.push_back(std::move(line));
-        else ++overflow_;
+        if (report_.violations.size() < kMaxViolations)
+            report_.violations.push_back(std::move(line));
+        else
+            ++overflow_;
     }
 
     std::string describe(const Owner& o) const {
@@ -85,8 +88,8 @@ class Checker {
             ++report_.free_nodes;
             const pv_node& node = s_.nodes[n];
             if (node.meta != PV_META_FREE)
-                report() << "node " << n << " is on free list " << set << " but its meta is " << int(node.meta)
-                         << ", not FREE";
+                report() << "node " << n << " is on free list " << set << " but its meta is "
+                         << int(node.meta) << ", not FREE";
             if (node.child[PV_LINK_HEADWARD] != previous)
                 report() << "node " << n << " on free list " << set << " links headward to "
                          << node.child[PV_LINK_HEADWARD] << " instead of " << previous;
@@ -97,7 +100,8 @@ class Checker {
             n = node.child[PV_LINK_TAILWARD];
         }
         if (count != h.length)
-            report() << "free list " << set << " says length " << h.length << " but holds " << count << " links";
+            report() << "free list " << set << " says length " << h.length << " but holds " << count
+                     << " links";
         if (h.length == 0) {
             if (h.head != PV_NONE || h.middle != PV_NONE)
                 report() << "free list " << set << " is empty but its head or middle link is not PV_NONE";
@@ -122,13 +126,14 @@ class Checker {
             const uint32_t n = stack.back();
             stack.pop_back();
             const pv_node& node = s_.nodes[n];
-            if (node.meta == PV_META_FREE) report() << "node " << n << " is in SVO " << slot << " but marked FREE";
+            if (node.meta == PV_META_FREE)
+                report() << "node " << n << " is in SVO " << slot << " but marked FREE";
             for (uint8_t c = 0; c < 8; ++c) {
                 const uint32_t child = node.child[c];
                 if (child == PV_NONE) continue;
                 if (!in_range(child)) {
-                    report() << "child " << int(c) << " of node " << n << " is " << child << ", out of range (capacity "
-                             << s_.nodes.size() << ")";
+                    report() << "child " << int(c) << " of node " << n << " is " << child
+                             << ", out of range (capacity " << s_.nodes.size() << ")";
                     continue;
                 }
                 if (claim(child, Owner{Owner::kTree, slot, n, c})) stack.push_back(child);
@@ -141,7 +146,8 @@ class Checker {
         Owner& o = owners_[n];
         if (o.kind != Owner::kNobody) {
             report() << "node " << n << " is " << describe(claimant) << " and is also " << describe(o)
-                     << (o.kind == Owner::kTree && o.which == claimant.which ? " (a cycle or shared node)" : "");
+                     << (o.kind == Owner::kTree && o.which == claimant.which ? " (a cycle or shared node)"
+                                                                             : "");
             return false;
         }
         o = claimant;

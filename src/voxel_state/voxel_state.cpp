@@ -23,11 +23,13 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
       capacity_(desc.capacity_nodes ? desc.capacity_nodes : kDefaultCapacityNodes),
       heap_sets_(desc.heap_sets ? desc.heap_sets : default_heap_sets(runtime.device())),
       max_svos_(desc.max_svos ? desc.max_svos : kDefaultMaxSvos) {
-    if (capacity_ == PV_NONE) throw std::invalid_argument("capacity must be below 0xFFFFFFFF nodes (PV_NONE)");
+    if (capacity_ == PV_NONE)
+        throw std::invalid_argument("capacity must be below 0xFFFFFFFF nodes (PV_NONE)");
     const uint64_t data_bytes = uint64_t{capacity_} * sizeof(pv_node);
     if (data_bytes > runtime.device().max_alloc_bytes)
         throw std::invalid_argument("a Data Buffer of " + std::to_string(capacity_) + " nodes (" +
-                                    std::to_string(data_bytes) + " bytes) exceeds the device's largest buffer (" +
+                                    std::to_string(data_bytes) +
+                                    " bytes) exceeds the device's largest buffer (" +
                                     std::to_string(runtime.device().max_alloc_bytes) + " bytes)");
 
     data_ = runtime.buffer(data_bytes, "Data Buffer");
@@ -90,8 +92,9 @@ void VoxelState::delete_svo(SvoId svo) {
     uint32_t status = 0;
     runtime_.read(status_.get(), 0, sizeof status, &status);
     if (status != 0)
-        throw std::runtime_error("svo_delete: SVO slot " + std::to_string(svo.slot) +
-                                 " is deeper than the deletion stack allows; the Voxel State needs validation");
+        throw std::runtime_error(
+            "svo_delete: SVO slot " + std::to_string(svo.slot) +
+            " is deeper than the deletion stack allows; the Voxel State needs validation");
     head_mirror_[svo.slot] = PV_NONE;
 }
 
@@ -123,7 +126,8 @@ std::vector<pv_node> VoxelState::read_nodes(const std::vector<uint32_t>& indices
     std::vector<pv_node> out(indices.size());
     if (indices.empty()) return out;
     for (uint32_t n : indices)
-        if (n >= capacity_) throw std::out_of_range("read_nodes: node " + std::to_string(n) + " is past the capacity");
+        if (n >= capacity_)
+            throw std::out_of_range("read_nodes: node " + std::to_string(n) + " is past the capacity");
     const auto count = static_cast<uint32_t>(indices.size());
     cl::Buffer in = runtime_.buffer(sizeof(uint32_t) * indices.size(), "gather indices");
     cl::Buffer packed = runtime_.buffer(sizeof(pv_node) * indices.size(), "gathered nodes");
@@ -147,9 +151,9 @@ VoxelStateSnapshot VoxelState::snapshot() const {
 
 void VoxelState::restore(const VoxelStateSnapshot& s) {
     if (s.nodes.size() != capacity_ || s.heads.size() != max_svos_ || s.heap.size() != heap_sets_)
-        throw std::invalid_argument("restore: the snapshot's sizes (" + std::to_string(s.nodes.size()) + " nodes, " +
-                                    std::to_string(s.heads.size()) + " slots, " + std::to_string(s.heap.size()) +
-                                    " sets) differ from this Voxel State's");
+        throw std::invalid_argument("restore: the snapshot's sizes (" + std::to_string(s.nodes.size()) +
+                                    " nodes, " + std::to_string(s.heads.size()) + " slots, " +
+                                    std::to_string(s.heap.size()) + " sets) differ from this Voxel State's");
     runtime_.write(data_.get(), 0, sizeof(pv_node) * s.nodes.size(), s.nodes.data());
     runtime_.write(heads_.get(), 0, sizeof(uint32_t) * s.heads.size(), s.heads.data());
     runtime_.write(heap_.get(), 0, sizeof(pv_heap_set) * s.heap.size(), s.heap.data());
@@ -220,7 +224,8 @@ void VoxelState::set_depth(SvoId svo, uint32_t depth) {
 
 std::vector<NodeRange> coalesce(std::vector<NodeRange> ranges) {
     std::erase_if(ranges, [](const NodeRange& r) { return r.count == 0; });
-    std::sort(ranges.begin(), ranges.end(), [](const NodeRange& a, const NodeRange& b) { return a.first < b.first; });
+    std::sort(ranges.begin(), ranges.end(),
+              [](const NodeRange& a, const NodeRange& b) { return a.first < b.first; });
     std::vector<NodeRange> out;
     for (const NodeRange& r : ranges) {
         if (!out.empty() && r.first <= out.back().end())

@@ -556,8 +556,8 @@ struct XrSessionRunner::Impl {
             locate_info.space = app_space;
             auto view_state = xr_struct<XrViewState>(XR_TYPE_VIEW_STATE);
             uint32_t count = 0;
-            PV_XR(xrLocateViews(session, &locate_info, &view_state, static_cast<uint32_t>(views.size()), &count,
-                                views.data()));
+            PV_XR(xrLocateViews(session, &locate_info, &view_state, static_cast<uint32_t>(views.size()),
+                                &count, views.data()));
             views_valid = pose_valid(view_state.viewStateFlags);
         }
         info.should_render = views_valid;
@@ -569,7 +569,8 @@ struct XrSessionRunner::Impl {
 
     EyeImage acquire_eye(int e) {
         if (!frame_open || !views_valid || e < 0 || e > 1)
-            throw std::logic_error("acquire_eye: no frame that wants a picture is open (call begin_frame first)");
+            throw std::logic_error(
+                "acquire_eye: no frame that wants a picture is open (call begin_frame first)");
         Eye& eye = eyes[e];
         EyeImage image;
         image.eye = e;
@@ -632,7 +633,8 @@ struct XrSessionRunner::Impl {
         layer.space = app_space;
         layer.viewCount = 2;
         layer.views = layer_views.data();
-        const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
+        const XrCompositionLayerBaseHeader* layers[] = {
+            reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
         auto end = xr_struct<XrFrameEndInfo>(XR_TYPE_FRAME_END_INFO);
         end.displayTime = frame_state.predictedDisplayTime;
         end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;

@@ -18,14 +18,14 @@ MemoryManager::MemoryManager(VoxelState& state) : state_(state) {
     counter_ = rt.buffer(sizeof(uint32_t), "memory manager counter");
 }
 
-void MemoryManager::run_passes(uint32_t passes, uint32_t walk_links, cl_mem journal, uint32_t journal_capacity,
-                               cl_mem counters) {
+void MemoryManager::run_passes(uint32_t passes, uint32_t walk_links, cl_mem journal,
+                               uint32_t journal_capacity, cl_mem counters) {
     cl::Runtime& rt = state_.runtime();
     const uint32_t sets = state_.heap_sets();
     for (uint32_t pass = 0; pass < passes; ++pass)
         for (uint32_t parity = 0; parity < 2; ++parity) {
-            cl::set_args(balance_.get(), state_.data_buffer(), state_.heap_buffer(), sets, parity, walk_links, journal,
-                         journal_capacity, counters);
+            cl::set_args(balance_.get(), state_.data_buffer(), state_.heap_buffer(), sets, parity, walk_links,
+                         journal, journal_capacity, counters);
             rt.run(balance_.get(), sets, "mm_balance");
         }
 }
@@ -35,14 +35,16 @@ HeapBalance MemoryManager::balance(uint32_t passes, uint32_t walk_links) {
     return measure();
 }
 
-void MemoryManager::balance_journalled(uint32_t passes, cl_mem journal, uint32_t journal_capacity, cl_mem counters) {
+void MemoryManager::balance_journalled(uint32_t passes, cl_mem journal, uint32_t journal_capacity,
+                                       cl_mem counters) {
     run_passes(passes, kDesignWalkLinks, journal, journal_capacity, counters);
 }
 
 HeapBalance MemoryManager::measure() {
     cl::Runtime& rt = state_.runtime();
     const uint32_t sets = state_.heap_sets();
-    static_assert(cl::Runtime::kWorkGroupSize <= PV_REDUCE_GROUP_MAX, "mm_reduce's local arrays hold one group");
+    static_assert(cl::Runtime::kWorkGroupSize <= PV_REDUCE_GROUP_MAX,
+                  "mm_reduce's local arrays hold one group");
     const size_t local = std::min<size_t>(cl::Runtime::kWorkGroupSize, rt.device().max_work_group_size);
     const size_t groups = (sets + local - 1) / local;
     cl::set_args(reduce_.get(), state_.heap_buffer(), sets, partial_);
@@ -80,7 +82,8 @@ uint32_t MemoryManager::growth_limit(const MemoryPolicy& policy) const {
     const cl::DeviceInfo& device = state_.runtime().device();
     uint64_t limit = device.max_alloc_bytes / sizeof(pv_node);
     // The renderer's copy, the journal and the other programs need room too.
-    if (device.global_mem_bytes) limit = std::min<uint64_t>(limit, device.global_mem_bytes / 4 * 3 / sizeof(pv_node));
+    if (device.global_mem_bytes)
+        limit = std::min<uint64_t>(limit, device.global_mem_bytes / 4 * 3 / sizeof(pv_node));
     if (policy.max_capacity_nodes) limit = std::min(limit, policy.max_capacity_nodes);
     limit = std::min<uint64_t>(limit, PV_NONE - 1u);
     return static_cast<uint32_t>(std::max<uint64_t>(limit, state_.capacity()));
@@ -102,7 +105,8 @@ GrowResult MemoryManager::grow(const MemoryPolicy& policy, uint32_t at_least) {
     try {
         state_.grow(target);
     } catch (const std::exception& e) {
-        result.reason = std::string("the device refused a Data Buffer of ") + std::to_string(target) + " nodes: " + e.what();
+        result.reason = std::string("the device refused a Data Buffer of ") + std::to_string(target) +
+                        " nodes: " + e.what();
         return result;
     }
     balance(policy.balance_passes);
@@ -145,13 +149,14 @@ CullResult MemoryManager::cull(SvoId svo, const MemoryPolicy& policy) {
     const auto items_for = [&](uint32_t count) { return std::min(count, state_.heap_sets()); };
     if (counts.size() == depth) {  // there are nodes at depth - 1
         const uint32_t count = counts.back();
-        cl::set_args(cull_.get(), state_.data_buffer(), state_.heap_buffer(), levels.back(), count, items_for(count));
+        cl::set_args(cull_.get(), state_.data_buffer(), state_.heap_buffer(), levels.back(), count,
+                     items_for(count));
         rt.run(cull_.get(), items_for(count), "mm_cull");
     }
     for (int level = static_cast<int>(std::min<size_t>(counts.size(), depth - 1)) - 1; level >= 0; --level) {
         const uint32_t count = counts[static_cast<size_t>(level)];
-        cl::set_args(cull_aggregate_.get(), state_.data_buffer(), state_.heap_buffer(), levels[static_cast<size_t>(level)],
-                     count, items_for(count));
+        cl::set_args(cull_aggregate_.get(), state_.data_buffer(), state_.heap_buffer(),
+                     levels[static_cast<size_t>(level)], count, items_for(count));
         rt.run(cull_aggregate_.get(), items_for(count), "mm_cull_aggregate");
     }
     state_.set_depth(svo, depth - 1);

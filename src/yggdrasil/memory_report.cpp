@@ -13,9 +13,12 @@ MemoryLevel classify(uint64_t capacity_nodes, uint64_t free_nodes) {
 
 const char* to_string(MemoryLevel level) {
     switch (level) {
-        case MemoryLevel::kOk: return "ok";
-        case MemoryLevel::kLow: return "low";
-        case MemoryLevel::kCritical: return "critical";
+        case MemoryLevel::kOk:
+            return "ok";
+        case MemoryLevel::kLow:
+            return "low";
+        case MemoryLevel::kCritical:
+            return "critical";
     }
     return "?";
 }
@@ -23,11 +26,12 @@ const char* to_string(MemoryLevel level) {
 std::string MemoryReport::summary() const {
     char line[256];
     const double mib = 1024.0 * 1024.0;
-    std::snprintf(line, sizeof line,
-                  "used %.1f MiB of %.1f MiB (%.1f %%), %u heap sets holding %u..%u free nodes (mean %.0f), %s",
-                  double(used_bytes) / mib, double(capacity_bytes) / mib,
-                  capacity_nodes ? 100.0 * double(used_nodes) / double(capacity_nodes) : 0.0, heap_sets,
-                  min_set_length, max_set_length, mean_set_length, to_string(level));
+    std::snprintf(
+        line, sizeof line,
+        "used %.1f MiB of %.1f MiB (%.1f %%), %u heap sets holding %u..%u free nodes (mean %.0f), %s",
+        double(used_bytes) / mib, double(capacity_bytes) / mib,
+        capacity_nodes ? 100.0 * double(used_nodes) / double(capacity_nodes) : 0.0, heap_sets, min_set_length,
+        max_set_length, mean_set_length, to_string(level));
     if (needs_balancing) return std::string(line) + ", needs balancing";
     return line;
 }

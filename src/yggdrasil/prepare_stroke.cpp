@@ -37,8 +37,10 @@ std::string not_finite_message(const pv_stroke& s) {
         return std::string("stroke ") + f.name + " is not finite " + components(f.v, n);
     }
     std::ostringstream out;
-    if (!std::isfinite(s.weight)) out << "stroke weight is not finite (" << s.weight << ")";
-    else out << "stroke speed is not finite (" << s.speed << ")";
+    if (!std::isfinite(s.weight))
+        out << "stroke weight is not finite (" << s.weight << ")";
+    else
+        out << "stroke speed is not finite (" << s.speed << ")";
     return out.str();
 }
 
@@ -59,8 +61,8 @@ void prepare_stroke(pv_stroke& stroke, WeightMode mode) {
         case PV_STROKE_BAD_QUATERNION: {
             const float* q = stroke.orientation;
             const float length = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-            out << "stroke orientation quaternion " << components(q, 4)
-                << " is not near unit length (length " << length << ", must be within 0.5..2)";
+            out << "stroke orientation quaternion " << components(q, 4) << " is not near unit length (length "
+                << length << ", must be within 0.5..2)";
             break;
         }
         case PV_STROKE_BAD_SHAPE:

@@ -60,7 +60,8 @@ ReferenceSvo::ReferenceSvo(uint32_t depth) : depth_(depth) {
 void ReferenceSvo::check_key(uint32_t i, uint32_t j, uint32_t k) const {
     if (i >= side() || j >= side() || k >= side())
         throw std::out_of_range("voxel (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-                                std::to_string(k) + ") is outside the grid of side " + std::to_string(side()));
+                                std::to_string(k) + ") is outside the grid of side " +
+                                std::to_string(side()));
 }
 
 std::optional<uint32_t> ReferenceSvo::get(uint32_t i, uint32_t j, uint32_t k) const {
@@ -90,7 +91,8 @@ std::vector<ReferenceVoxel> ReferenceSvo::sorted_voxels() const {
 
 ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
     const std::optional<WeightMode> mode = tool_weight_mode(tool);
-    if (!mode) throw StrokeError("unknown tool \"" + tool + "\" (the reference knows add, remove, paint, smooth)");
+    if (!mode)
+        throw StrokeError("unknown tool \"" + tool + "\" (the reference knows add, remove, paint, smooth)");
     stroke.root = 0;
     stroke.depth = depth_;
     prepare_stroke(stroke, *mode);
@@ -112,7 +114,8 @@ ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
     std::vector<std::pair<VoxelKey, std::optional<uint32_t>>> pending;
     if (kind == Kind::kAdd) {
         // At most the box's voxels are added: reserve once instead of rehashing as the map grows.
-        const uint64_t box = uint64_t(rx.hi - rx.lo + 1) * uint64_t(ry.hi - ry.lo + 1) * uint64_t(rz.hi - rz.lo + 1);
+        const uint64_t box =
+            uint64_t(rx.hi - rx.lo + 1) * uint64_t(ry.hi - ry.lo + 1) * uint64_t(rz.hi - rz.lo + 1);
         voxels_.reserve(voxels_.size() + static_cast<size_t>(std::min<uint64_t>(box, uint64_t{1} << 20)));
     }
 
@@ -142,7 +145,8 @@ ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
                         for (int64_t dj = -1; dj <= 1; ++dj)
                             for (int64_t dk = -1; dk <= 1; ++dk) {
                                 const int64_t ni = i + di, nj = j + dj, nk = k + dk;
-                                if (ni < 0 || nj < 0 || nk < 0 || ni > last || nj > last || nk > last) continue;
+                                if (ni < 0 || nj < 0 || nk < 0 || ni > last || nj > last || nk > last)
+                                    continue;
                                 const auto it = voxels_.find(VoxelKey{u32(ni), u32(nj), u32(nk)});
                                 if (it == voxels_.end()) continue;
                                 ++count;
@@ -162,8 +166,10 @@ ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
         }
     }
     for (const auto& [key, result] : pending) {
-        if (result) voxels_[key] = Voxel{*result};
-        else voxels_.erase(key);
+        if (result)
+            voxels_[key] = Voxel{*result};
+        else
+            voxels_.erase(key);
     }
     return stats;
 }

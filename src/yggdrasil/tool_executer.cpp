@@ -26,7 +26,8 @@ bool valid_tool_name(const std::string& name) {
 }
 
 WeightMode weight_mode_of(const std::string& source) {
-    return source.find("@weight strength") != std::string::npos ? WeightMode::kStrength : WeightMode::kScalesTip;
+    return source.find("@weight strength") != std::string::npos ? WeightMode::kStrength
+                                                                : WeightMode::kScalesTip;
 }
 
 // The template with the tool pasted at the marker; #line keeps compiler messages in the tool's
@@ -34,8 +35,10 @@ WeightMode weight_mode_of(const std::string& source) {
 std::string inject(const std::string& templ, const std::string& tool_source, const std::string& tool_path) {
     const size_t marker = templ.find(kToolMarker);
     if (marker == std::string::npos)
-        throw std::runtime_error("kernels/tool_executer.cl has lost its " + std::string(kToolMarker) + " marker");
-    const size_t marker_line = 1 + static_cast<size_t>(std::count(templ.begin(), templ.begin() + marker, '\n'));
+        throw std::runtime_error("kernels/tool_executer.cl has lost its " + std::string(kToolMarker) +
+                                 " marker");
+    const size_t marker_line =
+        1 + static_cast<size_t>(std::count(templ.begin(), templ.begin() + marker, '\n'));
     const size_t rest = templ.find('\n', marker);
     return templ.substr(0, marker) + "#line 1 \"" + tool_path + "\"\n" + tool_source + "\n#line " +
            std::to_string(marker_line + 1) + " \"kernels/tool_executer.cl\"\n" +
@@ -69,8 +72,8 @@ struct GrowingBuffer {
         const size_t grown = std::max<size_t>(count, std::max<size_t>(capacity * 2, 256));
         cl::Buffer bigger = rt.buffer(grown * element_size, what);
         if (keep > 0)
-            PV_CHECK_CL(clEnqueueCopyBuffer(rt.queue(), buffer.get(), bigger.get(), 0, 0, keep * element_size, 0,
-                                            nullptr, nullptr));
+            PV_CHECK_CL(clEnqueueCopyBuffer(rt.queue(), buffer.get(), bigger.get(), 0, 0, keep * element_size,
+                                            0, nullptr, nullptr));
         buffer = std::move(bigger);
         capacity = grown;
     }
@@ -88,15 +91,19 @@ std::vector<ToolInfo> list_tools() {
         const std::string path = "kernels/tools/" + name + ".cl";
         tools.push_back({name, path, weight_mode_of(pv::read_data_file(path))});
     }
-    std::sort(tools.begin(), tools.end(), [](const ToolInfo& a, const ToolInfo& b) { return a.name < b.name; });
+    std::sort(tools.begin(), tools.end(),
+              [](const ToolInfo& a, const ToolInfo& b) { return a.name < b.name; });
     return tools;
 }
 
 const char* to_string(SegmentStatus status) {
     switch (status) {
-        case SegmentStatus::kApplied: return "applied";
-        case SegmentStatus::kUnchanged: return "unchanged";
-        case SegmentStatus::kNeedMemory: return "need memory";
+        case SegmentStatus::kApplied:
+            return "applied";
+        case SegmentStatus::kUnchanged:
+            return "unchanged";
+        case SegmentStatus::kNeedMemory:
+            return "need memory";
     }
     return "?";
 }
@@ -122,8 +129,10 @@ uint32_t estimate_nodes_per_set(const pv_stroke& s, uint32_t depth, uint32_t set
         // Cubes overlapping the swept tip have their centres in the capsule grown by a cube's
         // half diagonal (and the descent's one-voxel margin).
         const double r = tip + 0.8660254 * side + 1.0;
-        const double capsule = (3.14159265 * r * r * length + 4.18879020 * r * r * r) / (side * side * side) + 1.0;
-        const double frontier = std::min({box, std::ceil(capsule), std::ldexp(1.0, 3 * static_cast<int>(level))});
+        const double capsule =
+            (3.14159265 * r * r * length + 4.18879020 * r * r * r) / (side * side * side) + 1.0;
+        const double frontier =
+            std::min({box, std::ceil(capsule), std::ldexp(1.0, 3 * static_cast<int>(level))});
         need += 8.0 * std::ceil(frontier / sets);
     }
     return static_cast<uint32_t>(std::min(need, 4e9));
@@ -151,7 +160,8 @@ struct ToolExecuter::Impl {
 
     const LoadedTool& load(const std::string& name) {
         if (auto found = tools.find(name); found != tools.end()) return found->second;
-        if (!valid_tool_name(name)) throw StrokeError("\"" + name + "\" is not a tool name (use a-z, 0-9 and _)");
+        if (!valid_tool_name(name))
+            throw StrokeError("\"" + name + "\" is not a tool name (use a-z, 0-9 and _)");
         const std::string path = "kernels/tools/" + name + ".cl";
         if (!fs::is_regular_file(fs::path(pv::data_root()) / path)) {
             std::string known;
@@ -161,7 +171,8 @@ struct ToolExecuter::Impl {
         const std::string source = pv::read_data_file(path);
         cl_program program = nullptr;
         try {
-            program = rt.program_from_source(path, inject(pv::read_data_file("kernels/tool_executer.cl"), source, path));
+            program = rt.program_from_source(
+                path, inject(pv::read_data_file("kernels/tool_executer.cl"), source, path));
         } catch (const BuildError& e) {
             throw ToolBuildError("tool \"" + name + "\" does not compile: " + first_error(e.log(), path) +
                                  "\nbuild log:\n" + e.log());
@@ -229,15 +240,17 @@ struct ToolExecuter::Impl {
         for (uint32_t level = 0; level <= s.depth && level_counts[level] > 0; ++level) {
             const uint32_t count = level_counts[level];
             const uint32_t next = std::min(level + 1, s.depth);
-            levels[next].ensure(rt, level == s.depth ? 1 : size_t{count} * 8, sizeof(pv_cube_ref), "executer level");
+            levels[next].ensure(rt, level == s.depth ? 1 : size_t{count} * 8, sizeof(pv_cube_ref),
+                                "executer level");
             decisions[level].ensure(rt, count, 1, "executer decisions");
-            apply_list.ensure(rt, size_t{apply_count} + count, sizeof(pv_cube_ref), "executer apply list", apply_count);
+            apply_list.ensure(rt, size_t{apply_count} + count, sizeof(pv_cube_ref), "executer apply list",
+                              apply_count);
             const uint32_t reset = 0;
             rt.write(counters.get(), sizeof(uint32_t) * PV_COUNTER_NEXT_LEVEL, sizeof reset, &reset);
             const uint32_t items = items_for(count);
-            cl::set_args(tool.descend.get(), state.data_buffer(), state.heap_buffer(), stroke, levels[level].buffer,
-                         count, decisions[level].buffer, levels[next].buffer, apply_list.buffer, counters, items,
-                         jbuf, jcap, set_base, state.heap_sets());
+            cl::set_args(tool.descend.get(), state.data_buffer(), state.heap_buffer(), stroke,
+                         levels[level].buffer, count, decisions[level].buffer, levels[next].buffer,
+                         apply_list.buffer, counters, items, jbuf, jcap, set_base, state.heap_sets());
             widest_items = std::max(widest_items, items);
             rt.run(tool.descend.get(), items, "te_descend");
             c = read_counters();
@@ -256,11 +269,12 @@ struct ToolExecuter::Impl {
         if (apply_count > 0) {
             results.ensure(rt, apply_count, sizeof(pv_node), "executer results");
             const uint32_t items = items_for(apply_count);
-            cl::set_args(tool.leaf.get(), state.data_buffer(), stroke, apply_list.buffer, apply_count, results.buffer,
-                         items, counters);
+            cl::set_args(tool.leaf.get(), state.data_buffer(), stroke, apply_list.buffer, apply_count,
+                         results.buffer, items, counters);
             rt.run(tool.leaf.get(), items, "te_leaf");
-            cl::set_args(tool.commit.get(), state.data_buffer(), state.heap_buffer(), apply_list.buffer, apply_count,
-                         results.buffer, items, counters, jbuf, jcap, set_base, state.heap_sets());
+            cl::set_args(tool.commit.get(), state.data_buffer(), state.heap_buffer(), apply_list.buffer,
+                         apply_count, results.buffer, items, counters, jbuf, jcap, set_base,
+                         state.heap_sets());
             rt.run(tool.commit.get(), items, "te_commit");
             stats.applied = apply_count;
         }
@@ -269,8 +283,9 @@ struct ToolExecuter::Impl {
         for (int level = static_cast<int>(stats.levels) - 1; level >= 0; --level) {
             const uint32_t count = level_counts[static_cast<size_t>(level)];
             const uint32_t items = items_for(count);
-            cl::set_args(tool.aggregate.get(), state.data_buffer(), state.heap_buffer(), levels[level].buffer, count,
-                         decisions[level].buffer, items, counters, jbuf, jcap, set_base, state.heap_sets());
+            cl::set_args(tool.aggregate.get(), state.data_buffer(), state.heap_buffer(), levels[level].buffer,
+                         count, decisions[level].buffer, items, counters, jbuf, jcap, set_base,
+                         state.heap_sets());
             rt.run(tool.aggregate.get(), items, "te_aggregate");
         }
         c = read_counters();
@@ -287,7 +302,8 @@ struct ToolExecuter::Impl {
         StrokeStats stats;
         const float side = static_cast<float>(1u << s.depth);
         for (int k = 0; k < 3; ++k)
-            if (s.bounds_max[k] < 0.0f || s.bounds_min[k] > side || s.bounds_min[k] > s.bounds_max[k]) return stats;
+            if (s.bounds_max[k] < 0.0f || s.bounds_min[k] > side || s.bounds_min[k] > s.bounds_max[k])
+                return stats;
 
         stats.estimated_nodes_per_set = estimate_nodes_per_set(s, s.depth, state.heap_sets());
         stats.balanced_first = sets_short(stats.estimated_nodes_per_set);
@@ -315,15 +331,18 @@ struct ToolExecuter::Impl {
             stats.journal_entries = journal_count;
             if (status == PV_STATUS_OK) {
                 set_base = static_cast<uint32_t>((uint64_t{set_base} + widest_items) % state.heap_sets());
-                if (options.journal) journal.mark_changed(journal_count);
-                else state.mark_all_changed();
+                if (options.journal)
+                    journal.mark_changed(journal_count);
+                else
+                    state.mark_all_changed();
                 last_journal_entries = journal_count;
                 stats.changed = stats.applied > 0;
                 stats.status = stats.changed ? SegmentStatus::kApplied : SegmentStatus::kUnchanged;
                 return stats;
             }
             if (!options.journal)
-                throw std::runtime_error("a \"" + name + "\" segment failed (status " + std::to_string(status) +
+                throw std::runtime_error("a \"" + name + "\" segment failed (status " +
+                                         std::to_string(status) +
                                          ") with the journal off: the Voxel State is half-applied");
             journal.rollback(journal_count);
             last_journal_entries = 0;
@@ -337,8 +356,8 @@ struct ToolExecuter::Impl {
             journal.reserve(static_cast<uint32_t>(
                 std::min<uint64_t>(uint64_t{std::max(journal_count, journal.capacity())} * 2, 1u << 30)));
         }
-        throw std::runtime_error("a \"" + name + "\" segment overflowed its journal " + std::to_string(kMaxAttempts) +
-                                 " times; it was rolled back");
+        throw std::runtime_error("a \"" + name + "\" segment overflowed its journal " +
+                                 std::to_string(kMaxAttempts) + " times; it was rolled back");
     }
 };
 
@@ -352,6 +371,8 @@ StrokeStats ToolExecuter::apply(SvoId svo, const std::string& tool, pv_stroke st
     return impl_->apply(svo, tool, stroke);
 }
 
-JournalRecord ToolExecuter::last_journal() const { return impl_->journal.download(impl_->last_journal_entries); }
+JournalRecord ToolExecuter::last_journal() const {
+    return impl_->journal.download(impl_->last_journal_entries);
+}
 
 }  // namespace pv

@@ -7,9 +7,9 @@
 #include <chrono>
 
 #include "bench_context.h"
-#include "polyvox/interchange/main_loop.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/offscreen_target.h"
+#include "polyvox/interchange/main_loop.h"
 #include "polyvox/render/renderer.h"
 
 namespace pv {
@@ -61,7 +61,8 @@ void BM_PaintingFrame(benchmark::State& st) {
         upload_ms += ms_since(t);
         t = std::chrono::steady_clock::now();
         render::FrameDesc desc;
-        for (const interchange::Layer& l : engine.layers()) desc.svos.push_back({l.svo, l.position, l.orientation, l.voxel_size});
+        for (const interchange::Layer& l : engine.layers())
+            desc.svos.push_back({l.svo, l.position, l.orientation, l.voxel_size});
         for (const render::View& v : eyes) renderer.draw(v, desc, &v == &eyes.front());
         renderer.end_frame();
         glFinish();
@@ -73,7 +74,12 @@ void BM_PaintingFrame(benchmark::State& st) {
     st.counters["render_ms"] = render_ms / n;
     st.counters["segments"] = double(engine.totals().segments) / n;
 }
-BENCHMARK(BM_PaintingFrame)->ArgNames({"w", "h"})->Args({540, 300})->Iterations(120)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PaintingFrame)
+    ->ArgNames({"w", "h"})
+    ->Args({540, 300})
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace pv

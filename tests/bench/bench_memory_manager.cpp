@@ -38,7 +38,8 @@ void BM_BalanceSpread(benchmark::State& st) {
     const auto sets = static_cast<uint32_t>(st.range(0));
     const uint32_t mean = 1000000 / sets;
     const std::vector<uint32_t> lengths = test::random_lengths(sets, 2 * mean, 17);
-    VoxelState state(rt, {.capacity_nodes = static_cast<uint32_t>(test::total_length(lengths)), .heap_sets = sets,
+    VoxelState state(rt, {.capacity_nodes = static_cast<uint32_t>(test::total_length(lengths)),
+                          .heap_sets = sets,
                           .max_svos = 1});
     MemoryManager mm(state);
     for (auto _ : st) {
@@ -56,13 +57,20 @@ void BM_BalanceSpread(benchmark::State& st) {
     }
     st.counters["sets"] = sets;
 }
-BENCHMARK(BM_BalanceSpread)->Arg(64)->Arg(1024)->Arg(65536)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BalanceSpread)
+    ->Arg(64)
+    ->Arg(1024)
+    ->Arg(65536)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_GrowDouble(benchmark::State& st) {
     cl::Runtime& rt = bench::runtime();
     for (auto _ : st) {
         st.PauseTiming();
-        auto state = std::make_unique<VoxelState>(rt, VoxelStateDesc{.capacity_nodes = 1u << 22, .max_svos = 1});
+        auto state =
+            std::make_unique<VoxelState>(rt, VoxelStateDesc{.capacity_nodes = 1u << 22, .max_svos = 1});
         MemoryManager mm(*state);
         st.ResumeTiming();
         const GrowResult r = mm.grow({.balance_passes = 0});

@@ -39,8 +39,8 @@ namespace {
 // which nothing here needs).
 using UInt32Grid = openvdb::Grid<openvdb::UInt32Tree>;
 
-constexpr uint32_t kDepth = 8;        // the reference SVO: 256^3 voxels
-constexpr float kCentre = 128.0f;     // on voxel corners: no voxel centre lies on a shape's surface
+constexpr uint32_t kDepth = 8;     // the reference SVO: 256^3 voxels
+constexpr float kCentre = 128.0f;  // on voxel corners: no voxel centre lies on a shape's surface
 constexpr float kSegmentLength = 20.0f;
 
 uint32_t colour() {
@@ -106,7 +106,8 @@ struct SlabFill {
     SlabFill(const Shape* s, uint32_t c) : shape(s), rgba(c) {}
     SlabFill(SlabFill& other, tbb::split) : shape(other.shape), rgba(other.rgba) {}
     void operator()(const tbb::blocked_range<int>& leaves) {
-        const int i0 = std::max(shape->lo(0), leaves.begin() * 8), i1 = std::min(shape->hi(0) + 1, leaves.end() * 8);
+        const int i0 = std::max(shape->lo(0), leaves.begin() * 8),
+                  i1 = std::min(shape->hi(0) + 1, leaves.end() * 8);
         written += fill(*grid, *shape, i0, i1, rgba);
     }
     void join(SlabFill& other) {
@@ -174,7 +175,8 @@ void BM_VdbParallelSlabs(benchmark::State& state) {
     }
     UInt32Grid::Ptr grid = fill_parallel(shape, rgba, &written);
     check_same_voxels(state, shape, written);
-    if (static_cast<uint64_t>(grid->activeVoxelCount()) != written) state.SkipWithError("the merged grid lost voxels");
+    if (static_cast<uint64_t>(grid->activeVoxelCount()) != written)
+        state.SkipWithError("the merged grid lost voxels");
     report(state, written, *grid);
 }
 
@@ -226,7 +228,10 @@ void radii(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Vdb<Shape::dab>)->Name("BM_VdbDab")->Apply(radii);
 BENCHMARK(BM_Vdb<Shape::segment>)->Name("BM_VdbSegment")->Apply(radii);
 BENCHMARK(BM_VdbParallelSlabs<Shape::dab>)->Name("BM_VdbDabParallelSlabs")->Apply(radii)->UseRealTime();
-BENCHMARK(BM_VdbParallelSlabs<Shape::segment>)->Name("BM_VdbSegmentParallelSlabs")->Apply(radii)->UseRealTime();
+BENCHMARK(BM_VdbParallelSlabs<Shape::segment>)
+    ->Name("BM_VdbSegmentParallelSlabs")
+    ->Apply(radii)
+    ->UseRealTime();
 BENCHMARK(BM_Reference<Shape::dab>)->Name("BM_ReferenceDab")->Apply(radii);
 BENCHMARK(BM_Reference<Shape::segment>)->Name("BM_ReferenceSegment")->Apply(radii);
 BENCHMARK(BM_VdbSphere100Prune)->Iterations(1)->Unit(benchmark::kMillisecond);

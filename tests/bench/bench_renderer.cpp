@@ -70,7 +70,8 @@ void BM_StereoFrame(benchmark::State& st) {
     const render::TraceCounters c = wd.renderer.counters();
     wd.renderer.set_counting(false);
     for (auto _ : st) draw_frame();
-    st.counters["rays_per_s"] = benchmark::Counter(double(c.rays), benchmark::Counter::kIsIterationInvariantRate);
+    st.counters["rays_per_s"] =
+        benchmark::Counter(double(c.rays), benchmark::Counter::kIsIterationInvariantRate);
     st.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
     st.counters["rays"] = double(c.rays);
     st.counters["nodes_per_ray"] = c.visits_per_ray();
@@ -98,7 +99,8 @@ void BM_StrokeUpload(benchmark::State& st) {
         bytes = wd.renderer.upload().bytes;
     }
     st.counters["bytes"] = double(bytes);
-    st.counters["bytes_per_s"] = benchmark::Counter(double(bytes), benchmark::Counter::kIsIterationInvariantRate);
+    st.counters["bytes_per_s"] =
+        benchmark::Counter(double(bytes), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_StrokeUpload)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(8);
 

@@ -38,7 +38,8 @@ struct SphereBuilder {
     uint32_t build(uint32_t level, glm::vec3 lo) {
         const float size = float(1u << (depth - level));
         glm::vec3 far;
-        for (int k = 0; k < 3; ++k) far[k] = std::abs(centre[k] - lo[k]) > std::abs(centre[k] - lo[k] - size) ? lo[k] : lo[k] + size;
+        for (int k = 0; k < 3; ++k)
+            far[k] = std::abs(centre[k] - lo[k]) > std::abs(centre[k] - lo[k] - size) ? lo[k] : lo[k] + size;
         const uint32_t index = uint32_t(nodes.size());
         if (glm::length(far - centre) <= r) {
             nodes.push_back(blank(PV_META_SOLID));
@@ -102,16 +103,15 @@ const SceneData& cached_sphere(uint64_t target) {
     return it->second;
 }
 
-std::string bench_path(const char* name) {
-    return (std::filesystem::temp_directory_path() / name).string();
-}
+std::string bench_path(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
 
 void per_million(benchmark::State& st, uint64_t nodes, uint64_t bytes) {
     st.counters["nodes"] = double(nodes);
     st.counters["file_MiB"] = double(bytes) / (1 << 20);
     st.counters["bytes_per_node"] = double(bytes) / double(nodes);
-    st.counters["s_per_Mnode"] = benchmark::Counter(double(nodes) / 1e6 * double(st.iterations()),
-                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    st.counters["s_per_Mnode"] =
+        benchmark::Counter(double(nodes) / 1e6 * double(st.iterations()),
+                           benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
     st.SetItemsProcessed(int64_t(st.iterations() * nodes));
 }
 

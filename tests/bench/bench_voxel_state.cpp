@@ -22,14 +22,15 @@ BENCHMARK(BM_HeapInit)->Arg(1 << 20)->Arg(1 << 22)->Unit(benchmark::kMillisecond
 
 // Runs attach_children (tests/kernels/heap_exercise.cl) on `parents`, one work item each, and
 // returns the children it made.
-std::vector<uint32_t> attach(cl::Runtime& rt, VoxelState& state, cl_kernel kernel, const std::vector<uint32_t>& parents,
-                             uint32_t fanout) {
+std::vector<uint32_t> attach(cl::Runtime& rt, VoxelState& state, cl_kernel kernel,
+                             const std::vector<uint32_t>& parents, uint32_t fanout) {
     const auto count = static_cast<uint32_t>(parents.size());
     cl::Buffer parent_buf = rt.buffer(sizeof(uint32_t) * count, "parents");
     rt.write(parent_buf.get(), 0, sizeof(uint32_t) * count, parents.data());
     cl::Buffer children = rt.buffer(sizeof(uint32_t) * count * fanout, "children");
     cl::Buffer allocated = rt.buffer(sizeof(uint32_t) * count, "allocated");
-    cl::set_args(kernel, state.data_buffer(), state.heap_buffer(), parent_buf, count, fanout, children, allocated);
+    cl::set_args(kernel, state.data_buffer(), state.heap_buffer(), parent_buf, count, fanout, children,
+                 allocated);
     rt.run(kernel, count, "attach_children");
     std::vector<uint32_t> out(size_t{count} * fanout);
     rt.read(children.get(), 0, sizeof(uint32_t) * out.size(), out.data());
@@ -59,8 +60,8 @@ void BM_AllocFree(benchmark::State& st) {
     rt.write(parent_buf.get(), 0, sizeof(uint32_t) * sets, level.data());
     cl::Buffer children = rt.buffer(sizeof(uint32_t) * sets * fanout, "children");
     cl::Buffer allocated = rt.buffer(sizeof(uint32_t) * sets, "allocated");
-    cl::set_args(attach_kernel.get(), state.data_buffer(), state.heap_buffer(), parent_buf, sets, fanout, children,
-                 allocated);
+    cl::set_args(attach_kernel.get(), state.data_buffer(), state.heap_buffer(), parent_buf, sets, fanout,
+                 children, allocated);
     cl::set_args(detach_kernel.get(), state.data_buffer(), state.heap_buffer(), parent_buf, sets);
     for (auto _ : st) {
         rt.run(attach_kernel.get(), sets, "attach_children");

@@ -10,7 +10,7 @@ namespace {
 
 // Drives the attach/detach test kernels over one Voxel State.
 class HeapExercise {
-  public:
+public:
     explicit HeapExercise(VoxelState& state)
         : state_(state),
           rt_(state.runtime()),
@@ -45,7 +45,7 @@ class HeapExercise {
         rt_.finish();
     }
 
-  private:
+private:
     cl::Buffer upload(const std::vector<uint32_t>& values, const char* what) {
         cl::Buffer buf = rt_.buffer(sizeof(uint32_t) * std::max<size_t>(values.size(), 1), what);
         rt_.write(buf.get(), 0, sizeof(uint32_t) * values.size(), values.data());

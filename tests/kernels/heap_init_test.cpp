@@ -15,7 +15,8 @@ class HeapInit : public ::testing::TestWithParam<Shape> {};
 
 TEST_P(HeapInit, EveryNodeIsOnOneBalancedList) {
     const Shape shape = GetParam();
-    VoxelState state(test::runtime(), {.capacity_nodes = shape.capacity, .heap_sets = shape.sets, .max_svos = 4});
+    VoxelState state(test::runtime(),
+                     {.capacity_nodes = shape.capacity, .heap_sets = shape.sets, .max_svos = 4});
     const VoxelStateSnapshot s = state.snapshot();
     const ValidationReport report = validate(s);
     ASSERT_TRUE(report.ok()) << report.to_string();
@@ -23,8 +24,9 @@ TEST_P(HeapInit, EveryNodeIsOnOneBalancedList) {
     EXPECT_EQ(report.used_nodes, 0u);
     EXPECT_EQ(state.free_nodes(), shape.capacity);
 
-    const auto [shortest, longest] = std::minmax_element(
-        s.heap.begin(), s.heap.end(), [](const pv_heap_set& a, const pv_heap_set& b) { return a.length < b.length; });
+    const auto [shortest, longest] =
+        std::minmax_element(s.heap.begin(), s.heap.end(),
+                            [](const pv_heap_set& a, const pv_heap_set& b) { return a.length < b.length; });
     EXPECT_LE(longest->length - shortest->length, 1u) << "lengths must differ by at most one";
     for (size_t i = 0; i < s.heap.size(); ++i) {
         const pv_heap_set& h = s.heap[i];
@@ -38,7 +40,8 @@ TEST_P(HeapInit, EveryNodeIsOnOneBalancedList) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HeapInit,
                          ::testing::Values(Shape{1, 1}, Shape{2, 1}, Shape{7, 3}, Shape{5, 8}, Shape{3, 64},
-                                           Shape{1000, 7}, Shape{4096, 128}, Shape{100003, 64}, Shape{65536, 1}),
+                                           Shape{1000, 7}, Shape{4096, 128}, Shape{100003, 64},
+                                           Shape{65536, 1}),
                          [](const ::testing::TestParamInfo<Shape>& p) {
                              return std::to_string(p.param.capacity) + "_nodes_" +
                                     std::to_string(p.param.sets) + "_sets";
@@ -59,7 +62,8 @@ TEST(HeapInit, CapacityBeyondTheDeviceIsAClearError) {
         VoxelState state(test::runtime(), {.capacity_nodes = huge, .heap_sets = 4});
         FAIL() << "expected an error";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("exceeds the device's largest buffer"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("exceeds the device's largest buffer"), std::string::npos)
+            << e.what();
     }
 }
 

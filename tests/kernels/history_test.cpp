@@ -16,12 +16,14 @@ using Painting = std::vector<std::pair<LayerId, std::vector<LeafVoxel>>>;
 Painting painting(Engine& e) {
     Painting out;
     const VoxelStateSnapshot s = e.state().snapshot();
-    for (const Layer& l : e.layers()) out.push_back({l.id, leaf_voxels(s, e.state().root(l.svo), e.state().depth(l.svo))});
+    for (const Layer& l : e.layers())
+        out.push_back({l.id, leaf_voxels(s, e.state().root(l.svo), e.state().depth(l.svo))});
     return out;
 }
 
 // A stroke of `points` with a brush, as the controls would send it.
-void stroke(Engine& e, std::vector<glm::vec3> points, float size, glm::vec4 colour, const char* tool = "add") {
+void stroke(Engine& e, std::vector<glm::vec3> points, float size, glm::vec4 colour,
+            const char* tool = "add") {
     PaintSegment prototype;
     prototype.layer = *e.selected();
     prototype.brush.tool = tool;
@@ -34,7 +36,10 @@ void stroke(Engine& e, std::vector<glm::vec3> points, float size, glm::vec4 colo
 }
 
 std::unique_ptr<Engine> make_engine(uint32_t capacity = 1u << 18) {
-    auto e = std::make_unique<Engine>(test::runtime(), EngineDesc{.voxel_state = {.capacity_nodes = capacity, .heap_sets = 16}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
+    auto e = std::make_unique<Engine>(test::runtime(),
+                                      EngineDesc{.voxel_state = {.capacity_nodes = capacity, .heap_sets = 16},
+                                                 .memory = {},
+                                                 .history_bytes = kDefaultHistoryBytes});
     EXPECT_TRUE(e->run(CreateLayer{"canvas", {0, 0, 0}, {1, 0, 0, 0}, 0.01f, 7}).ok);
     return e;
 }
@@ -85,7 +90,9 @@ TEST(History, UndoWorksAcrossAGrowthOfTheDataBuffer) {
 }
 
 TEST(History, AfterACullUndoGoesBackToTheCulledPainting) {
-    Engine e(test::runtime(), {.voxel_state = {.capacity_nodes = 12000, .heap_sets = 4}, .memory = {.max_capacity_nodes = 12000}, .history_bytes = kDefaultHistoryBytes});
+    Engine e(test::runtime(), {.voxel_state = {.capacity_nodes = 12000, .heap_sets = 4},
+                               .memory = {.max_capacity_nodes = 12000},
+                               .history_bytes = kDefaultHistoryBytes});
     ASSERT_TRUE(e.run(CreateLayer{"canvas", {0, 0, 0}, {1, 0, 0, 0}, 0.005f, 8}).ok);
     PaintSegment big;
     big.layer = LayerId{0};
@@ -97,7 +104,8 @@ TEST(History, AfterACullUndoGoesBackToTheCulledPainting) {
     ASSERT_TRUE(culled.ok) << culled.error;
     ASSERT_GE(culled.culls, 1u);
     bool warned = false;
-    for (const std::string& w : culled.warnings) warned |= w.find("undo history was cleared") != std::string::npos;
+    for (const std::string& w : culled.warnings)
+        warned |= w.find("undo history was cleared") != std::string::npos;
     EXPECT_TRUE(warned);
     const Painting after_cull = painting(e);
     stroke(e, {{0.3f, 0.9f, 0.3f}}, 0.05f, {0, 0, 1, 1});
@@ -120,7 +128,9 @@ TEST(History, LayersComeAndGoAndMovesAreOneEntryPerGrab) {
     PV_EXPECT_VALID(e.state());
 
     const glm::vec3 start = e.layer(LayerId{0})->position;
-    for (int f = 1; f <= 30; ++f) ASSERT_TRUE(e.run(TransformLayer{0, start + glm::vec3(0.01f * float(f), 0, 0), {1, 0, 0, 0}, 0.01f}).ok);
+    for (int f = 1; f <= 30; ++f)
+        ASSERT_TRUE(
+            e.run(TransformLayer{0, start + glm::vec3(0.01f * float(f), 0, 0), {1, 0, 0, 0}, 0.01f}).ok);
     const size_t entries = e.history().undo_count();
     ASSERT_TRUE(e.run(Undo{}).ok);
     EXPECT_EQ(e.layer(LayerId{0})->position, start) << "one undo takes back the whole grab";
@@ -136,7 +146,9 @@ TEST(History, LayersComeAndGoAndMovesAreOneEntryPerGrab) {
 }
 
 TEST(History, IsBoundedBySizeDroppingTheOldest) {
-    Engine e(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18, .heap_sets = 16}, .memory = {}, .history_bytes = 64 * 1024});
+    Engine e(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18, .heap_sets = 16},
+                               .memory = {},
+                               .history_bytes = 64 * 1024});
     ASSERT_TRUE(e.run(CreateLayer{"canvas", {0, 0, 0}, {1, 0, 0, 0}, 0.01f, 7}).ok);
     for (int i = 0; i < 12; ++i) stroke(e, {{0.1f + 0.08f * float(i), 0.3f, 0.3f}}, 0.1f, {1, 0, 0, 1});
     EXPECT_LE(e.history().bytes(), 64u * 1024u);

@@ -42,7 +42,8 @@ json painting_script(uint32_t capacity_nodes) {
 }
 
 // The same commands on the CPU reference: one ReferenceSvo per layer, strokes through layer_stroke.
-std::vector<std::vector<ReferenceVoxel>> reference_painting(const ReplayScript& script, const Engine& engine) {
+std::vector<std::vector<ReferenceVoxel>> reference_painting(const ReplayScript& script,
+                                                            const Engine& engine) {
     std::vector<reference::ReferenceSvo> svos;
     std::vector<Layer> layers;
     for (const Command& c : script.commands) {
@@ -68,7 +69,8 @@ std::vector<std::vector<ReferenceVoxel>> engine_painting(Engine& engine) {
     const VoxelStateSnapshot snapshot = engine.state().snapshot();
     for (const Layer& l : engine.layers()) {
         std::vector<ReferenceVoxel> voxels;
-        for (const LeafVoxel& v : leaf_voxels(snapshot, engine.state().root(l.svo), engine.state().depth(l.svo)))
+        for (const LeafVoxel& v :
+             leaf_voxels(snapshot, engine.state().root(l.svo), engine.state().depth(l.svo)))
             voxels.push_back({v.i, v.j, v.k, v.rgba});
         out.push_back(voxels);
     }
@@ -107,7 +109,9 @@ TEST(Interchange, ATinyFirstBufferGivesTheSamePaintingThroughTheFlagLoop) {
 }
 
 TEST(Interchange, AStrokeInARotatedScaledLayerLandsWhereTheTipWasInTheWorld) {
-    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
+    Engine engine(
+        test::runtime(),
+        {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
     const glm::quat turn = glm::angleAxis(glm::radians(35.0f), glm::normalize(glm::vec3(1, 2, 0.5f)));
     ASSERT_TRUE(engine.run(CreateLayer{"turned", {0.4f, -0.2f, 0.1f}, turn, 0.004f, 8}).ok);
     PaintSegment dab;
@@ -129,7 +133,9 @@ TEST(Interchange, AStrokeInARotatedScaledLayerLandsWhereTheTipWasInTheWorld) {
 }
 
 TEST(Interchange, AMirroredLayerPaintsEachSegmentTwice) {
-    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
+    Engine engine(
+        test::runtime(),
+        {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
     ASSERT_TRUE(engine.run(CreateLayer{"m", {0, 0, 0}, {1, 0, 0, 0}, 0.01f, 7}).ok);
     ASSERT_TRUE(engine.run(SetMirror{0, MirrorPlane{{64, 0, 0}, {1, 0, 0}}}).ok);
     PaintSegment s;
@@ -139,7 +145,8 @@ TEST(Interchange, AMirroredLayerPaintsEachSegmentTwice) {
     const CommandResult r = engine.run(s);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_EQ(r.segments_applied, 2u);
-    const auto voxels = leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(LayerId{0})->svo), 7);
+    const auto voxels =
+        leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(LayerId{0})->svo), 7);
     size_t left = 0, right = 0;
     for (const LeafVoxel& v : voxels) (v.i < 64 ? left : right)++;
     EXPECT_GT(left, 100u);
@@ -147,7 +154,9 @@ TEST(Interchange, AMirroredLayerPaintsEachSegmentTwice) {
 }
 
 TEST(Interchange, BadCommandsAreRefusedWithAReasonAndPaintNothing) {
-    Engine engine(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 16}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
+    Engine engine(
+        test::runtime(),
+        {.voxel_state = {.capacity_nodes = 1u << 16}, .memory = {}, .history_bytes = kDefaultHistoryBytes});
     ASSERT_TRUE(engine.run(CreateLayer{"a", {0, 0, 0}, {1, 0, 0, 0}, 0.01f, 6}).ok);
     PaintSegment nan;
     nan.p0 = {std::nanf(""), 0, 0};
@@ -162,7 +171,8 @@ TEST(Interchange, BadCommandsAreRefusedWithAReasonAndPaintNothing) {
     r = engine.run(unknown);
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.error.find("unknown tool"), std::string::npos) << r.error;
-    EXPECT_TRUE(leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(LayerId{0})->svo), 6).empty());
+    EXPECT_TRUE(leaf_voxels(engine.state().snapshot(), engine.state().root(engine.layer(LayerId{0})->svo), 6)
+                    .empty());
     PV_EXPECT_VALID(engine.state());
 }
 
@@ -183,7 +193,8 @@ TEST(Interchange, TheDemoPaintsBothLayersWithoutARefusal) {
     std::set<std::string> colours;
     while (std::getline(lines, line)) {
         per_layer[uint32_t(std::stoul(line.substr(0, line.find(','))))]++;
-        colours.insert(line.substr(line.find(',', line.find(',', line.find(',', line.find(',') + 1) + 1) + 1) + 1));
+        colours.insert(
+            line.substr(line.find(',', line.find(',', line.find(',', line.find(',') + 1) + 1) + 1) + 1));
     }
     EXPECT_GT(per_layer[0], 1000u);
     EXPECT_GT(per_layer[1], 1000u);
@@ -204,8 +215,9 @@ TEST(Interchange, ACorruptScriptNamesWhereItIsWrong) {
     EXPECT_NE(error_of(R"({"polyvox_replay": 1, "commands": [{"stroke": {"points": [[0, 1]]}}]})")
                   .find("/commands/0/stroke/points/0"),
               std::string::npos);
-    EXPECT_NE(error_of(R"({"polyvox_replay": 1, "commands": [{"paint_it_black": {}}]})").find("unknown command"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"polyvox_replay": 1, "commands": [{"paint_it_black": {}}]})").find("unknown command"),
+        std::string::npos);
     EXPECT_NE(error_of(R"({"polyvox_replay": 1, "commands": [{"brush": {"size": -1}}]})").find("positive"),
               std::string::npos);
 }

@@ -24,7 +24,8 @@ TEST(LayoutAgreement, OpenClSeesTheSameBytesAsCpp) {
     EXPECT_EQ(seen[3], offsetof(pv_node, attr) + 0);
     EXPECT_EQ(seen[4], offsetof(pv_node, attr) + 4);
     EXPECT_EQ(seen[5], offsetof(pv_node, attr) + 8);
-    for (uint32_t c = 0; c < 8; ++c) EXPECT_EQ(seen[6 + c], offsetof(pv_node, child) + 4 * c) << "child " << c;
+    for (uint32_t c = 0; c < 8; ++c)
+        EXPECT_EQ(seen[6 + c], offsetof(pv_node, child) + 4 * c) << "child " << c;
     EXPECT_EQ(seen[14], sizeof(pv_heap_set));
     EXPECT_EQ(seen[15], offsetof(pv_heap_set, head));
     EXPECT_EQ(seen[16], offsetof(pv_heap_set, middle));

@@ -41,10 +41,13 @@ Case random_lengths(uint32_t sets, uint32_t max_length, uint32_t seed) {
     return {"random lengths", sets, test::random_lengths(sets, max_length, seed)};
 }
 
-uint32_t total(const std::vector<uint32_t>& lengths) { return static_cast<uint32_t>(test::total_length(lengths)); }
+uint32_t total(const std::vector<uint32_t>& lengths) {
+    return static_cast<uint32_t>(test::total_length(lengths));
+}
 
 // Runs `passes` single passes, validating after each, and returns the spread after each.
-std::vector<uint32_t> spreads_over_passes(VoxelState& state, MemoryManager& mm, uint32_t passes, uint64_t nodes) {
+std::vector<uint32_t> spreads_over_passes(VoxelState& state, MemoryManager& mm, uint32_t passes,
+                                          uint64_t nodes) {
     std::vector<uint32_t> spreads;
     for (uint32_t p = 0; p < passes; ++p) {
         const HeapBalance b = mm.balance(1);
@@ -59,7 +62,8 @@ std::vector<uint32_t> spreads_over_passes(VoxelState& state, MemoryManager& mm, 
 
 TEST(Balancing, TheReductionMatchesTheHost) {
     const Case c = random_lengths(100, 300, 7);
-    VoxelState state(test::runtime(), {.capacity_nodes = total(c.lengths), .heap_sets = c.sets, .max_svos = 1});
+    VoxelState state(test::runtime(),
+                     {.capacity_nodes = total(c.lengths), .heap_sets = c.sets, .max_svos = 1});
     set_free_lists(state, c.lengths, 1);
     MemoryManager mm(state);
     const HeapBalance b = mm.measure();
@@ -91,16 +95,17 @@ TEST_P(BalancingBound, SpreadShrinksToTheDocumentedBoundAndTheHeapStaysValid) {
         for (int p : {1, 2, 4, 8, 16, 32}) std::printf(" %u |", spreads[size_t(p - 1)]);
         std::printf("\n");
     }
-    EXPECT_LE(spreads[7], kSpreadShareAfter8 * initial)
-        << c.name << " with " << c.sets << " sets: spread " << spreads[7] << " after 8 passes, from " << initial;
+    EXPECT_LE(spreads[7], kSpreadShareAfter8 * initial) << c.name << " with " << c.sets << " sets: spread "
+                                                        << spreads[7] << " after 8 passes, from " << initial;
     EXPECT_LE(spreads[31], kSpreadShareAfter32 * initial)
-        << c.name << " with " << c.sets << " sets: spread " << spreads[31] << " after 32 passes, from " << initial;
+        << c.name << " with " << c.sets << " sets: spread " << spreads[31] << " after 32 passes, from "
+        << initial;
 }
 
 INSTANTIATE_TEST_SUITE_P(Heaps, BalancingBound,
-                         ::testing::Values(all_in_one(64, 64 * 40), all_in_one(100, 100 * 30), one_empty(64, 500, 17),
-                                           one_empty(37, 800, 0), random_lengths(128, 1000, 11),
-                                           random_lengths(77, 500, 5)),
+                         ::testing::Values(all_in_one(64, 64 * 40), all_in_one(100, 100 * 30),
+                                           one_empty(64, 500, 17), one_empty(37, 800, 0),
+                                           random_lengths(128, 1000, 11), random_lengths(77, 500, 5)),
                          [](const ::testing::TestParamInfo<Case>& param) {
                              std::string name = param.param.name;
                              for (char& ch : name)
@@ -133,8 +138,12 @@ TEST(MemoryReportTest, SaysHowMuchIsUsedAndHowUrgent) {
     ToolExecuter executer(state);
     const SvoId svo = state.create_svo(8);
     for (int i = 0; i < 3; ++i)
-        ASSERT_EQ(executer.apply(svo, "add", make_stroke(20.0f + 30.0f * float(i), 30, 30, 20.0f + 30.0f * float(i), 200, 200, 9)).status,
-                  SegmentStatus::kApplied);
+        ASSERT_EQ(
+            executer
+                .apply(svo, "add",
+                       make_stroke(20.0f + 30.0f * float(i), 30, 30, 20.0f + 30.0f * float(i), 200, 200, 9))
+                .status,
+            SegmentStatus::kApplied);
     r = mm.report();
     const VoxelStateSnapshot snap = state.snapshot();
     EXPECT_EQ(r.used_nodes, validate(snap).used_nodes);
@@ -165,7 +174,8 @@ TEST(Growth, ThreadsTheNewNodesIntoEverySetAndKeepsThePainting) {
     ToolExecuter executer(state);
     MemoryManager mm(state);
     const SvoId svo = state.create_svo(7);
-    ASSERT_EQ(executer.apply(svo, "add", make_stroke(40, 40, 40, 70, 60, 50, 16)).status, SegmentStatus::kApplied);
+    ASSERT_EQ(executer.apply(svo, "add", make_stroke(40, 40, 40, 70, 60, 50, 16)).status,
+              SegmentStatus::kApplied);
     const auto voxels = leaf_voxels(state.snapshot(), state.root(svo), 7);
     const uint64_t free_before = state.free_nodes();
     const uint32_t generation = state.data_generation();
@@ -225,7 +235,8 @@ TEST(Culling, FreesTheDeepestLevelAndKeepsTheShapeAtHalfTheResolution) {
     // Same shape at half the resolution: the coarse voxels cover (nearly) the same volume.
     const auto coarse = leaf_voxels(state.snapshot(), state.root(svo), 6);
     const double fine_volume = double(fine.size()), coarse_volume = 8.0 * double(coarse.size());
-    EXPECT_NEAR(coarse_volume / fine_volume, 1.0, 0.08) << fine.size() << " fine, " << coarse.size() << " coarse";
+    EXPECT_NEAR(coarse_volume / fine_volume, 1.0, 0.08)
+        << fine.size() << " fine, " << coarse.size() << " coarse";
     for (const LeafVoxel& v : coarse) {
         const double dx = v.i + 0.5 - 32, dy = v.j + 0.5 - 32, dz = v.k + 0.5 - 32;
         ASSERT_LE(std::sqrt(dx * dx + dy * dy + dz * dz), 15.0 + 1.0) << "a coarse voxel outside the sphere";

@@ -30,7 +30,8 @@ TEST(ProgramBuild, AMissingKernelNameIsACheckedError) {
         FAIL();
     } catch (const cl::ClError& e) {
         EXPECT_EQ(e.code(), CL_INVALID_KERNEL_NAME);
-        EXPECT_NE(std::string(e.what()).find("clCreateKernel(no_such_kernel)"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("clCreateKernel(no_such_kernel)"), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("CL_INVALID_KERNEL_NAME"), std::string::npos) << e.what();
     }
 }

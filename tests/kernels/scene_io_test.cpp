@@ -5,8 +5,8 @@
 //
 // PV_WRITE_SCENE_ASSETS=1 rewrites assets/scenes/v1-sample.pvox from the sample painting (do this
 // only when adding a new format version's file, never to "fix" the old one).
-#include <nlohmann/json.hpp>
 #include <xxhash.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <cstring>
@@ -79,7 +79,8 @@ Painting painting(Engine& engine) {
     Painting p;
     const VoxelStateSnapshot s = engine.state().snapshot();
     for (const Layer& l : engine.layers())
-        p.layers.push_back({l, engine.state().depth(l.svo), leaf_voxels(s, engine.state().root(l.svo), engine.state().depth(l.svo))});
+        p.layers.push_back({l, engine.state().depth(l.svo),
+                            leaf_voxels(s, engine.state().root(l.svo), engine.state().depth(l.svo))});
     p.selected = engine.selected();
     p.brush = engine.brush();
     return p;
@@ -101,7 +102,8 @@ void expect_same(const Painting& a, const Painting& b) {
         }
         EXPECT_EQ(a.layers[i].depth, b.layers[i].depth);
         EXPECT_EQ(a.layers[i].voxels.size(), b.layers[i].voxels.size());
-        EXPECT_TRUE(a.layers[i].voxels == b.layers[i].voxels) << "layer " << i << ": voxels, colours or surfaces differ";
+        EXPECT_TRUE(a.layers[i].voxels == b.layers[i].voxels)
+            << "layer " << i << ": voxels, colours or surfaces differ";
     }
     EXPECT_EQ(a.selected, b.selected);
     EXPECT_EQ(a.brush.tool, b.brush.tool);
@@ -138,7 +140,8 @@ TEST(SceneIo, SaveThenOpenGivesTheSamePaintingAndTheSameBytes) {
 
     const std::string again = temp_path("round_trip_again.pvox");
     save_engine_scene(fresh, again, palette);
-    EXPECT_EQ(read_bytes(path), read_bytes(again)) << "a scene saved, opened and saved again changed its bytes";
+    EXPECT_EQ(read_bytes(path), read_bytes(again))
+        << "a scene saved, opened and saved again changed its bytes";
 
     // The opened painting keeps working: another stroke lands and the state stays valid.
     json more = json::parse(R"({"polyvox_replay": 1, "commands": [
@@ -169,7 +172,8 @@ TEST(SceneIo, OpeningGrowsASmallDataBufferAndReplacesAnExistingPainting) {
     EXPECT_GE(tiny.state().capacity(), used);
     expect_same(painting(big), painting(tiny));
     PV_EXPECT_VALID(tiny.state());
-    EXPECT_EQ(tiny.state().free_nodes(), tiny.state().capacity() - used) << "only the scene's nodes are in use";
+    EXPECT_EQ(tiny.state().free_nodes(), tiny.state().capacity() - used)
+        << "only the scene's nodes are in use";
 }
 
 TEST(SceneIo, CorruptFilesLeaveTheOpenPaintingUntouched) {
@@ -225,11 +229,13 @@ TEST(SceneIo, CorruptFilesLeaveTheOpenPaintingUntouched) {
             open_scene_file(engine, path);
             ADD_FAILURE() << label << ": opened";
         } catch (const SceneFileError& e) {
-            EXPECT_NE(std::string(e.what()).find("corrupt.pvox"), std::string::npos) << label << ": " << e.what();
+            EXPECT_NE(std::string(e.what()).find("corrupt.pvox"), std::string::npos)
+                << label << ": " << e.what();
             std::printf("%-48s -> %s\n", label.c_str(), e.what());
         }
         const VoxelStateSnapshot raw_after = engine.state().snapshot();
-        EXPECT_EQ(0, std::memcmp(raw_before.nodes.data(), raw_after.nodes.data(), raw_before.nodes.size() * sizeof(pv_node)))
+        EXPECT_EQ(0, std::memcmp(raw_before.nodes.data(), raw_after.nodes.data(),
+                                 raw_before.nodes.size() * sizeof(pv_node)))
             << label << ": the Data Buffer changed";
         EXPECT_EQ(raw_before.heads, raw_after.heads) << label;
     }
@@ -285,7 +291,8 @@ TEST(SceneIo, APaintedSphereExportsAsAClosedMeshNearTheSphere) {
     for (const auto& [edge, count] : edges) bad_edges += count != 2;
     EXPECT_EQ(bad_edges, 0u) << "every edge shared by exactly two triangles";
     float worst = 0.0f;
-    for (const glm::vec3& p : m.positions) worst = std::max(worst, std::abs(glm::length(p - centre) - radius) / voxel);
+    for (const glm::vec3& p : m.positions)
+        worst = std::max(worst, std::abs(glm::length(p - centre) - radius) / voxel);
     EXPECT_LT(worst, 0.5f) << "vertices within half a voxel of the sphere";
     const uint32_t painted = pv_pack_rgba8(std::array<float, 4>{0.2f, 0.6f, 0.9f, 1.0f}.data());
     for (const glm::vec4& c : m.colours)

@@ -19,7 +19,8 @@ void expect_same_buffers(const VoxelStateSnapshot& a, const VoxelStateSnapshot& 
     size_t first_difference = a.nodes.size();
     for (size_t n = 0; n < a.nodes.size() && first_difference == a.nodes.size(); ++n)
         if (std::memcmp(&a.nodes[n], &b.nodes[n], sizeof(pv_node)) != 0) first_difference = n;
-    EXPECT_EQ(first_difference, a.nodes.size()) << "the Data Buffer differs first at node " << first_difference;
+    EXPECT_EQ(first_difference, a.nodes.size())
+        << "the Data Buffer differs first at node " << first_difference;
     EXPECT_EQ(std::memcmp(a.heap.data(), b.heap.data(), sizeof(pv_heap_set) * a.heap.size()), 0)
         << "the Heap Buffer differs";
     EXPECT_EQ(a.heads, b.heads) << "the Head Buffer differs";
@@ -42,7 +43,9 @@ struct Scene {
         EXPECT_EQ(executer.apply(svo, "add", make_stroke(60, 200, 60, 90, 210, 70, 12)).status,
                   SegmentStatus::kApplied);
     }
-    std::vector<LeafVoxel> voxels() const { return leaf_voxels(state.snapshot(), state.root(svo), state.depth(svo)); }
+    std::vector<LeafVoxel> voxels() const {
+        return leaf_voxels(state.snapshot(), state.root(svo), state.depth(svo));
+    }
 
     VoxelState state;
     ToolExecuter executer;
@@ -110,7 +113,8 @@ TEST(StrokeTransaction, TheJournalOfAFinishedSegmentUndoesItOnTheHost) {
 }
 
 TEST(StrokeTransaction, AJournalTooSmallGrowsAndTheSegmentStillLandsWhole) {
-    VoxelState small_journal_state(test::runtime(), {.capacity_nodes = 1u << 20, .heap_sets = 16, .max_svos = 1});
+    VoxelState small_journal_state(test::runtime(),
+                                   {.capacity_nodes = 1u << 20, .heap_sets = 16, .max_svos = 1});
     VoxelState reference_state(test::runtime(), {.capacity_nodes = 1u << 20, .heap_sets = 16, .max_svos = 1});
     ToolExecuter small(small_journal_state, {.journal = true, .journal_entries = 1024});
     ToolExecuter reference(reference_state);
@@ -127,8 +131,8 @@ TEST(StrokeTransaction, AJournalTooSmallGrowsAndTheSegmentStillLandsWhole) {
 TEST(StrokeTransaction, GrowthAndRetryGiveTheSameResultAsAmpleMemory) {
     Scene tight(kTightNodes, kTightSets);
     Scene ample(1u << 21, kTightSets);
-    const interchange::PaintResult r = interchange::paint_segment(tight.executer, tight.memory, tight.svo, "add",
-                                                                  big_stroke());
+    const interchange::PaintResult r =
+        interchange::paint_segment(tight.executer, tight.memory, tight.svo, "add", big_stroke());
     ASSERT_EQ(r.outcome, interchange::SegmentOutcome::kApplied) << (r.warnings.empty() ? "" : r.warnings[0]);
     EXPECT_GE(r.growths.size(), 1u);
     EXPECT_TRUE(r.culls.empty());
@@ -142,8 +146,8 @@ TEST(StrokeTransaction, GrowthAndRetryGiveTheSameResultAsAmpleMemory) {
 TEST(StrokeTransaction, WhenGrowthIsRefusedDetailIsCulledAndTheStrokeLandsCoarser) {
     Scene tight(kTightNodes, kTightSets);
     const size_t painted_before = tight.voxels().size();
-    const interchange::PaintResult r = interchange::paint_segment(tight.executer, tight.memory, tight.svo, "add",
-                                                                  big_stroke(), {.max_capacity_nodes = kTightNodes});
+    const interchange::PaintResult r = interchange::paint_segment(
+        tight.executer, tight.memory, tight.svo, "add", big_stroke(), {.max_capacity_nodes = kTightNodes});
     ASSERT_EQ(r.outcome, interchange::SegmentOutcome::kApplied) << (r.warnings.empty() ? "" : r.warnings[0]);
     EXPECT_TRUE(r.growths.empty());
     ASSERT_GE(r.culls.size(), 1u);
@@ -161,7 +165,8 @@ TEST(StrokeTransaction, WhenGrowthIsRefusedDetailIsCulledAndTheStrokeLandsCoarse
         return std::any_of(voxels.begin(), voxels.end(),
                            [&](const LeafVoxel& v) { return v.i == i && v.j == j && v.k == k; });
     };
-    EXPECT_TRUE(has_voxel_at(75, 205, 65)) << "the first stroke was lost (" << painted_before << " voxels before)";
+    EXPECT_TRUE(has_voxel_at(75, 205, 65))
+        << "the first stroke was lost (" << painted_before << " voxels before)";
     EXPECT_TRUE(has_voxel_at(115, 115, 85)) << "the new stroke is missing";
 }
 
@@ -173,7 +178,8 @@ TEST(StrokeTransaction, WhenNothingCanGrowOrBeCulledTheStrokeIsRefusedAndNothing
     MemoryManager memory(state);
     const SvoId svo = state.create_svo(2);
     const interchange::PaintResult r = interchange::paint_segment(
-        executer, memory, svo, "add", make_stroke(0.5f, 0.5f, 0.5f, 3.5f, 3.5f, 3.5f, 1.0f), {.max_capacity_nodes = 5});
+        executer, memory, svo, "add", make_stroke(0.5f, 0.5f, 0.5f, 3.5f, 3.5f, 3.5f, 1.0f),
+        {.max_capacity_nodes = 5});
     EXPECT_EQ(r.outcome, interchange::SegmentOutcome::kRefused);
     ASSERT_FALSE(r.warnings.empty());
     EXPECT_NE(r.warnings.back().find("not applied"), std::string::npos) << r.warnings.back();

@@ -2,10 +2,10 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "polyvox/gpu/surface.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
@@ -49,13 +49,15 @@ size_t count_sphere(uint32_t depth, float cx, float cy, float cz, float radius) 
 
 TEST(ToolExecuter, AddADabFillsExactlyTheVoxelsInsideTheSphere) {
     Fixture f(6);
-    const StrokeStats stats = f.executer.apply(f.svo, "add", make_stroke(30.2f, 31.7f, 29.9f, 30.2f, 31.7f, 29.9f, 14.0f));
+    const StrokeStats stats =
+        f.executer.apply(f.svo, "add", make_stroke(30.2f, 31.7f, 29.9f, 30.2f, 31.7f, 29.9f, 14.0f));
     EXPECT_TRUE(stats.changed);
     PV_EXPECT_VALID(f.state);
     const auto voxels = f.voxels();
     EXPECT_EQ(voxels.size(), count_sphere(6, 30.2f, 31.7f, 29.9f, 7.0f));
     for (const LeafVoxel& v : voxels) {
-        const float dx = float(v.i) + 0.5f - 30.2f, dy = float(v.j) + 0.5f - 31.7f, dz = float(v.k) + 0.5f - 29.9f;
+        const float dx = float(v.i) + 0.5f - 30.2f, dy = float(v.j) + 0.5f - 31.7f,
+                    dz = float(v.k) + 0.5f - 29.9f;
         ASSERT_LE(std::sqrt(dx * dx + dy * dy + dz * dz), 7.0f + 1e-4f);
         EXPECT_EQ(v.rgba, 0xFFFFFFFFu);
     }
@@ -221,8 +223,8 @@ TEST(ToolExecuter, OutOfRangeWeightIsClampedAndAScaledQuaternionNormalised) {
     Fixture a(6), b(6);
     pv_stroke s = make_stroke(30, 30, 30, 34, 31, 30, 9);
     a.executer.apply(a.svo, "add", s);
-    s.weight = 1.7f;                                       // clamped to 1
-    for (float& q : s.orientation) q *= 2.0f;              // normalised
+    s.weight = 1.7f;                           // clamped to 1
+    for (float& q : s.orientation) q *= 2.0f;  // normalised
     b.executer.apply(b.svo, "add", s);
     EXPECT_EQ(a.voxels().size(), b.voxels().size());
     pv_stroke zero = make_stroke(50, 50, 50, 50, 50, 50, 8);
@@ -242,7 +244,8 @@ TEST(ToolExecuter, RunningOutOfNodesRollsTheSegmentBackByteForByte) {
     PV_EXPECT_VALID(f.state);
     const VoxelStateSnapshot after = f.state.snapshot();
     EXPECT_EQ(std::memcmp(after.nodes.data(), before.nodes.data(), sizeof(pv_node) * before.nodes.size()), 0);
-    EXPECT_EQ(std::memcmp(after.heap.data(), before.heap.data(), sizeof(pv_heap_set) * before.heap.size()), 0);
+    EXPECT_EQ(std::memcmp(after.heap.data(), before.heap.data(), sizeof(pv_heap_set) * before.heap.size()),
+              0);
     EXPECT_EQ(after.heads, before.heads);
 }
 
@@ -251,7 +254,8 @@ TEST(ToolExecuter, ListsEveryToolInTheFolder) {
     for (const ToolInfo& t : list_tools()) names.push_back(t.name);
     EXPECT_EQ(names, (std::vector<std::string>{"add", "paint", "remove", "smooth"}));
     for (const ToolInfo& t : list_tools())
-        EXPECT_EQ(t.weight_mode, t.name == "add" || t.name == "remove" ? WeightMode::kScalesTip : WeightMode::kStrength);
+        EXPECT_EQ(t.weight_mode,
+                  t.name == "add" || t.name == "remove" ? WeightMode::kScalesTip : WeightMode::kStrength);
 }
 
 // A copy of the data folder with one broken tool beside the real ones.
@@ -264,7 +268,8 @@ TEST(ToolExecuter, ABrokenToolNamesItsFileAndLineAndTheOthersKeepWorking) {
     fs::copy(fs::path(POLYVOX_SOURCE_DIR) / "include", root / "include", fs::copy_options::recursive);
     {
         std::ofstream broken(root / "kernels/tools/broken.cl");
-        broken << "// @weight strength\n\nint tool_descend(const pv_node* node, const pv_cube* cube, const pv_stroke* s) {\n"
+        broken << "// @weight strength\n\nint tool_descend(const pv_node* node, const pv_cube* cube, const "
+                  "pv_stroke* s) {\n"
                   "    return undeclared_thing;\n}\n";
     }
     ::setenv("POLYVOX_DATA_DIR", root.c_str(), 1);

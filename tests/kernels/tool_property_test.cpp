@@ -51,9 +51,10 @@ TEST_P(ToolProperty, DeviceMatchesTheCpuReference) {
         pv_stroke s = random_stroke(rng);
         if (std::string(tool) == "smooth")  // keep the 27-neighbour tool's work small
             for (int k = 0; k < 3; ++k) s.extent[k] = std::min(s.extent[k], 8.0f);
-        SCOPED_TRACE(::testing::Message() << "seed " << GetParam() << " step " << step << " tool " << tool << " p0 ("
-                                          << s.p0[0] << ", " << s.p0[1] << ", " << s.p0[2] << ") extent ("
-                                          << s.extent[0] << ", " << s.extent[1] << ", " << s.extent[2] << ")");
+        SCOPED_TRACE(::testing::Message()
+                     << "seed " << GetParam() << " step " << step << " tool " << tool << " p0 (" << s.p0[0]
+                     << ", " << s.p0[1] << ", " << s.p0[2] << ") extent (" << s.extent[0] << ", "
+                     << s.extent[1] << ", " << s.extent[2] << ")");
         executer.apply(svo, tool, s);
         reference.apply(tool, s);
 
@@ -68,15 +69,17 @@ TEST_P(ToolProperty, DeviceMatchesTheCpuReference) {
         for (const LeafVoxel& v : device) {
             const auto found = reference.voxels().find(reference::VoxelKey{v.i, v.j, v.k});
             if (found == reference.voxels().end()) {
-                ADD_FAILURE() << "voxel " << v.i << "," << v.j << "," << v.k << " is filled on the device only";
+                ADD_FAILURE() << "voxel " << v.i << "," << v.j << "," << v.k
+                              << " is filled on the device only";
                 if (++mismatched > 5) return;
                 continue;
             }
             for (int k = 0; k < 4; ++k) {
-                const int a = int((v.rgba >> (8 * k)) & 0xFF), b = int((found->second.rgba >> (8 * k)) & 0xFF);
+                const int a = int((v.rgba >> (8 * k)) & 0xFF),
+                          b = int((found->second.rgba >> (8 * k)) & 0xFF);
                 if (std::abs(a - b) > 1) {
-                    ADD_FAILURE() << "voxel " << v.i << "," << v.j << "," << v.k << " colour " << std::hex << v.rgba
-                                  << " vs reference " << found->second.rgba;
+                    ADD_FAILURE() << "voxel " << v.i << "," << v.j << "," << v.k << " colour " << std::hex
+                                  << v.rgba << " vs reference " << found->second.rgba;
                     if (++mismatched > 5) return;
                     break;
                 }

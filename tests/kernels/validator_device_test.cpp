@@ -42,8 +42,11 @@ INSTANTIATE_TEST_SUITE_P(
         Corruption{"tree cycle",
                    [](VoxelStateSnapshot& s, uint32_t root) {
                        const uint32_t n = take_head(s, 1);
-                       s.nodes[n] = pv_node{PV_META_MIXED, {}, {}, {root, PV_NONE, PV_NONE, PV_NONE, PV_NONE,
-                                                                    PV_NONE, PV_NONE, PV_NONE}};
+                       s.nodes[n] =
+                           pv_node{PV_META_MIXED,
+                                   {},
+                                   {},
+                                   {root, PV_NONE, PV_NONE, PV_NONE, PV_NONE, PV_NONE, PV_NONE, PV_NONE}};
                        s.nodes[root].child[2] = n;
                    },
                    "a cycle or shared node"},
@@ -58,8 +61,7 @@ INSTANTIATE_TEST_SUITE_P(
                    "links follow the middle link"},
         Corruption{"out-of-range child",
                    [](VoxelStateSnapshot& s, uint32_t root) { s.nodes[root].child[7] = 64; }, "out of range"},
-        Corruption{"wrong length", [](VoxelStateSnapshot& s, uint32_t) { s.heap[0].length += 1; },
-                   "holds"},
+        Corruption{"wrong length", [](VoxelStateSnapshot& s, uint32_t) { s.heap[0].length += 1; }, "holds"},
         Corruption{"free-list cycle",
                    [](VoxelStateSnapshot& s, uint32_t) {
                        const uint32_t head = s.heap[1].head;
@@ -73,8 +75,8 @@ INSTANTIATE_TEST_SUITE_P(
                        s.nodes[second].child[PV_LINK_HEADWARD] = PV_NONE;
                    },
                    "links headward"},
-        Corruption{"leaked node",
-                   [](VoxelStateSnapshot& s, uint32_t) { take_head(s, 3); }, "neither reachable"}),
+        Corruption{"leaked node", [](VoxelStateSnapshot& s, uint32_t) { take_head(s, 3); },
+                   "neither reachable"}),
     [](const ::testing::TestParamInfo<Corruption>& p) {
         std::string name = p.param.name;
         for (char& c : name)

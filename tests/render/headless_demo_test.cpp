@@ -16,8 +16,9 @@ TEST(HeadlessDemo, WritesAPngOfThePainting) {
     const fs::path dir = fs::temp_directory_path() / ("polyvox_demo_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
-    const std::string command = "cd '" + dir.string() + "' && env -u DISPLAY -u WAYLAND_DISPLAY XR_RUNTIME_JSON=" +
-                                dir.string() + "/no-runtime.json '" + POLYVOX_BINARY + "' > demo.log 2>&1";
+    const std::string command = "cd '" + dir.string() +
+                                "' && env -u DISPLAY -u WAYLAND_DISPLAY XR_RUNTIME_JSON=" + dir.string() +
+                                "/no-runtime.json '" + POLYVOX_BINARY + "' > demo.log 2>&1";
     const int rc = std::system(command.c_str());
     ASSERT_EQ(rc, 0) << "polyvox failed; see " << dir << "/demo.log";
     ASSERT_TRUE(fs::exists(dir / "demo.png"));

@@ -2,9 +2,9 @@
 // segment painted from this frame's input is visible in this frame's image.
 #include <gtest/gtest.h>
 
-#include "polyvox/interchange/main_loop.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/offscreen_target.h"
+#include "polyvox/interchange/main_loop.h"
 #include "polyvox/render/renderer.h"
 #include "support/test_runtime.h"
 
@@ -15,7 +15,10 @@ constexpr int kW = 96, kH = 72;
 
 struct Frame {
     gl::HeadlessGl gl;
-    interchange::Engine engine{test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18}, .memory = {}, .history_bytes = interchange::kDefaultHistoryBytes}};
+    interchange::Engine engine{test::runtime(),
+                               {.voxel_state = {.capacity_nodes = 1u << 18},
+                                .memory = {},
+                                .history_bytes = interchange::kDefaultHistoryBytes}};
     interchange::MainLoop loop{engine};
     render::Renderer renderer{engine.state()};
     gl::OffscreenTarget target{kW, kH};
@@ -51,7 +54,8 @@ struct Frame {
 
 TEST(InterchangeFrame, ASegmentIsVisibleInTheFrameOfItsInput) {
     Frame f;
-    ASSERT_TRUE(f.engine.run(interchange::CreateLayer{"canvas", {0, 0.7f, -0.3f}, {1, 0, 0, 0}, 0.005f, 7}).ok);
+    ASSERT_TRUE(
+        f.engine.run(interchange::CreateLayer{"canvas", {0, 0.7f, -0.3f}, {1, 0, 0, 0}, 0.005f, 7}).ok);
     interchange::Brush red;
     red.extent = glm::vec3(0.06f);
     red.colour = {0.9f, 0.1f, 0.1f, 1.0f};

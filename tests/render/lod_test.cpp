@@ -1,7 +1,7 @@
 // Level of detail: the nodes each ray visits (the shader's debug counter) fall as the camera
 // moves away, and match the CPU reference's count.
-#include "polyvox/render/trace_constants.h"
 #include <iostream>
+#include "polyvox/render/trace_constants.h"
 
 #include "render_fixture.h"
 
@@ -21,13 +21,15 @@ TEST_F(RenderTest, NodesVisitedPerRayFallWithDistance) {
         const TraceCounters gpu = renderer_->counters();
         const ReferenceImage ref = reference(frame, view);
         ASSERT_GT(gpu.rays, 0u) << "at " << distance << " m";
-        EXPECT_NEAR(double(gpu.rays), double(ref.rays), 0.01 * double(ref.rays) + 2.0) << "at " << distance << " m";
+        EXPECT_NEAR(double(gpu.rays), double(ref.rays), 0.01 * double(ref.rays) + 2.0)
+            << "at " << distance << " m";
         EXPECT_NEAR(gpu.visits_per_ray(), double(ref.total_visits) / double(ref.rays),
                     0.05 * double(ref.total_visits) / double(ref.rays))
             << "at " << distance << " m";
         // Rays that meet the painting: these walk down to the level the cone's footprint allows.
         ASSERT_GT(gpu.hit_rays, 0u) << "at " << distance << " m";
-        const double per_ray = gpu.visits_per_hit_ray(), ref_per_ray = double(ref.hit_visits) / double(ref.hit_rays);
+        const double per_ray = gpu.visits_per_hit_ray(),
+                     ref_per_ray = double(ref.hit_visits) / double(ref.hit_rays);
         EXPECT_NEAR(per_ray, ref_per_ray, 0.05 * ref_per_ray) << "at " << distance << " m";
         std::cout << "at " << distance << " m: " << per_ray << " nodes per ray that meets material, "
                   << gpu.visits_per_ray() << " per ray\n";

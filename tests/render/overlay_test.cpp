@@ -9,7 +9,8 @@ constexpr int kW = 96, kH = 64;
 
 const uint8_t* at(const GpuImage& img, glm::vec3 world, const View& view) {
     const glm::vec4 clip = view.projection * view.view * glm::vec4(world, 1.0f);
-    const int x = int((clip.x / clip.w * 0.5f + 0.5f) * float(kW)), y = int((clip.y / clip.w * 0.5f + 0.5f) * float(kH));
+    const int x = int((clip.x / clip.w * 0.5f + 0.5f) * float(kW)),
+              y = int((clip.y / clip.w * 0.5f + 0.5f) * float(kH));
     return &img.rgba[(size_t(y) * kW + size_t(x)) * 4];
 }
 
@@ -52,7 +53,8 @@ TEST_F(RenderTest, BrushPreviewShowsShapeColourAndIsOccluded) {
     const GpuImage box = render(frame, view);
     auto tinted = [&](const GpuImage& img) {
         size_t n = 0;
-        for (size_t i = 0; i < img.rgba.size(); i += 4) n += int(img.rgba[i + 2]) > int(plain.rgba[i + 2]) + 20;
+        for (size_t i = 0; i < img.rgba.size(); i += 4)
+            n += int(img.rgba[i + 2]) > int(plain.rgba[i + 2]) + 20;
         return n;
     };
     EXPECT_GT(tinted(box), tinted(ellipsoid) + 20);

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "polyvox/interchange/session.h"
 #include "polyvox/gl/headless_gl.h"
+#include "polyvox/interchange/session.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "support/test_runtime.h"
 
@@ -58,7 +58,8 @@ TEST(PaintingSession, PaintsUndoesAndKeepsARecoveryFile) {
         ASSERT_EQ(session.engine().layers().size(), 1u) << "an empty canvas to start";
         int64_t t = 0;
         for (int f = 0; f < 8; ++f, t += 11'000'000) {
-            const FrameReport r = session.frame(input({-0.1f + 0.03f * float(f), 1.0f, -0.6f}, 1.0f, t), 0.011f);
+            const FrameReport r =
+                session.frame(input({-0.1f + 0.03f * float(f), 1.0f, -0.6f}, 1.0f, t), 0.011f);
             EXPECT_TRUE(r.errors.empty()) << r.errors.front();
         }
         session.frame(input({0.15f, 1.0f, -0.6f}, 0.0f, t), 0.011f);  // release: the stroke ends
@@ -90,7 +91,8 @@ TEST(PaintingSession, AutosavesWhileThePaintingChanges) {
     Documents docs;
     PaintingSession session(desc(docs.dir, 0.05));
     int64_t t = 0;
-    for (int f = 0; f < 4; ++f, t += 30'000'000) session.frame(input({0.03f * float(f), 1.0f, -0.6f}, f < 3 ? 1.0f : 0.0f, t), 0.03f);
+    for (int f = 0; f < 4; ++f, t += 30'000'000)
+        session.frame(input({0.03f * float(f), 1.0f, -0.6f}, f < 3 ? 1.0f : 0.0f, t), 0.03f);
     EXPECT_TRUE(fs::exists(session.recovery_path())) << "autosave after 50 ms of changes";
 }
 

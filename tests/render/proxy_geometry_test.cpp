@@ -30,8 +30,8 @@ struct Case {
 };
 
 void check_rays(const Case& c) {
-    SvoInstance svo{SvoId{0}, glm::vec3(-0.32f, 0.68f, -0.32f), glm::angleAxis(0.5f, glm::normalize(glm::vec3(1, 2, 0))),
-                    0.01f};
+    SvoInstance svo{SvoId{0}, glm::vec3(-0.32f, 0.68f, -0.32f),
+                    glm::angleAxis(0.5f, glm::normalize(glm::vec3(1, 2, 0))), 0.01f};
     const View view = look_at(c.eye, c.target, 1.2f, 64, 48, c.near);
     const SvoDraw draw = make_svo_draw(svo, 6, view);
     std::vector<ProxyVertex> tris;
@@ -54,15 +54,18 @@ void check_rays(const Case& c) {
     for (int i = 0; i < 2000; ++i) {
         const glm::vec4 far = world_from_clip * glm::vec4(u(rng), u(rng), 1.0f, 1.0f);
         const glm::vec3 o = glm::vec3(svo_from_world * glm::vec4(c.eye, 1.0f));
-        const glm::vec3 d = glm::normalize(glm::vec3(svo_from_world * glm::vec4(glm::vec3(far) / far.w, 1.0f)) - o);
+        const glm::vec3 d =
+            glm::normalize(glm::vec3(svo_from_world * glm::vec4(glm::vec3(far) / far.w, 1.0f)) - o);
         int crossings = 0;
         for (size_t t = 0; t < tris.size(); t += 3)
-            crossings += crosses(o, d, tris[t].svo_position, tris[t + 1].svo_position, tris[t + 2].svo_position);
+            crossings +=
+                crosses(o, d, tris[t].svo_position, tris[t + 1].svo_position, tris[t + 2].svo_position);
         // The truncated box, directly: slab test from the cap plane on.
         const glm::vec3 inv = 1.0f / d, ta = -o * inv, tb = (glm::vec3(draw.extent) - o) * inv;
         const glm::vec3 tn = glm::min(ta, tb), tf = glm::max(ta, tb);
         const float dn = glm::dot(glm::vec3(draw.near_svo), d);
-        const float t_cap = dn > 0.0f ? -(glm::dot(glm::vec3(draw.near_svo), o) + draw.near_svo.w) / dn : 3e38f;
+        const float t_cap =
+            dn > 0.0f ? -(glm::dot(glm::vec3(draw.near_svo), o) + draw.near_svo.w) / dn : 3e38f;
         const float t0 = std::max({tn.x, tn.y, tn.z, t_cap}), t1 = std::min({tf.x, tf.y, tf.z});
         const bool inside = t0 < t1;
         // Rays grazing an edge may meet two triangles sharing it; the rasteriser's fill rule
@@ -74,9 +77,13 @@ void check_rays(const Case& c) {
     EXPECT_GT(hits, 100) << c.name;
 }
 
-TEST(ProxyGeometry, EyeOutsideTheBox) { check_rays({"outside", {0.9f, 1.6f, 1.4f}, {0.0f, 1.0f, 0.0f}, 0.05f}); }
+TEST(ProxyGeometry, EyeOutsideTheBox) {
+    check_rays({"outside", {0.9f, 1.6f, 1.4f}, {0.0f, 1.0f, 0.0f}, 0.05f});
+}
 
-TEST(ProxyGeometry, EyeInsideTheBox) { check_rays({"inside", {0.05f, 1.05f, 0.02f}, {0.2f, 0.9f, -1.0f}, 0.05f}); }
+TEST(ProxyGeometry, EyeInsideTheBox) {
+    check_rays({"inside", {0.05f, 1.05f, 0.02f}, {0.2f, 0.9f, -1.0f}, 0.05f});
+}
 
 TEST(ProxyGeometry, BoxStraddlesTheNearPlane) {
     // A near plane far enough out to cut through the box while the eye is outside it.

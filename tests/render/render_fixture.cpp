@@ -58,7 +58,8 @@ Comparison compare(const GpuImage& gpu, const ReferenceImage& ref, const View& v
 void RenderTest::SetUp() {
     gl_ = std::make_unique<gl::HeadlessGl>();
     // 2^18 nodes (12 MiB) keeps the first upload and the reference's snapshot quick.
-    state_ = std::make_unique<VoxelState>(pv::test::runtime(), VoxelStateDesc{.capacity_nodes = 1u << 18, .max_svos = 8});
+    state_ = std::make_unique<VoxelState>(pv::test::runtime(),
+                                          VoxelStateDesc{.capacity_nodes = 1u << 18, .max_svos = 8});
     executer_ = std::make_unique<ToolExecuter>(*state_);
     renderer_ = std::make_unique<Renderer>(*state_);
 }
@@ -91,7 +92,8 @@ void RenderTest::save_on_failure(const std::string& name, const GpuImage& gpu, c
         for (int k = 0; k < 4; ++k)
             bytes[p * 4 + size_t(k)] = uint8_t(std::lround(std::clamp(ref.rgba[p][k], 0.0f, 1.0f) * 255.0f));
     // Next to the test binary, so a run from the source tree leaves nothing in it.
-    const std::string base = std::filesystem::read_symlink("/proc/self/exe").parent_path().string() + "/" + name;
+    const std::string base =
+        std::filesystem::read_symlink("/proc/self/exe").parent_path().string() + "/" + name;
     gl::write_png_rgba8(base + "_gpu.png", gpu.width, gpu.height, gpu.rgba, true);
     gl::write_png_rgba8(base + "_reference.png", ref.width, ref.height, bytes, true);
     std::cerr << "wrote " << base << "_gpu.png and " << base << "_reference.png\n";

@@ -27,14 +27,18 @@ struct Comparison {
     size_t pixels = 0;
     size_t coverage_agree = 0;  // both covered (alpha >= 0.5) or both not
     size_t both_covered = 0;
-    size_t colour_close = 0;    // of both_covered: every channel within the tolerance
-    size_t depth_close = 0;     // of both_covered with a depth on both sides: within the tolerance
+    size_t colour_close = 0;  // of both_covered: every channel within the tolerance
+    size_t depth_close = 0;   // of both_covered with a depth on both sides: within the tolerance
     size_t depth_compared = 0;
     double mean_colour_error = 0.0;  // of both_covered, 0..1 per channel
     size_t gpu_covered = 0, ref_covered = 0;
     double coverage_fraction() const { return pixels ? double(coverage_agree) / double(pixels) : 0.0; }
-    double colour_fraction() const { return both_covered ? double(colour_close) / double(both_covered) : 0.0; }
-    double depth_fraction() const { return depth_compared ? double(depth_close) / double(depth_compared) : 0.0; }
+    double colour_fraction() const {
+        return both_covered ? double(colour_close) / double(both_covered) : 0.0;
+    }
+    double depth_fraction() const {
+        return depth_compared ? double(depth_close) / double(depth_compared) : 0.0;
+    }
     std::string summary() const;
 };
 

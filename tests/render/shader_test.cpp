@@ -7,10 +7,10 @@
 #include <cstring>
 #include <vector>
 
-#include "polyvox/gpu/surface.h"
 #include "polyvox/gl/gl_check.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/shader_program.h"
+#include "polyvox/gpu/surface.h"
 #include "polyvox/render/trace_constants.h"
 
 namespace pv::render::test {
@@ -20,7 +20,8 @@ const std::string kTestShaders = std::string(POLYVOX_SOURCE_DIR) + "/tests/rende
 
 TEST(ShaderSource, CHeaderIncludesKeepOnlyObjectLikeDefines) {
     const std::string glsl = gl::c_header_defines(
-        "#ifndef GUARD\n#define GUARD\n#define PV_A 3u /* why */\n#define PV_F(x) (x)\n  #  define PV_B 1.0f\n"
+        "#ifndef GUARD\n#define GUARD\n#define PV_A 3u /* why */\n#define PV_F(x) (x)\n  #  define PV_B "
+        "1.0f\n"
         "typedef int pv_t;\n");
     EXPECT_EQ(glsl, "#define PV_A 3u /* why */\n#define PV_B 1.0f\n");
 }
@@ -44,7 +45,8 @@ protected:
 };
 
 TEST_F(ShaderGlTest, SurfaceDecodeAndConstantsMatchTheCHeaders) {
-    gl::GlProgram program = gl::build_program({{GL_COMPUTE_SHADER, gl::load_shader_file(kTestShaders + "surface_probe.comp")}});
+    gl::GlProgram program =
+        gl::build_program({{GL_COMPUTE_SHADER, gl::load_shader_file(kTestShaders + "surface_probe.comp")}});
     GLuint buffers[2];
     glCreateBuffers(2, buffers);
     glNamedBufferStorage(buffers[0], 65536 * 16, nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -118,9 +120,11 @@ TEST(GlContext, MissingContextIsAClearError) {
 }
 
 TEST(GlContext, OldOrCompatibilityContextIsAClearError) {
-    EXPECT_NE(gl::gl45_core_problem("3.3 (Core Profile) Mesa 22.3.6", 33, true).find("OpenGL 4.5 core is required, got \"3.3"),
+    EXPECT_NE(gl::gl45_core_problem("3.3 (Core Profile) Mesa 22.3.6", 33, true)
+                  .find("OpenGL 4.5 core is required, got \"3.3"),
               std::string::npos);
-    EXPECT_NE(gl::gl45_core_problem("4.5 (Compatibility Profile)", 45, false).find("not a core profile"), std::string::npos);
+    EXPECT_NE(gl::gl45_core_problem("4.5 (Compatibility Profile)", 45, false).find("not a core profile"),
+              std::string::npos);
     EXPECT_EQ(gl::gl45_core_problem("4.5 (Core Profile)", 45, true), "");
     EXPECT_EQ(gl::gl45_core_problem("4.6 (Core Profile)", 46, true), "");
 }

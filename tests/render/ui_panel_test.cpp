@@ -100,7 +100,8 @@ TEST_F(GlTest, UiLaserClickOnARowActsOnTheMenu) {
     const glm::vec2 at_lock((lock.x + lock.z) / 2, (lock.y + lock.w) / 2);
     actions.clear();
     for (bool down : {false, true, false}) {
-        std::vector<Action> a = panel.render_texture(menu, PointerInput{true, at_lock, down, 0.0f}, 1.0f / 60.0f);
+        std::vector<Action> a =
+            panel.render_texture(menu, PointerInput{true, at_lock, down, 0.0f}, 1.0f / 60.0f);
         actions.insert(actions.end(), a.begin(), a.end());
     }
     ASSERT_EQ(actions.size(), 1u);
@@ -225,14 +226,17 @@ TEST_F(UiPanelWorld, PanelInFrontOfThePaintingHidesItAndWritesDepth) {
 
     const size_t c = index(view, pose.centre);
     EXPECT_GT(plain.rgba[c * 4 + 3], 200) << "the sphere is behind the panel's centre";
-    EXPECT_NEAR(render::test::view_distance(view.projection, with.depth[c]), 0.8f, 0.01f) << "the panel's depth";
+    EXPECT_NEAR(render::test::view_distance(view.projection, with.depth[c]), 0.8f, 0.01f)
+        << "the panel's depth";
     EXPECT_LT(render::test::view_distance(view.projection, plain.depth[c]), 1.6f);
     int diff = 0;
-    for (int k = 0; k < 3; ++k) diff += std::abs(int(with.rgba[c * 4 + size_t(k)]) - int(plain.rgba[c * 4 + size_t(k)]));
+    for (int k = 0; k < 3; ++k)
+        diff += std::abs(int(with.rgba[c * 4 + size_t(k)]) - int(plain.rgba[c * 4 + size_t(k)]));
     EXPECT_GT(diff, 60) << "the panel, not the sphere, is seen";
     // Away from the panel the image is the plain one.
     const size_t corner = index(view, {0.9f, 0.45f, 0.0f});
-    for (int k = 0; k < 4; ++k) EXPECT_EQ(with.rgba[corner * 4 + size_t(k)], plain.rgba[corner * 4 + size_t(k)]);
+    for (int k = 0; k < 4; ++k)
+        EXPECT_EQ(with.rgba[corner * 4 + size_t(k)], plain.rgba[corner * 4 + size_t(k)]);
 }
 
 TEST_F(UiPanelWorld, PaintingInFrontOfThePanelHidesIt) {
@@ -249,7 +253,8 @@ TEST_F(UiPanelWorld, PaintingInFrontOfThePanelHidesIt) {
 
     // At the sphere's centre the sphere's near surface (1.55 m) is in front of the panel (2 m).
     const size_t c = index(view, pose.centre);
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(int(with.rgba[c * 4 + size_t(k)]), int(plain.rgba[c * 4 + size_t(k)]), 1);
+    for (int k = 0; k < 4; ++k)
+        EXPECT_NEAR(int(with.rgba[c * 4 + size_t(k)]), int(plain.rgba[c * 4 + size_t(k)]), 1);
     EXPECT_NEAR(render::test::view_distance(view.projection, with.depth[c]), 1.55f, 0.05f);
     // Beside the sphere, inside the panel, the panel shows at its own depth.
     const size_t side = index(view, {0.58f, 1.0f, 0.0f});

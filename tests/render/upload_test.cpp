@@ -10,8 +10,8 @@ namespace {
 
 std::vector<pv_node> gl_nodes(GLuint buffer, uint32_t first, uint32_t count) {
     std::vector<pv_node> nodes(count);
-    glGetNamedBufferSubData(buffer, GLintptr(size_t(first) * sizeof(pv_node)), GLsizeiptr(count * sizeof(pv_node)),
-                            nodes.data());
+    glGetNamedBufferSubData(buffer, GLintptr(size_t(first) * sizeof(pv_node)),
+                            GLsizeiptr(count * sizeof(pv_node)), nodes.data());
     return nodes;
 }
 
@@ -84,8 +84,8 @@ TEST_F(RenderTest, DefaultCapacitySpansSeveralShaderStorageBlocksWhenNeeded) {
     const Scene s = build_builtin_scene("sphere", big, ex);
     Renderer renderer(big);
     renderer.upload();
-    const int expected_chunks = int((uint64_t(kDefaultCapacityNodes) * sizeof(pv_node) + uint64_t(max_block) - 1) /
-                                    uint64_t(max_block));
+    const int expected_chunks = int(
+        (uint64_t(kDefaultCapacityNodes) * sizeof(pv_node) + uint64_t(max_block) - 1) / uint64_t(max_block));
     EXPECT_EQ(renderer.mirror().chunks(), std::max(expected_chunks, 1));
     const View view = look_at(s.eye, s.target, s.fovy, 48, 32);
     gl::OffscreenTarget target(48, 32);

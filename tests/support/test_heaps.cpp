@@ -25,9 +25,10 @@ std::vector<uint32_t> random_lengths(uint32_t sets, uint32_t max_length, uint32_
 void set_free_lists(VoxelState& state, const std::vector<uint32_t>& lengths, uint32_t seed) {
     VoxelStateSnapshot s = state.snapshot();
     if (lengths.size() != s.heap.size() || total_length(lengths) != s.nodes.size())
-        throw std::invalid_argument("set_free_lists: " + std::to_string(lengths.size()) + " lengths summing to " +
-                                    std::to_string(total_length(lengths)) + " for " + std::to_string(s.heap.size()) +
-                                    " sets and " + std::to_string(s.nodes.size()) + " nodes");
+        throw std::invalid_argument("set_free_lists: " + std::to_string(lengths.size()) +
+                                    " lengths summing to " + std::to_string(total_length(lengths)) + " for " +
+                                    std::to_string(s.heap.size()) + " sets and " +
+                                    std::to_string(s.nodes.size()) + " nodes");
     std::vector<uint32_t> order(s.nodes.size());
     std::iota(order.begin(), order.end(), 0u);
     std::shuffle(order.begin(), order.end(), std::mt19937(seed));

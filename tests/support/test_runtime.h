@@ -5,9 +5,9 @@
 
 #include <string>
 
+#include "polyvox/cl/cl_runtime.h"
 #include "polyvox/voxel_state/validator.h"
 #include "polyvox/voxel_state/voxel_state.h"
-#include "polyvox/cl/cl_runtime.h"
 
 namespace pv::test {
 
@@ -24,9 +24,9 @@ cl_program test_program(const std::string& name);
 }  // namespace pv::test
 
 // Fails the test with every violation when the Voxel State is inconsistent.
-#define PV_EXPECT_VALID(state)                                         \
-    do {                                                               \
+#define PV_EXPECT_VALID(state)                                                        \
+    do {                                                                              \
         const ::pv::ValidationReport pv_report_ = ::pv::validate((state).snapshot()); \
-        EXPECT_TRUE(pv_report_.ok()) << pv_report_.to_string();        \
+        EXPECT_TRUE(pv_report_.ok()) << pv_report_.to_string();                       \
         EXPECT_EQ(pv_report_.used_nodes + pv_report_.free_nodes, (state).capacity()); \
     } while (0)

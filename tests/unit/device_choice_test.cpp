@@ -13,8 +13,9 @@ DeviceInfo fake(const char* platform, const char* name, cl_device_type type) {
     return d;
 }
 
-const std::vector<DeviceInfo> kMachine = {fake("Portable Computing Language", "pthread-AMD EPYC", CL_DEVICE_TYPE_CPU),
-                                          fake("NVIDIA CUDA", "NVIDIA H100", CL_DEVICE_TYPE_GPU)};
+const std::vector<DeviceInfo> kMachine = {
+    fake("Portable Computing Language", "pthread-AMD EPYC", CL_DEVICE_TYPE_CPU),
+    fake("NVIDIA CUDA", "NVIDIA H100", CL_DEVICE_TYPE_GPU)};
 
 TEST(DeviceChoice, PrefersAGpu) {
     const DeviceChoice c = choose_device(kMachine, "");

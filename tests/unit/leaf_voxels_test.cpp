@@ -40,8 +40,10 @@ std::string thrown(const VoxelStateSnapshot& s, uint32_t root, uint32_t depth) {
 }
 
 TEST(LeafVoxels, ACollapsedSolidNodeAtLevelOneExpandsToEightVoxels) {
-    // Depth 2: the root (4^3 voxels) has child 3 (x = 1, y = 1, z = 0), SOLID, covering [2, 4) x [2, 4) x [0, 2).
-    std::vector<pv_node> nodes = {node(PV_META_MIXED, 0x11223344u), node(PV_META_SOLID, 0xFF00FF00u, 10, 20, 30)};
+    // Depth 2: the root (4^3 voxels) has child 3 (x = 1, y = 1, z = 0), SOLID, covering [2, 4) x [2, 4) x [0,
+    // 2).
+    std::vector<pv_node> nodes = {node(PV_META_MIXED, 0x11223344u),
+                                  node(PV_META_SOLID, 0xFF00FF00u, 10, 20, 30)};
     nodes[0].child[3] = 1;
     const std::vector<LeafVoxel> v = leaf_voxels(snapshot_of(nodes), 0, 2);
     ASSERT_EQ(v.size(), 8u);
@@ -83,9 +85,9 @@ TEST(LeafVoxels, MixedNodesRecurseIntoTheirOctants) {
     //   its child 6 (x = 0, y = 1, z = 1): (4, 2, 6), side 2, MIXED
     //     its child 7: leaf (5, 3, 7), SOLID; its child 0: leaf (4, 2, 6), EMPTY
     //   its child 1 (x = 1): (6, 0, 4), side 2, SOLID: 8 voxels
-    std::vector<pv_node> nodes = {node(PV_META_MIXED), node(PV_META_MIXED), node(PV_META_MIXED),
-                                  node(PV_META_SOLID, 0xAAu, 1, 2, 3), node(PV_META_EMPTY),
-                                  node(PV_META_SOLID, 0xBBu)};
+    std::vector<pv_node> nodes = {node(PV_META_MIXED), node(PV_META_MIXED),
+                                  node(PV_META_MIXED), node(PV_META_SOLID, 0xAAu, 1, 2, 3),
+                                  node(PV_META_EMPTY), node(PV_META_SOLID, 0xBBu)};
     nodes[0].child[5] = 1;
     nodes[1].child[6] = 2;
     nodes[2].child[7] = 3;
@@ -110,7 +112,8 @@ TEST(LeafVoxels, MixedNodesRecurseIntoTheirOctants) {
 }
 
 TEST(LeafVoxels, AnSvoRootedAnywhereInTheSnapshot) {
-    std::vector<pv_node> nodes = {node(PV_META_FREE), node(PV_META_FREE), node(PV_META_MIXED), node(PV_META_SOLID, 9u)};
+    std::vector<pv_node> nodes = {node(PV_META_FREE), node(PV_META_FREE), node(PV_META_MIXED),
+                                  node(PV_META_SOLID, 9u)};
     nodes[2].child[2] = 3;  // y = 1
     const std::vector<LeafVoxel> v = leaf_voxels(snapshot_of(nodes), 2, 1);
     ASSERT_EQ(v.size(), 1u);
@@ -127,7 +130,8 @@ TEST(LeafVoxels, BrokenTreesThrowNamingTheNode) {
               "leaf_voxels: node 0 (level 0) has child index 9, out of range (2 nodes)");
     nodes[0].child[1] = PV_NONE;
     nodes[1].meta = PV_META_FREE;
-    EXPECT_EQ(thrown(snapshot_of(nodes), 0, 2), "leaf_voxels: node 1 (level 1) is FREE but reachable from the root");
+    EXPECT_EQ(thrown(snapshot_of(nodes), 0, 2),
+              "leaf_voxels: node 1 (level 1) is FREE but reachable from the root");
     nodes[1].meta = PV_META_MIXED;
     nodes[1].child[4] = 0;  // a cycle
     EXPECT_EQ(thrown(snapshot_of(nodes), 0, 2),
@@ -135,10 +139,12 @@ TEST(LeafVoxels, BrokenTreesThrowNamingTheNode) {
     EXPECT_THROW(count_tree_nodes(snapshot_of(nodes), 0), std::runtime_error);
     nodes[1].child[4] = PV_NONE;
     nodes[1].child[2] = 0;  // at depth 1, node 1 is a leaf: children there are an error of their own
-    EXPECT_NE(thrown(snapshot_of(nodes), 0, 1).find("is at the leaf level but has children"), std::string::npos);
+    EXPECT_NE(thrown(snapshot_of(nodes), 0, 1).find("is at the leaf level but has children"),
+              std::string::npos);
     nodes[1] = node(PV_META_EMPTY);
     nodes[1].meta = 7;
-    EXPECT_EQ(thrown(snapshot_of(nodes), 0, 2), "leaf_voxels: node 1 (level 1) has meta 7, which is no known value");
+    EXPECT_EQ(thrown(snapshot_of(nodes), 0, 2),
+              "leaf_voxels: node 1 (level 1) has meta 7, which is no known value");
     EXPECT_THROW(leaf_voxels(snapshot_of(nodes), 5, 2), std::out_of_range);
     EXPECT_THROW(leaf_voxels(snapshot_of(nodes), 0, 0), std::out_of_range);
     EXPECT_THROW(leaf_voxels(snapshot_of(nodes), 0, 21), std::out_of_range);

@@ -48,10 +48,11 @@ TEST(ReferenceTools, AddASphereDabGivesExactlyTheVoxelsWithinItsRadius) {
         int c[3];
         int r;
     };
-    for (const Case& c : {Case{{32, 32, 32}, 5}, Case{{20, 31, 40}, 7}, Case{{32, 32, 32}, 11}, Case{{2, 60, 1}, 6}}) {
+    for (const Case& c :
+         {Case{{32, 32, 32}, 5}, Case{{20, 31, 40}, 7}, Case{{32, 32, 32}, 11}, Case{{2, 60, 1}, 6}}) {
         ReferenceSvo svo(6);
-        const ReferenceStats stats =
-            svo.apply("add", coloured_dab(float(c.c[0]), float(c.c[1]), float(c.c[2]), 2.0f * float(c.r), 1, 0, 0));
+        const ReferenceStats stats = svo.apply(
+            "add", coloured_dab(float(c.c[0]), float(c.c[1]), float(c.c[2]), 2.0f * float(c.r), 1, 0, 0));
         const int c2[3] = {2 * c.c[0], 2 * c.c[1], 2 * c.c[2]};
         const std::set<Key> expected = exact_ball(c2, 2 * c.r, svo.side());
         EXPECT_EQ(svo.size(), expected.size()) << "radius " << c.r;
@@ -195,7 +196,8 @@ TEST(ReferenceTools, SmoothReadsOnlyTheStateBeforeTheStroke) {
     svo.apply("smooth", make_stroke(13, 13, 13, 13, 13, 13, 20.0f));
     EXPECT_EQ(svo.size(), 216u - 56u);
     for (const auto& [key, voxel] : svo.voxels()) {
-        const int on_edge = (key.i == 10 || key.i == 15) + (key.j == 10 || key.j == 15) + (key.k == 10 || key.k == 15);
+        const int on_edge =
+            (key.i == 10 || key.i == 15) + (key.j == 10 || key.j == 15) + (key.k == 10 || key.k == 15);
         EXPECT_LT(on_edge, 2) << key.i << ", " << key.j << ", " << key.k;
     }
     // Empty voxels next to a face (9 filled neighbours) stay empty.
@@ -215,8 +217,9 @@ TEST(ReferenceTools, AStrokeEntirelyOutsideTheGridChangesNothing) {
     ReferenceSvo svo(5);
     svo.apply("add", make_stroke(5, 5, 5, 5, 5, 5, 4));
     const std::vector<ReferenceVoxel> before = svo.sorted_voxels();
-    for (const pv_stroke& s : {make_stroke(-50, -50, -50, -40, -45, -50, 10), make_stroke(200, 10, 10, 300, 10, 10, 20),
-                               make_stroke(10, 10, 40, 10, 10, 40, 10), make_stroke(-3.1f, 5, 5, -3.1f, 5, 5, 6)}) {
+    for (const pv_stroke& s :
+         {make_stroke(-50, -50, -50, -40, -45, -50, 10), make_stroke(200, 10, 10, 300, 10, 10, 20),
+          make_stroke(10, 10, 40, 10, 10, 40, 10), make_stroke(-3.1f, 5, 5, -3.1f, 5, 5, 6)}) {
         for (const char* tool : {"add", "remove", "paint", "smooth"}) {
             const ReferenceStats stats = svo.apply(tool, s);
             EXPECT_EQ(stats.inside, 0u) << tool;

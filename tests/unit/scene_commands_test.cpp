@@ -2,9 +2,9 @@
 // progress, writes a mesh Assimp reads; unknown formats and broken files are errors with exit 1.
 #include <gtest/gtest.h>
 
+#include <assimp/scene.h>
 #include <CLI/CLI.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/scene.h>
 
 #include <filesystem>
 #include <fstream>
@@ -18,7 +18,8 @@ namespace {
 const std::string kAsset = std::string(POLYVOX_SOURCE_DIR) + "/assets/scenes/v1-sample.pvox";
 
 TEST(SceneCommands, ExportWritesAMeshWithProgress) {
-    const std::string out = (std::filesystem::temp_directory_path() / "polyvox_scene_commands_test.glb").string();
+    const std::string out =
+        (std::filesystem::temp_directory_path() / "polyvox_scene_commands_test.glb").string();
     CLI::App app;
     SceneCommandOptions options;
     const SceneCommands commands = add_scene_commands(app, options);
@@ -40,7 +41,8 @@ TEST(SceneCommands, BadInputIsAnErrorWithExitStatusOne) {
     std::ostringstream log, err;
     EXPECT_EQ(run_export_command({kAsset, "model.fbx", false, true}, log, err), 1);
     EXPECT_NE(err.str().find("unknown mesh format"), std::string::npos) << err.str();
-    const std::string broken = (std::filesystem::temp_directory_path() / "polyvox_scene_commands_broken.pvox").string();
+    const std::string broken =
+        (std::filesystem::temp_directory_path() / "polyvox_scene_commands_broken.pvox").string();
     std::ofstream(broken) << "not a scene";
     EXPECT_EQ(run_export_command({broken, "model.glb", false, true}, log, err), 1);
     EXPECT_NE(err.str().find("polyvox_scene_commands_broken.pvox"), std::string::npos) << err.str();

@@ -3,9 +3,9 @@
 // surface bytes keeps its flat faces; Assimp reads back every file format written.
 #include <gtest/gtest.h>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <filesystem>
 #include <map>
@@ -76,14 +76,15 @@ TEST(SceneExport, ASphereIsClosedNearTheSphereAndKeepsItsColour) {
     const double volume = signed_volume(m), expected = 4.0 / 3.0 * 3.14159265 * radius * radius * radius;
     EXPECT_NEAR(volume, expected, 0.05 * expected) << "outward winding and the sphere's volume";
     float worst = 0.0f;
-    for (const glm::vec3& p : m.positions) worst = std::max(worst, std::abs(glm::length(p - centre) - radius));
+    for (const glm::vec3& p : m.positions)
+        worst = std::max(worst, std::abs(glm::length(p - centre) - radius));
     EXPECT_LT(worst, 0.5f) << "vertices within half a voxel of the sphere";
     for (size_t v = 0; v < m.positions.size(); ++v) {
         for (int k = 0; k < 4; ++k) EXPECT_NEAR(m.colours[v][k], pv_rgba8_channel(kOrange, k), 1e-5f);
         EXPECT_GT(glm::dot(m.normals[v], glm::normalize(m.positions[v] - centre)), 0.8f);
     }
-    std::printf("sphere r=%.0f: %zu vertices, %zu triangles, worst distance %.3f voxels\n", radius, m.positions.size(),
-                m.triangles(), worst);
+    std::printf("sphere r=%.0f: %zu vertices, %zu triangles, worst distance %.3f voxels\n", radius,
+                m.positions.size(), m.triangles(), worst);
 }
 
 TEST(SceneExport, ABoxWithoutSurfaceBytesKeepsFlatFacesInWorldCoordinates) {

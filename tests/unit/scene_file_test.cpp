@@ -39,8 +39,9 @@ SceneData sample_scene() {
     a.layer.voxel_size = 0.004f;
     a.layer.mirror = MirrorPlane{{4.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
     a.depth = 3;
-    a.nodes = {node(PV_META_MIXED, 0xFF336699u), node(PV_META_SOLID, 0xFF0000FFu), node(PV_META_MIXED, 0xFF00FF00u),
-               node(PV_META_SOLID, 0xFFFF0000u), node(PV_META_SOLID, 0x80FFFFFFu)};
+    a.nodes = {node(PV_META_MIXED, 0xFF336699u), node(PV_META_SOLID, 0xFF0000FFu),
+               node(PV_META_MIXED, 0xFF00FF00u), node(PV_META_SOLID, 0xFFFF0000u),
+               node(PV_META_SOLID, 0x80FFFFFFu)};
     a.nodes[0].child[0] = 1;
     a.nodes[0].child[3] = 2;
     a.nodes[0].child[7] = 3;
@@ -84,7 +85,8 @@ void expect_same_scene(const SceneData& a, const SceneData& b) {
         }
         EXPECT_EQ(a.layers[i].depth, b.layers[i].depth);
         ASSERT_EQ(a.layers[i].nodes.size(), b.layers[i].nodes.size());
-        EXPECT_EQ(0, std::memcmp(a.layers[i].nodes.data(), b.layers[i].nodes.data(), a.layers[i].nodes.size() * sizeof(pv_node)));
+        EXPECT_EQ(0, std::memcmp(a.layers[i].nodes.data(), b.layers[i].nodes.data(),
+                                 a.layers[i].nodes.size() * sizeof(pv_node)));
     }
     EXPECT_EQ(a.selected, b.selected);
     EXPECT_EQ(a.brush.tool, b.brush.tool);
@@ -115,7 +117,8 @@ void expect_error(const Bytes& bytes, const std::string& needle, const std::stri
     } catch (const SceneFileError& e) {
         const std::string what = e.what();
         EXPECT_EQ(what.rfind("bad.pvox: ", 0), 0u) << label << ": " << what;
-        EXPECT_NE(what.find(needle), std::string::npos) << label << ": \"" << what << "\" does not mention \"" << needle << "\"";
+        EXPECT_NE(what.find(needle), std::string::npos)
+            << label << ": \"" << what << "\" does not mention \"" << needle << "\"";
     }
 }
 
@@ -163,7 +166,9 @@ TEST(SceneFile, CompactionKeepsOnlyReachableNodesBreadthFirst) {
         n.meta = PV_META_FREE;
         for (uint32_t& c : n.child) c = PV_NONE;
     }
-    const auto place = [&](uint32_t i) { return uint32_t(s.nodes.size() - 1 - 3 * i); };  // reversed, spread out
+    const auto place = [&](uint32_t i) {
+        return uint32_t(s.nodes.size() - 1 - 3 * i);
+    };  // reversed, spread out
     for (uint32_t i = 0; i < tree.size(); ++i) {
         pv_node n = tree[i];
         for (uint32_t& c : n.child)
@@ -194,11 +199,14 @@ TEST(SceneFile, TruncatedAtEverySectionBoundaryIsRefused) {
     const Bytes good = encode_scene(sample_scene());
     const std::vector<size_t> ends = section_boundaries(good);
     ASSERT_EQ(ends.back(), good.size());
-    ASSERT_EQ(ends.size(), 4 + sample_scene().layers.size());  // SETT's start, then the end of SETT, LAYR, NODE x n, END
+    ASSERT_EQ(ends.size(),
+              4 + sample_scene().layers.size());  // SETT's start, then the end of SETT, LAYR, NODE x n, END
     for (size_t cut : ends) {
         if (cut == good.size()) continue;
-        expect_error(Bytes(good.begin(), good.begin() + long(cut)), "truncated", "cut at " + std::to_string(cut));
-        if (cut > 40) expect_error(Bytes(good.begin(), good.begin() + long(cut - 7)), "truncated", "cut inside");
+        expect_error(Bytes(good.begin(), good.begin() + long(cut)), "truncated",
+                     "cut at " + std::to_string(cut));
+        if (cut > 40)
+            expect_error(Bytes(good.begin(), good.begin() + long(cut - 7)), "truncated", "cut inside");
     }
     expect_error(Bytes(good.begin(), good.begin() + 20), "truncated", "cut in the header");
     expect_error({}, "truncated", "empty file");
@@ -240,14 +248,18 @@ TEST(SceneFile, WrongMagicChecksumAndVersionAreNamed) {
 }
 
 TEST(SceneFile, BrokenTreesWithValidChecksumsAreNamed) {
-    expect_error(with_nodes([](std::vector<pv_node>& n) { n[0].child[2] = uint32_t(n.size()); }), "out of range", "child");
+    expect_error(with_nodes([](std::vector<pv_node>& n) { n[0].child[2] = uint32_t(n.size()); }),
+                 "out of range", "child");
     expect_error(with_nodes([](std::vector<pv_node>& n) { n[2].child[5] = 0; }), "cycle", "cycle");
-    expect_error(with_nodes([](std::vector<pv_node>& n) { n[0].child[6] = n[0].child[7]; }), "referenced twice",
-                 "duplicate");
+    expect_error(with_nodes([](std::vector<pv_node>& n) { n[0].child[6] = n[0].child[7]; }),
+                 "referenced twice", "duplicate");
     expect_error(with_nodes([](std::vector<pv_node>& n) { n[1].meta = 7; }), "unknown meta", "meta");
-    expect_error(with_nodes([](std::vector<pv_node>& n) { n[1].meta = PV_META_FREE; }), "unknown meta", "free node");
-    expect_error(with_nodes([](std::vector<pv_node>& n) { n.push_back(n.back()); }), "not referenced", "stray node");
-    expect_error(with_nodes([](std::vector<pv_node>& n) { n[1].child[0] = 4; }), "has children", "solid with children");
+    expect_error(with_nodes([](std::vector<pv_node>& n) { n[1].meta = PV_META_FREE; }), "unknown meta",
+                 "free node");
+    expect_error(with_nodes([](std::vector<pv_node>& n) { n.push_back(n.back()); }), "not referenced",
+                 "stray node");
+    expect_error(with_nodes([](std::vector<pv_node>& n) { n[1].child[0] = 4; }), "has children",
+                 "solid with children");
     SceneData s = sample_scene();
     s.layers[0].depth = PV_MAX_DEPTH + 1;
     expect_error(detail::encode_scene_unchecked(s), "depth", "depth too large");

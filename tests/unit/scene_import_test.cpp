@@ -16,12 +16,14 @@ namespace {
 
 // The twelve triangles of the cube [0, 1]^3, wound outward, one colour.
 void cube(std::vector<glm::vec3>& p, std::vector<glm::vec4>& c, glm::vec4 colour) {
-    const glm::vec3 v[8] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
-    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    const glm::vec3 v[8] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                            {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     for (const auto& f : faces)
         for (int t : {0, 2}) {
             p.push_back(v[f[0]]);
-            p.push_back(v[f[t + 1 - (t ? 1 : 0)] ]);
+            p.push_back(v[f[t + 1 - (t ? 1 : 0)]]);
             p.push_back(v[f[t + 2 - (t ? 1 : 0)]]);
         }
     c.assign(p.size(), colour);
@@ -70,10 +72,12 @@ TEST(MeshImport, AnExportedSphereComesBackAsTheSameBall) {
     const ImportedLayer imported = voxelise_mesh_file(file.string(), {.depth = 5, .name = "", .colour = {}});
     std::filesystem::remove(file);
     EXPECT_EQ(imported.layer.layer.name, file.stem().string());
-    const double expected = 4.0 / 3.0 * M_PI * 1000.0 * std::pow(30.0 / 20.0, 3);  // rescaled to 30 voxels across
+    const double expected =
+        4.0 / 3.0 * M_PI * 1000.0 * std::pow(30.0 / 20.0, 3);  // rescaled to 30 voxels across
     EXPECT_NEAR(double(imported.voxels), expected, 0.1 * expected);
     size_t coloured = 0;
-    for (const LeafVoxel& v : voxels_of(imported)) coloured += (v.rgba & 0xFFFFFFu) == 0x8020E0u || (v.rgba & 0xFFFFFFu) == 0x2080E0u;
+    for (const LeafVoxel& v : voxels_of(imported))
+        coloured += (v.rgba & 0xFFFFFFu) == 0x8020E0u || (v.rgba & 0xFFFFFFu) == 0x2080E0u;
     EXPECT_GT(double(coloured), 0.9 * double(imported.voxels)) << "the vertex colours come through";
 }
 

@@ -148,7 +148,8 @@ TEST(Colour, PackRgba8) {
     EXPECT_EQ(pv_pack_rgba8(clamped), 0x008000FFu);
     const float white[4] = {1, 1, 1, 1};
     EXPECT_EQ(pv_pack_rgba8(white), 0xFFFFFFFFu);
-    for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(pv_rgba8_channel(0xFF004080u, k), float((0xFF004080u >> (8 * k)) & 0xFF) / 255.0f);
+    for (int k = 0; k < 4; ++k)
+        EXPECT_FLOAT_EQ(pv_rgba8_channel(0xFF004080u, k), float((0xFF004080u >> (8 * k)) & 0xFF) / 255.0f);
     // Every 8-bit step survives unpack + pack.
     for (int v = 0; v < 256; ++v) {
         const float c[4] = {float(v) / 255.0f, 0, 0, 0};

@@ -37,8 +37,8 @@ bool contains(const pv_stroke& s, double x, double y, double z) {
 // The tip in double precision, from the given fields only (not from what pv_stroke_prepare derived).
 struct Tip {
     double p0[3], p1[3];
-    double half[3];     // effective half extents
-    double r[3][3];     // rotation, column c = image of tip axis c
+    double half[3];  // effective half extents
+    double r[3][3];  // rotation, column c = image of tip axis c
     bool box;
 
     explicit Tip(const pv_stroke& given, WeightMode mode = WeightMode::kScalesTip) {
@@ -228,7 +228,7 @@ TEST(SweptTip, RotatedBoxSegmentIsACorrectlyOrientedSlab) {
     const pv_stroke s = prepared(given);
     EXPECT_TRUE(contains(s, 25.0, 20.4, 24.9));
     EXPECT_FALSE(contains(s, 25.0, 20.6, 20.0));
-    EXPECT_TRUE(contains(s, 15.1, 20.0, 20.0));   // the tip reaches 5 voxels back along x at t = 0
+    EXPECT_TRUE(contains(s, 15.1, 20.0, 20.0));  // the tip reaches 5 voxels back along x at t = 0
     EXPECT_FALSE(contains(s, 14.9, 20.0, 20.0));
     EXPECT_TRUE(contains(s, 34.9, 20.0, 15.1));
 }
@@ -375,8 +375,8 @@ TEST(SweptTip, MayTouchWithAMarginCoversTheCubeGrownAlongEachAxis) {
 // The descent the Tool Executer makes: refuse cubes pv_swept_may_touch rules out, take cubes
 // pv_swept_contains_cube holds whole, test voxel centres at the leaves. It must find exactly the
 // voxels a scan of every centre finds.
-void descend(const pv_stroke& s, uint32_t x, uint32_t y, uint32_t z, uint32_t size, std::vector<uint32_t>& out,
-             uint64_t* collapsed) {
+void descend(const pv_stroke& s, uint32_t x, uint32_t y, uint32_t z, uint32_t size,
+             std::vector<uint32_t>& out, uint64_t* collapsed) {
     if (!pv_swept_may_touch(&s, float(x), float(y), float(z), float(size), 0.0f)) return;
     const bool whole = size > 1 && pv_swept_contains_cube(&s, float(x), float(y), float(z), float(size));
     if (whole || size == 1) {
@@ -389,7 +389,8 @@ void descend(const pv_stroke& s, uint32_t x, uint32_t y, uint32_t z, uint32_t si
         return;
     }
     const uint32_t h = size / 2;
-    for (uint32_t c = 0; c < 8; ++c) descend(s, x + (c & 1) * h, y + ((c >> 1) & 1) * h, z + ((c >> 2) & 1) * h, h, out, collapsed);
+    for (uint32_t c = 0; c < 8; ++c)
+        descend(s, x + (c & 1) * h, y + ((c >> 1) & 1) * h, z + ((c >> 2) & 1) * h, h, out, collapsed);
 }
 
 TEST(SweptTip, ADescentWithMayTouchAndContainsCubeFindsExactlyTheInsideVoxels) {
@@ -431,14 +432,15 @@ TEST(SweptTip, ContainsCubeMeansEverySampleOfTheCubeIsInside) {
             const float size = float(1u << (rng() % 3));
             double p[3];
             random_point_near(rng, tip, p);
-            const float x0 = std::floor(float(p[0])), y0 = std::floor(float(p[1])), z0 = std::floor(float(p[2]));
+            const float x0 = std::floor(float(p[0])), y0 = std::floor(float(p[1])),
+                        z0 = std::floor(float(p[2]));
             if (!pv_swept_contains_cube(&s, x0, y0, z0, size)) continue;
             ++whole;
             for (int m = 0; m < 300; ++m) {
                 std::uniform_real_distribution<float> in(0.0f, size);
                 const float x = x0 + in(rng), y = y0 + in(rng), z = z0 + in(rng);
-                EXPECT_TRUE(pv_swept_contains(&s, x, y, z)) << "stroke " << n << " cube " << x0 << ", " << y0
-                                                            << ", " << z0 << " size " << size;
+                EXPECT_TRUE(pv_swept_contains(&s, x, y, z))
+                    << "stroke " << n << " cube " << x0 << ", " << y0 << ", " << z0 << " size " << size;
             }
         }
     }
@@ -570,7 +572,8 @@ TEST(PrepareStroke, RefusesQuaternionsFarFromUnitLength) {
     EXPECT_EQ(error_of(s).rfind("stroke orientation quaternion (0, 0, 0, 0) is not near unit length", 0), 0u)
         << error_of(s);
     s.orientation[3] = 0.1f;
-    EXPECT_EQ(error_of(s).rfind("stroke orientation quaternion (0, 0, 0, 0.1) is not near unit length", 0), 0u)
+    EXPECT_EQ(error_of(s).rfind("stroke orientation quaternion (0, 0, 0, 0.1) is not near unit length", 0),
+              0u)
         << error_of(s);
     s.orientation[3] = 2.5f;
     EXPECT_NE(error_of(s), "");

@@ -118,7 +118,8 @@ TEST(UiMenu, DownAndPressReachTheToolsPageAndSetATool) {
     EXPECT_NE(m.elements()[1].label.find("(current)"), std::string::npos);
     const std::vector<Action> a = run(m, {E::kDown, E::kDown, E::kPress});
     EXPECT_EQ(only<action::SetTool>(a).name, "paint");
-    EXPECT_NE(m.elements()[2].label.find("(current)"), std::string::npos) << "shown before the engine confirms";
+    EXPECT_NE(m.elements()[2].label.find("(current)"), std::string::npos)
+        << "shown before the engine confirms";
     // Left on a button is Back, and the top page remembers its focus.
     run(m, {E::kLeft});
     EXPECT_EQ(m.page(), Page::kTop);
@@ -184,16 +185,57 @@ TEST(UiMenu, EveryElementIsReachableByTheTrackpadAlone) {
     walk(m, seen, 0);  // inactive
     m.navigate(E::kPress);
     walk(m, seen, 0);  // the tree
-    const std::vector<std::string> expected = {
-        "inactive/open_menu", "inactive/rotation_lock", "inactive/move_panel", "top/back", "top/rotation_lock",
-        "top/move_panel", "top/tools", "top/brush", "top/layers", "top/edit", "top/file", "top/memory", "top/settings",
-        "tools/add", "tools/paint", "tools/remove", "tools/smooth", "brush/lock", "brush/width", "brush/height",
-        "brush/depth", "brush/shape", "brush/response", "brush/weight", "brush/colour", "colour/hue",
-        "colour/saturation", "colour/value", "colour/recent0", "layers/new", "layers/new_voxel_size",
-        "layers/new_depth", "layers/layer1", "layers/layer7", "layer/select", "layer/visible", "layer/voxel_size",
-        "layer/depth", "layer/delete", "edit/undo", "edit/redo", "file/save", "file/open", "file/export", "memory/bar",
-        "memory/sets", "memory/low", "settings/rotation_lock", "settings/dominant_hand", "settings/distance",
-        "settings/scale"};
+    const std::vector<std::string> expected = {"inactive/open_menu",
+                                               "inactive/rotation_lock",
+                                               "inactive/move_panel",
+                                               "top/back",
+                                               "top/rotation_lock",
+                                               "top/move_panel",
+                                               "top/tools",
+                                               "top/brush",
+                                               "top/layers",
+                                               "top/edit",
+                                               "top/file",
+                                               "top/memory",
+                                               "top/settings",
+                                               "tools/add",
+                                               "tools/paint",
+                                               "tools/remove",
+                                               "tools/smooth",
+                                               "brush/lock",
+                                               "brush/width",
+                                               "brush/height",
+                                               "brush/depth",
+                                               "brush/shape",
+                                               "brush/response",
+                                               "brush/weight",
+                                               "brush/colour",
+                                               "colour/hue",
+                                               "colour/saturation",
+                                               "colour/value",
+                                               "colour/recent0",
+                                               "layers/new",
+                                               "layers/new_voxel_size",
+                                               "layers/new_depth",
+                                               "layers/layer1",
+                                               "layers/layer7",
+                                               "layer/select",
+                                               "layer/visible",
+                                               "layer/voxel_size",
+                                               "layer/depth",
+                                               "layer/delete",
+                                               "edit/undo",
+                                               "edit/redo",
+                                               "file/save",
+                                               "file/open",
+                                               "file/export",
+                                               "memory/bar",
+                                               "memory/sets",
+                                               "memory/low",
+                                               "settings/rotation_lock",
+                                               "settings/dominant_hand",
+                                               "settings/distance",
+                                               "settings/scale"};
     for (const std::string& key : expected) EXPECT_TRUE(seen.count(key)) << key << " is not reachable";
 }
 
@@ -260,7 +302,7 @@ TEST(UiMenu, HsvChangesTheColourAndLeavingRemembersIt) {
     EXPECT_EQ(m.page(), Page::kColour);
     focus_key(m, "colour/hue");
     for (int i = 0; i < 11; ++i) m.navigate(E::kRight);  // +110 degrees
-    std::vector<Action> a = m.navigate(E::kRight);      // 120: pure green
+    std::vector<Action> a = m.navigate(E::kRight);       // 120: pure green
     const glm::vec4 green = only<action::SetBrush>(a).brush.colour;
     EXPECT_NEAR(green.r, 0.0f, 1e-4f);
     EXPECT_NEAR(green.g, 1.0f, 1e-4f);
@@ -339,7 +381,8 @@ TEST(UiMenu, MemoryPageShowsTheBarAndWarnings) {
     m.set_context(c);
     focus_key(m, "memory/ok");
     focus_key(m, "memory/history");
-    EXPECT_NE(m.focused().label.find("12 steps, 3.0 MiB of 256.0 MiB"), std::string::npos) << m.focused().label;
+    EXPECT_NE(m.focused().label.find("12 steps, 3.0 MiB of 256.0 MiB"), std::string::npos)
+        << m.focused().label;
 }
 
 TEST(UiMenu, SettingsPageAsksForHandDistanceAndScale) {
@@ -397,9 +440,9 @@ TEST(UiMenu, PadNavigatorFiresOnEntryRepeatsAndPressesOnce) {
     EXPECT_EQ(pad.update(D::kDown, false, 0.1f), std::vector<NavEvent>{E::kDown});
 }
 
-
 TEST(UiMenu, HsvRoundTrip) {
-    for (glm::vec3 rgb : {glm::vec3(0.9f, 0.55f, 0.2f), glm::vec3(0.1f, 0.2f, 0.8f), glm::vec3(0.3f, 0.9f, 0.4f)}) {
+    for (glm::vec3 rgb :
+         {glm::vec3(0.9f, 0.55f, 0.2f), glm::vec3(0.1f, 0.2f, 0.8f), glm::vec3(0.3f, 0.9f, 0.4f)}) {
         const glm::vec3 back = hsv_to_rgb(rgb_to_hsv(rgb));
         EXPECT_NEAR(back.r, rgb.r, 1e-5f);
         EXPECT_NEAR(back.g, rgb.g, 1e-5f);

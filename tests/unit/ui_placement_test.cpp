@@ -83,7 +83,8 @@ TEST(UiPlacement, RotationLockFollowsTheHead) {
     expect_faces(p, {0.0f, 1.6f, 0.0f});
     const float up = 0.5f;
     p = place.update(head({0.0f, 1.6f, 0.0f}, 0.0f, up));
-    expect_near(p.centre, {0.0f, 1.6f + 0.5f * std::sin(up), -0.5f * std::cos(up)}, "tilted up with the head");
+    expect_near(p.centre, {0.0f, 1.6f + 0.5f * std::sin(up), -0.5f * std::cos(up)},
+                "tilted up with the head");
     expect_faces(p, {0.0f, 1.6f, 0.0f});
     // The panel's up is the head's up: it stays upright in view.
     const glm::vec3 panel_up = p.orientation * kUp, head_up = glm::angleAxis(up, glm::vec3(1, 0, 0)) * kUp;
@@ -177,7 +178,8 @@ TEST(UiPlacement, ScaleSizesThePanel) {
     const PanelPose p = place.update(head({0.0f, 1.6f, 0.0f}, 0.0f));
     EXPECT_NEAR(p.size.x, 1.5f * kPanelWidth, kEps);
     const glm::vec4 corner = p.world_from_panel() * glm::vec4(0.5f, 0.5f, 0.0f, 1.0f);
-    expect_near(glm::vec3(corner), p.centre + glm::vec3(p.size.x / 2, p.size.y / 2, 0.0f), "top-right corner");
+    expect_near(glm::vec3(corner), p.centre + glm::vec3(p.size.x / 2, p.size.y / 2, 0.0f),
+                "top-right corner");
 }
 
 }  // namespace

@@ -94,8 +94,10 @@ TEST_F(UiSettings, DefaultPathFollowsXdgConfigHome) {
     if (home && *home) {
         EXPECT_EQ(default_settings_path(), std::filesystem::path(home) / ".config/polyvox/settings.json");
     }
-    if (old) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
-    else ::unsetenv("XDG_CONFIG_HOME");
+    if (old)
+        ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+    else
+        ::unsetenv("XDG_CONFIG_HOME");
 }
 
 TEST_F(UiSettings, ApplyClampsAndLeavesOtherActionsAlone) {

@@ -48,7 +48,8 @@ TEST(Validator, ReportsASharedChildNamingBothParents) {
     s.nodes[1].child[4] = 5;  // a free node used as a child
     const ValidationReport r = validate(s);
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.to_string().find("node 5 is child 4 of node 1 (SVO 0) and is also on free list 0"), std::string::npos)
+    EXPECT_NE(r.to_string().find("node 5 is child 4 of node 1 (SVO 0) and is also on free list 0"),
+              std::string::npos)
         << r.to_string();
 }
 

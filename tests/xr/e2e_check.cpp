@@ -46,7 +46,8 @@ std::string pose_mismatch(const pv::input::Pose& want, const pv::input::Pose& go
     return "";
 }
 
-std::string hand_mismatch(const pv::input::HandInput& want, const pv::input::HandInput& got, const std::string& hand) {
+std::string hand_mismatch(const pv::input::HandInput& want, const pv::input::HandInput& got,
+                          const std::string& hand) {
     if (!got.grip_valid) return hand + " grip not valid";
     if (auto m = pose_mismatch(want.grip, got.grip, (hand + " grip").c_str()); !m.empty()) return m;
     if (std::fabs(want.trigger - got.trigger) > kValueTolerance)
@@ -63,7 +64,8 @@ std::string hand_mismatch(const pv::input::HandInput& want, const pv::input::Han
 
 // What differs between the scripted state and a logged frame: head, left and right judged apart, so
 // the nearest frame can be reported by how few parts differ.
-std::vector<std::string> frame_mismatches(const pv::input::InputFrame& want, const pv::input::InputFrame& got) {
+std::vector<std::string> frame_mismatches(const pv::input::InputFrame& want,
+                                          const pv::input::InputFrame& got) {
     if (!got.focused) return {"not focused"};
     std::vector<std::string> out;
     if (!got.head_valid)

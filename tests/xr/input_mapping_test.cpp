@@ -62,9 +62,10 @@ TEST(StrokeGate, TrackingLossPausesInsteadOfPainting) {
     pv::input::StrokeGate g;
     const std::vector<std::pair<bool, bool>> in = {{false, true}, {true, true}, {true, true}, {true, false},
                                                    {true, false}, {true, true}, {false, true}};
-    const std::vector<pv::input::StrokeEvent> want = {pv::input::StrokeEvent::kIdle,  pv::input::StrokeEvent::kBegin,  pv::input::StrokeEvent::kContinue,
-                                           pv::input::StrokeEvent::kPause, pv::input::StrokeEvent::kPaused, pv::input::StrokeEvent::kResume,
-                                           pv::input::StrokeEvent::kEnd};
+    const std::vector<pv::input::StrokeEvent> want = {
+        pv::input::StrokeEvent::kIdle,  pv::input::StrokeEvent::kBegin,  pv::input::StrokeEvent::kContinue,
+        pv::input::StrokeEvent::kPause, pv::input::StrokeEvent::kPaused, pv::input::StrokeEvent::kResume,
+        pv::input::StrokeEvent::kEnd};
     for (size_t i = 0; i < in.size(); ++i)
         EXPECT_EQ(g.update(in[i].first, in[i].second), want[i])
             << "step " << i << " got " << to_string(g.update(in[i].first, in[i].second));

@@ -11,11 +11,11 @@ namespace pv::cl {
 
 // Thrown for any failed OpenCL call; what() is the whole story for the log.
 class ClError : public std::runtime_error {
-  public:
+public:
     ClError(std::string message, cl_int code) : std::runtime_error(std::move(message)), code_(code) {}
     cl_int code() const { return code_; }
 
-  private:
+private:
     cl_int code_;
 };
 
@@ -27,15 +27,14 @@ std::string error_name(cl_int code);
 }  // namespace pv::cl
 
 // For calls that return a status code.
-#define PV_CHECK_CL(call)                                                   \
-    do {                                                                    \
-        const cl_int pv_cl_status_ = (call);                                \
-        if (pv_cl_status_ != CL_SUCCESS)                                    \
-            ::pv::cl::throw_cl_error(#call, pv_cl_status_, __FILE__, __LINE__); \
+#define PV_CHECK_CL(call)                                                                                    \
+    do {                                                                                                     \
+        const cl_int pv_cl_status_ = (call);                                                                 \
+        if (pv_cl_status_ != CL_SUCCESS) ::pv::cl::throw_cl_error(#call, pv_cl_status_, __FILE__, __LINE__); \
     } while (0)
 
 // For calls that report through an out-parameter: `x = clCreateBuffer(..., &err); PV_CHECK_CL_ERR(...)`.
-#define PV_CHECK_CL_ERR(what, status)                                         \
-    do {                                                                      \
+#define PV_CHECK_CL_ERR(what, status)                                                             \
+    do {                                                                                          \
         if ((status) != CL_SUCCESS) ::pv::cl::throw_cl_error(what, (status), __FILE__, __LINE__); \
     } while (0)

@@ -21,7 +21,7 @@ struct DeviceInfo {
     cl_ulong global_mem_bytes = 0;
     cl_ulong max_alloc_bytes = 0;
     size_t max_work_group_size = 0;
-    bool gl_sharing = false;  // cl_khr_gl_sharing, for the renderer's data path
+    bool gl_sharing = false;                     // cl_khr_gl_sharing, for the renderer's data path
     bool correctly_rounded_divide_sqrt = false;  // kernels then match the CPU reference bit for bit
 
     bool is_gpu() const { return (type & CL_DEVICE_TYPE_GPU) != 0; }

@@ -9,7 +9,7 @@ namespace pv::cl {
 
 template <typename T, cl_int (*Release)(T)>
 class Handle {
-  public:
+public:
     Handle() = default;
     explicit Handle(T raw) : raw_(raw) {}
     Handle(const Handle&) = delete;
@@ -32,7 +32,7 @@ class Handle {
         raw_ = nullptr;
     }
 
-  private:
+private:
     T raw_ = nullptr;
 };
 

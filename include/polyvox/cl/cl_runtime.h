@@ -9,15 +9,15 @@
 #include <string_view>
 
 #include "polyvox/cl/cl_check.h"
-#include "polyvox/core/build_error.h"
-#include "polyvox/core/data_root.h"
 #include "polyvox/cl/cl_device.h"
 #include "polyvox/cl/cl_handle.h"
+#include "polyvox/core/build_error.h"
+#include "polyvox/core/data_root.h"
 
 namespace pv::cl {
 
 class Runtime {
-  public:
+public:
     explicit Runtime(DeviceChoice choice);
     // Lists devices and chooses one (see choose_device); preference empty means the environment's.
     static Runtime create(std::string_view preference = {});
@@ -49,7 +49,7 @@ class Runtime {
     void copy(cl_mem from, size_t from_offset, cl_mem to, size_t to_offset, size_t bytes) const;
     void zero(cl_mem buffer, size_t offset, size_t bytes) const;
 
-  private:
+private:
     DeviceChoice choice_;
     Context context_;
     Queue queue_;

@@ -9,7 +9,7 @@
 namespace pv {
 
 class BuildError : public std::runtime_error {
-  public:
+public:
     BuildError(std::string file, std::string log, const std::string& message)
         : std::runtime_error(message), file_(std::move(file)), log_(std::move(log)) {}
     // The source file (or the name given to a source text) that failed.
@@ -17,7 +17,7 @@ class BuildError : public std::runtime_error {
     // The compiler's or linker's full log.
     const std::string& log() const { return log_; }
 
-  private:
+private:
     std::string file_;
     std::string log_;
 };

@@ -19,6 +19,8 @@ inline bool finite(const float* v, int n) {
 inline bool finite(glm::vec2 v) { return finite(&v.x, 2); }
 inline bool finite(glm::vec3 v) { return finite(&v.x, 3); }
 inline bool finite(glm::vec4 v) { return finite(&v.x, 4); }
-inline bool finite(const glm::quat& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+inline bool finite(const glm::quat& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
 
 }  // namespace pv

@@ -11,7 +11,7 @@
 namespace pv::gl {
 
 class EyeTarget {
-  public:
+public:
     EyeTarget();  // needs a current GL 4.5 context
     // Attaches `colour` and `depth` (0: a depth texture of this target's own, remade when the size
     // changes), checks that the framebuffer is complete, binds it and sets the viewport.
@@ -19,7 +19,7 @@ class EyeTarget {
     void bind(GLuint colour, GLuint depth, int width, int height);
     GLuint framebuffer() const { return fbo_.get(); }
 
-  private:
+private:
     GlFramebuffer fbo_;
     GlTexture own_depth_;
     int own_depth_width_ = 0, own_depth_height_ = 0;

@@ -26,8 +26,8 @@ std::string gl45_core_problem(const char* version_string, int version, bool core
 }  // namespace pv::gl
 
 // Runs a GL call, then checks glGetError and throws naming the call.
-#define PV_CHECK_GL(call)                                    \
-    do {                                                     \
-        call;                                                \
-        ::pv::gl::check_gl(#call, __FILE__, __LINE__);   \
+#define PV_CHECK_GL(call)                              \
+    do {                                               \
+        call;                                          \
+        ::pv::gl::check_gl(#call, __FILE__, __LINE__); \
     } while (0)

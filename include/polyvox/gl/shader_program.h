@@ -34,7 +34,7 @@ ShaderSource load_shader_file(const std::filesystem::path& file, const std::stri
 std::string c_header_defines(const std::string& header_text);
 
 struct ShaderStage {
-    GLenum type;           // GL_VERTEX_SHADER, ...
+    GLenum type;  // GL_VERTEX_SHADER, ...
     ShaderSource source;
 };
 

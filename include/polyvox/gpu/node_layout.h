@@ -47,10 +47,10 @@ typedef uint32_t pv_u32;
 #define PV_DEFAULT_DEPTH 10u
 
 /* Meta (byte 0) says how a node's attributes are to be read. See docs/voxel-format.md. */
-#define PV_META_EMPTY 0u   /* no material anywhere in the node's cube                    */
-#define PV_META_SOLID 1u   /* the whole cube is material of one colour (leaf or collapsed) */
-#define PV_META_MIXED 2u   /* some material: children hold the detail, attributes the summary */
-#define PV_META_FREE 255u  /* on a free list of the Heap Buffer; children 0/1 are list links */
+#define PV_META_EMPTY 0u  /* no material anywhere in the node's cube                    */
+#define PV_META_SOLID 1u  /* the whole cube is material of one colour (leaf or collapsed) */
+#define PV_META_MIXED 2u  /* some material: children hold the detail, attributes the summary */
+#define PV_META_FREE 255u /* on a free list of the Heap Buffer; children 0/1 are list links */
 
 /* Free-list links reuse two child slots of a free node. */
 #define PV_LINK_HEADWARD 0 /* child 0: toward the list's head (PV_NONE at the head) */

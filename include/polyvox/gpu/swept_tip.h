@@ -22,9 +22,9 @@
 
 /* pv_stroke_prepare results */
 #define PV_STROKE_OK 0
-#define PV_STROKE_NOT_FINITE 1      /* a NaN or infinite coordinate, extent, quaternion or weight */
-#define PV_STROKE_BAD_EXTENT 2      /* an extent <= 0 */
-#define PV_STROKE_BAD_QUATERNION 3  /* a quaternion too far from unit length (|q| outside 0.5..2) */
+#define PV_STROKE_NOT_FINITE 1     /* a NaN or infinite coordinate, extent, quaternion or weight */
+#define PV_STROKE_BAD_EXTENT 2     /* an extent <= 0 */
+#define PV_STROKE_BAD_QUATERNION 3 /* a quaternion too far from unit length (|q| outside 0.5..2) */
 #define PV_STROKE_BAD_SHAPE 4
 #define PV_STROKE_BAD_DEPTH 5
 
@@ -102,7 +102,8 @@ PV_INLINE int pv_swept_may_touch(const pv_stroke* s, float x0, float y0, float z
 
 /* Approximate signed distance from (x, y, z) to the swept tip's surface, in voxels (< 0 inside),
  * and the outward unit normal there. Returns 0 where the normal is undefined (on the tip's axis). */
-PV_INLINE int pv_swept_surface(const pv_stroke* s, float x, float y, float z, float* distance, float normal[3]) {
+PV_INLINE int pv_swept_surface(const pv_stroke* s, float x, float y, float z, float* distance,
+                               float normal[3]) {
     if (!(s->scale[3] > 0.0f)) { /* weight 0: no tip, so no surface */
         *distance = 1e30f;
         normal[0] = normal[1] = normal[2] = 0.0f;
@@ -183,7 +184,8 @@ PV_INLINE int pv_stroke_prepare(pv_stroke* s, int weight_scales_tip) {
             return PV_STROKE_NOT_FINITE;
     }
     if (!PV_ISFINITE(s->weight) || !PV_ISFINITE(s->speed)) return PV_STROKE_NOT_FINITE;
-    if (!(s->extent[0] > 0.0f) || !(s->extent[1] > 0.0f) || !(s->extent[2] > 0.0f)) return PV_STROKE_BAD_EXTENT;
+    if (!(s->extent[0] > 0.0f) || !(s->extent[1] > 0.0f) || !(s->extent[2] > 0.0f))
+        return PV_STROKE_BAD_EXTENT;
     if (s->shape != PV_TIP_ELLIPSOID && s->shape != PV_TIP_BOX) return PV_STROKE_BAD_SHAPE;
     if (s->depth < PV_MIN_DEPTH || s->depth > PV_MAX_DEPTH) return PV_STROKE_BAD_DEPTH;
     const float qq = s->orientation[0] * s->orientation[0] + s->orientation[1] * s->orientation[1] +
@@ -207,7 +209,8 @@ PV_INLINE int pv_stroke_prepare(pv_stroke* s, int weight_scales_tip) {
     for (int r = 0; r < 3; ++r) s->to_tip[r][3] = 0.0f;
     s->a[0] = s->a[1] = s->a[2] = s->a[3] = 0.0f;
     float d[3] = {s->p1[0] - s->p0[0], s->p1[1] - s->p0[1], s->p1[2] - s->p0[2]};
-    for (int r = 0; r < 3; ++r) s->ab[r] = s->to_tip[r][0] * d[0] + s->to_tip[r][1] * d[1] + s->to_tip[r][2] * d[2];
+    for (int r = 0; r < 3; ++r)
+        s->ab[r] = s->to_tip[r][0] * d[0] + s->to_tip[r][1] * d[1] + s->to_tip[r][2] * d[2];
     s->ab[3] = s->ab[0] * s->ab[0] + s->ab[1] * s->ab[1] + s->ab[2] * s->ab[2];
 
     for (int i = 0; i < 3; ++i) {

@@ -20,16 +20,16 @@ typedef struct pv_cube_ref {
 } pv_cube_ref;
 
 /* What a tool's descend function answers for a node (kept in one byte per frontier entry). */
-#define PV_SKIP 0     /* the stroke does not change this node's cube               */
-#define PV_APPLY 1    /* the tool's leaf function sets the whole cube's new state  */
-#define PV_DESCEND 2  /* go into the children the stroke may change                */
+#define PV_SKIP 0    /* the stroke does not change this node's cube               */
+#define PV_APPLY 1   /* the tool's leaf function sets the whole cube's new state  */
+#define PV_DESCEND 2 /* go into the children the stroke may change                */
 
 /* Executer counters, one buffer of PV_COUNTER_COUNT uints. */
-#define PV_COUNTER_NEXT_LEVEL 0 /* entries appended to the next level's list            */
-#define PV_COUNTER_APPLY 1      /* entries appended to the apply list                    */
-#define PV_COUNTER_STATUS PV_OPERATION_STATUS         /* PV_STATUS_* (journal.h)          */
-#define PV_COUNTER_JOURNAL PV_OPERATION_JOURNAL_COUNT /* journal entries reserved; past
-                                                         capacity = it overflowed          */
+#define PV_COUNTER_NEXT_LEVEL 0               /* entries appended to the next level's list */
+#define PV_COUNTER_APPLY 1                    /* entries appended to the apply list */
+#define PV_COUNTER_STATUS PV_OPERATION_STATUS /* PV_STATUS_* (journal.h) */
+/* Journal entries reserved; past the journal's capacity means it overflowed. */
+#define PV_COUNTER_JOURNAL PV_OPERATION_JOURNAL_COUNT
 #define PV_COUNTER_COUNT 4
 
 #ifndef __OPENCL_VERSION__

@@ -34,29 +34,29 @@ enum class PadDirection : uint8_t { kNone, kCentre, kUp, kDown, kLeft, kRight };
 const char* to_string(PadDirection direction);
 
 struct HandInput {
-    bool grip_valid = false;  // grip pose tracked this frame (position and orientation valid)
-    bool aim_valid = false;   // aim pose tracked this frame
-    Pose grip;                // T_world_grip: the palm, OpenXR's grip pose
-    Pose aim;                 // T_world_aim: the pointing ray along -z
-    float trigger = 0.0f;     // 0..1
+    bool grip_valid = false;   // grip pose tracked this frame (position and orientation valid)
+    bool aim_valid = false;    // aim pose tracked this frame
+    Pose grip;                 // T_world_grip: the palm, OpenXR's grip pose
+    Pose aim;                  // T_world_aim: the pointing ray along -z
+    float trigger = 0.0f;      // 0..1
     glm::vec2 trackpad{0.0f};  // -1..1, +x right, +y up (a thumbstick on controllers without a pad)
     bool trackpad_click = false;
     bool trackpad_touch = false;
     bool grip_click = false;  // squeeze
     bool menu_click = false;
-    bool active = false;      // the runtime reports the controller's actions as active
+    bool active = false;  // the runtime reports the controller's actions as active
 };
 
 enum class InputSource : uint8_t { kNone, kOpenXr, kDesktop, kScripted };
 const char* to_string(InputSource source);
 
 struct InputFrame {
-    uint64_t frame = 0;        // frames since the source started
-    int64_t time_ns = 0;       // predicted display time (OpenXR) or time since start (others)
+    uint64_t frame = 0;   // frames since the source started
+    int64_t time_ns = 0;  // predicted display time (OpenXR) or time since start (others)
     InputSource source = InputSource::kNone;
-    bool focused = false;      // input is live (OpenXR: session FOCUSED); false means ignore buttons
+    bool focused = false;  // input is live (OpenXR: session FOCUSED); false means ignore buttons
     bool head_valid = false;
-    Pose head;                 // T_world_head: between the eyes
+    Pose head;  // T_world_head: between the eyes
     std::array<HandInput, kHandCount> hands{};
 
     HandInput& hand(Hand h) { return hands[static_cast<int>(h)]; }

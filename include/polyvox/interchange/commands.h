@@ -18,10 +18,10 @@ namespace pv::interchange {
 // The artist's brush: which tool, and the tip it paints with.
 struct Brush {
     std::string tool = "add";
-    glm::vec3 extent{0.02f};         // full width, height, depth of the tip, metres
+    glm::vec3 extent{0.02f};  // full width, height, depth of the tip, metres
     uint32_t shape = PV_TIP_ELLIPSOID;
-    glm::vec4 colour{1.0f};          // linear 0..1 RGBA
-    glm::vec4 params{0.0f};          // tool parameters (docs/tools.md)
+    glm::vec4 colour{1.0f};  // linear 0..1 RGBA
+    glm::vec4 params{0.0f};  // tool parameters (docs/tools.md)
 };
 
 // One segment of a stroke: the tip swept from p0 to p1 with one orientation.
@@ -42,24 +42,36 @@ struct CreateLayer {
     float voxel_size = 0.005f;
     uint32_t depth = PV_DEFAULT_DEPTH;
 };
-struct DeleteLayer { LayerId layer; };
-struct SelectLayer { LayerId layer; };
+struct DeleteLayer {
+    LayerId layer;
+};
+struct SelectLayer {
+    LayerId layer;
+};
 struct TransformLayer {
     LayerId layer;
     glm::vec3 position{0.0f};
     glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};
     float voxel_size = 0.005f;
 };
-struct SetLayerVisible { LayerId layer; bool visible = true; };
-struct SetMirror { LayerId layer; std::optional<MirrorPlane> plane; };
-struct SetBrush { Brush brush; };
+struct SetLayerVisible {
+    LayerId layer;
+    bool visible = true;
+};
+struct SetMirror {
+    LayerId layer;
+    std::optional<MirrorPlane> plane;
+};
+struct SetBrush {
+    Brush brush;
+};
 struct Undo {};
 struct Redo {};
 
 // Only what the Engine runs. Saving, opening and exporting are the session's (session.h): they
 // read or write files around the Engine, and the Engine knows no files.
-using Command = std::variant<PaintSegment, CreateLayer, DeleteLayer, SelectLayer, TransformLayer, SetLayerVisible,
-                             SetMirror, SetBrush, Undo, Redo>;
+using Command = std::variant<PaintSegment, CreateLayer, DeleteLayer, SelectLayer, TransformLayer,
+                             SetLayerVisible, SetMirror, SetBrush, Undo, Redo>;
 
 // "paint segment (layer 1, add) ...": for logs and test failures.
 std::string describe(const Command& command);

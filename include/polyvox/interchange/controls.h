@@ -15,9 +15,9 @@
 #include <optional>
 #include <vector>
 
-#include "polyvox/interchange/commands.h"
 #include "polyvox/input/input_frame.h"
 #include "polyvox/input/input_mapping.h"
+#include "polyvox/interchange/commands.h"
 
 namespace pv::interchange {
 
@@ -36,9 +36,9 @@ float stroke_weight(const WeightResponse& response, float trigger);
 
 struct ControlSettings {
     input::Hand painting_hand = input::Hand::kRight;
-    WeightResponse weight;            // default: the trigger's value
-    float tip_offset = 0.06f;         // metres ahead of the aim pose along its -z
-    float max_segment_share = 0.5f;   // longest segment, as a share of the tip's smallest extent
+    WeightResponse weight;           // default: the trigger's value
+    float tip_offset = 0.06f;        // metres ahead of the aim pose along its -z
+    float max_segment_share = 0.5f;  // longest segment, as a share of the tip's smallest extent
 };
 
 // What the menu does with the painting hand this frame. While the laser points at the panel or

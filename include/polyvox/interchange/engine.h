@@ -33,7 +33,7 @@ struct CommandResult {
     uint32_t segments_applied = 0;  // a mirrored segment counts twice
     uint32_t growths = 0;
     uint32_t culls = 0;
-    double seconds = 0.0;           // wall time in the engine
+    double seconds = 0.0;  // wall time in the engine
 };
 
 struct EngineTotals {
@@ -44,7 +44,7 @@ struct EngineTotals {
 };
 
 class Engine {
-  public:
+public:
     Engine(cl::Runtime& runtime, const EngineDesc& desc = {});
 
     CommandResult run(const Command& command);
@@ -66,7 +66,7 @@ class Engine {
     MemoryManager& memory() { return memory_; }
     ToolExecuter& executer() { return executer_; }
 
-  private:
+private:
     CommandResult paint(const PaintSegment& segment);
     CommandResult undo();
     CommandResult redo();

@@ -24,14 +24,14 @@ class PaintingSession;
 
 struct FrameStart {
     input::InputFrame input;
-    float dt_s = 0.0f;    // since the previous frame (the autosave timer, the menu's animations)
-    bool render = true;   // false: no picture this frame (OpenXR shouldRender unset, views
-                          // untracked, a minimised window); the tick still runs
+    float dt_s = 0.0f;   // since the previous frame (the autosave timer, the menu's animations)
+    bool render = true;  // false: no picture this frame (OpenXR shouldRender unset, views
+                         // untracked, a minimised window); the tick still runs
 };
 
 // Where frames come from.
 class FrameSource {
-  public:
+public:
     virtual ~FrameSource() = default;
     // Waits for the next frame (OpenXR: xrWaitFrame and xrBeginFrame); nullopt when the source
     // has ended (the session is exiting or lost, the window closed, the timeline ran out).
@@ -40,7 +40,7 @@ class FrameSource {
 
 // Where frames go.
 class Presenter {
-  public:
+public:
     virtual ~Presenter() = default;
     virtual int eye_count() const = 0;
     // Binds eye `eye`'s target (framebuffer and viewport) and says how it sees the world.

@@ -52,7 +52,7 @@ size_t entry_bytes(const HistoryEntry& entry);
 inline constexpr size_t kDefaultHistoryBytes = size_t{256} << 20;
 
 class History {
-  public:
+public:
     explicit History(size_t max_bytes = kDefaultHistoryBytes) : max_bytes_(max_bytes) {}
 
     // Recording a stroke: begin, then each applied segment's journal, then end with the
@@ -80,7 +80,7 @@ class History {
     size_t max_bytes() const { return max_bytes_; }
     uint64_t dropped() const { return dropped_; }
 
-  private:
+private:
     struct OpenStroke {
         std::unordered_map<uint32_t, pv_node> first;  // earliest before-image of each written node
         std::vector<uint32_t> order;

@@ -14,20 +14,21 @@ namespace pv::interchange {
 
 struct FrameReport {
     size_t commands = 0;
-    size_t segments = 0;               // applied, mirrored ones counted twice
-    bool stroke_began = false;         // for a haptic pulse
-    std::vector<std::string> warnings; // for the artist: toasts
-    std::vector<std::string> errors;   // commands refused, with the reason
+    size_t segments = 0;                // applied, mirrored ones counted twice
+    bool stroke_began = false;          // for a haptic pulse
+    std::vector<std::string> warnings;  // for the artist: toasts
+    std::vector<std::string> errors;    // commands refused, with the reason
     double engine_ms = 0.0;
 };
 
 class MainLoop {
-  public:
+public:
     explicit MainLoop(Engine& engine, ControlSettings settings = {});
 
     // Runs the controls on this frame's input, then every command they (and `extra`, e.g. the
     // menu's actions) produced, in order.
-    FrameReport step(const input::InputFrame& input, const std::vector<Command>& extra = {}, MenuFocus menu = {});
+    FrameReport step(const input::InputFrame& input, const std::vector<Command>& extra = {},
+                     MenuFocus menu = {});
 
     // Where each hand's brush tip is now (for the preview), when tracked.
     std::optional<input::Pose> tip(input::Hand hand) const;
@@ -35,7 +36,7 @@ class MainLoop {
     void set_settings(const ControlSettings& s) { settings_ = s; }
     Engine& engine() { return engine_; }
 
-  private:
+private:
     ControlStep step_controls(const input::InputFrame& input, const ControlContext& context);
 
     Engine& engine_;

@@ -28,7 +28,7 @@ struct Mesh {
 };
 
 class MeshExportError : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 
@@ -45,8 +45,8 @@ Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer);
 std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden = false,
                                const std::function<void(size_t, size_t)>& progress = {});
 
-// The Assimp exporter id for a path's extension: .glb -> "glb2", .obj -> "obj", .ply -> "ply" (ASCII: Assimp 5.2 misreads its own binary PLY colours).
-// Throws MeshExportError for any other extension.
+// The Assimp exporter id for a path's extension: .glb -> "glb2", .obj -> "obj", .ply -> "ply" (ASCII:
+// Assimp 5.2 misreads its own binary PLY colours). Throws MeshExportError for any other extension.
 std::string mesh_format_for(const std::string& path);
 
 // Writes the meshes (one node each, a shared default material) to `path` in the format its

@@ -17,7 +17,7 @@
 namespace pv::interchange {
 
 class MeshImportError : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 
@@ -28,14 +28,14 @@ struct ImportOptions {
 };
 
 struct ImportedLayer {
-    SceneLayer layer;        // compacted, ready for a SceneData
-    uint64_t voxels = 0;     // filled leaf voxels
+    SceneLayer layer;     // compacted, ready for a SceneData
+    uint64_t voxels = 0;  // filled leaf voxels
     size_t triangles = 0;
 };
 
 // Triangles as three positions (metres, world) and three colours each.
-ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec4>& colours,
-                                 const ImportOptions& options);
+ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions,
+                                 const std::vector<glm::vec4>& colours, const ImportOptions& options);
 // Reads the file with Assimp (triangulated, every mesh of the scene with its node transforms).
 ImportedLayer voxelise_mesh_file(const std::string& path, const ImportOptions& options);
 

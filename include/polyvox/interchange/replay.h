@@ -15,14 +15,14 @@ namespace pv::interchange {
 
 // A script that cannot be read: names the file and where in it (a JSON pointer) it went wrong.
 class ReplayError : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 
 struct ReplayScript {
-    std::string name;                // the file, for messages
-    EngineDesc engine;               // from the optional "memory" object
-    std::vector<Command> commands;   // strokes already split into segments
+    std::string name;               // the file, for messages
+    EngineDesc engine;              // from the optional "memory" object
+    std::vector<Command> commands;  // strokes already split into segments
     uint32_t strokes = 0;
 };
 
@@ -31,7 +31,8 @@ ReplayScript parse_replay(const nlohmann::json& script, const std::string& name)
 
 // A polyline as the segments of one stroke: a dab at the first point (BEGIN), then each step
 // (MIDDLE, split to at most half the tip's smallest extent), the last one END.
-std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points, const PaintSegment& prototype);
+std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points,
+                                          const PaintSegment& prototype);
 
 struct ReplaySummary {
     uint32_t strokes = 0;

@@ -48,7 +48,7 @@ struct SceneData {
     std::vector<SceneLayer> layers;
     std::optional<LayerId> selected;
     Brush brush;
-    std::vector<glm::vec4> palette;    // recent colours, most recent first (linear RGBA)
+    std::vector<glm::vec4> palette;  // recent colours, most recent first (linear RGBA)
     uint64_t total_nodes() const;
 };
 
@@ -56,7 +56,7 @@ struct SceneData {
 
 // \brief A scene file that cannot be written or read: "scene.pvox: <what is wrong>".
 class SceneFileError : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 

@@ -30,6 +30,7 @@ SceneData open_scene_file(Engine& engine, const std::string& path);
 
 // The Voxel State snapshot open_scene_into writes, for a Data Buffer of `capacity` nodes (at
 // least scene.total_nodes()), `heap_sets` sets and `max_svos` slots; layer i takes slot i.
-VoxelStateSnapshot scene_snapshot(const SceneData& scene, uint32_t capacity, uint32_t heap_sets, uint32_t max_svos);
+VoxelStateSnapshot scene_snapshot(const SceneData& scene, uint32_t capacity, uint32_t heap_sets,
+                                  uint32_t max_svos);
 
 }  // namespace pv::interchange

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "polyvox/interchange/main_loop.h"
-#include "polyvox/yggdrasil/memory_report.h"
 #include "polyvox/render/renderer.h"
 #include "polyvox/ui/menu.h"
 #include "polyvox/ui/menu_panel.h"
 #include "polyvox/ui/placement.h"
+#include "polyvox/yggdrasil/memory_report.h"
 
 namespace pv::interchange {
 
@@ -30,7 +30,7 @@ struct PaintingSessionDesc {
 };
 
 class PaintingSession {
-  public:
+public:
     // Needs the GL context current.
     explicit PaintingSession(const PaintingSessionDesc& desc);
     ~PaintingSession();  // saves the recovery file
@@ -60,7 +60,7 @@ class PaintingSession {
     const ui::PanelPose& panel_pose() const { return panel_pose_; }
     input::Hand painting_hand() const { return settings_.dominant_hand; }
 
-  private:
+private:
     std::vector<Command> carry_out(const std::vector<ui::Action>& actions, const input::InputFrame& input);
     void save_to(const std::filesystem::path& path, const char* what);
     ui::MenuContext menu_context();

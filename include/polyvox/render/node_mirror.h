@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "polyvox/cl/cl_device.h"
 #include "polyvox/gl/gl_handle.h"
 #include "polyvox/voxel_state/voxel_state.h"
-#include "polyvox/cl/cl_device.h"
 
 namespace pv::render {
 

@@ -17,8 +17,8 @@ namespace pv::render {
 struct TraceResult {
     glm::vec3 colour{0.0f};  // premultiplied by alpha
     float alpha = 0.0f;
-    float t_hit = -1.0f;     // SVO voxels along the unit ray; -1 when nothing contributed
-    uint32_t visits = 0;     // nodes visited
+    float t_hit = -1.0f;  // SVO voxels along the unit ray; -1 when nothing contributed
+    uint32_t visits = 0;  // nodes visited
 };
 
 // One SVO along one ray (SVO coordinates, |dir| = 1), starting no nearer than t_start.
@@ -35,13 +35,13 @@ struct ReferenceImage {
     std::vector<uint32_t> visits;  // nodes visited, summed over the SVOs traced at the pixel
     uint64_t rays = 0;             // rays traced (one per SVO proxy fragment)
     uint64_t total_visits = 0;
-    uint64_t hit_rays = 0;         // rays that met material, and the nodes they visited
+    uint64_t hit_rays = 0;  // rays that met material, and the nodes they visited
     uint64_t hit_visits = 0;
 };
 
 // Renders the SVOs of `frame` (not the overlays) as the GPU does into a viewport of
 // view.width x view.height cleared to frame.background with depth 1.
-ReferenceImage render_reference(const VoxelStateSnapshot& snapshot, const VoxelState& state, const FrameDesc& frame,
-                                const View& view);
+ReferenceImage render_reference(const VoxelStateSnapshot& snapshot, const VoxelState& state,
+                                const FrameDesc& frame, const View& view);
 
 }  // namespace pv::render

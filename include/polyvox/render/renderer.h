@@ -18,8 +18,8 @@
 namespace pv::render {
 
 struct TraceCounters {
-    uint64_t rays = 0;    // fragments traced (one per SVO proxy fragment)
-    uint64_t visits = 0;  // nodes visited by them
+    uint64_t rays = 0;        // fragments traced (one per SVO proxy fragment)
+    uint64_t visits = 0;      // nodes visited by them
     uint64_t hit_rays = 0;    // of those, rays that met material
     uint64_t hit_visits = 0;  // nodes visited by the rays that met material
     double visits_per_ray() const { return rays ? double(visits) / double(rays) : 0.0; }
@@ -72,7 +72,8 @@ private:
     size_t proxy_capacity_ = 0;
     gl::GlVertexArray mesh_vao_;
     gl::GlBuffer mesh_vbo_;
-    GLint sphere_first_ = 0, sphere_count_ = 0, box_first_ = 0, box_count_ = 0, edges_first_ = 0, edges_count_ = 0;
+    GLint sphere_first_ = 0, sphere_count_ = 0, box_first_ = 0, box_count_ = 0, edges_first_ = 0,
+          edges_count_ = 0;
     gl::GlVertexArray empty_vao_;
     gl::GlBuffer counters_;
     bool counting_ = false;

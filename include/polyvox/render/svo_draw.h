@@ -15,15 +15,15 @@ namespace pv::render {
 struct SvoDraw {
     glm::mat4 clip_from_svo{1.0f};
     glm::mat4 view_from_svo{1.0f};
-    glm::vec3 eye_svo{0.0f};     // the eye in SVO coordinates
-    glm::vec4 near_svo{0.0f};    // the cap plane: dot(near_svo, (p, 1)) >= 0 in front of it
-    glm::vec3 light_svo{0.0f};   // unit direction toward the key light, SVO axes
-    glm::vec3 up_svo{0.0f};      // world up, SVO axes
-    float pixel_angle = 0.0f;    // cone spread per unit distance (radians per pixel)
-    float extent = 0.0f;         // 2^depth: the box is [0, extent)^3
-    float view_depth = 0.0f;     // distance of the box centre along the view axis, for sorting
+    glm::vec3 eye_svo{0.0f};    // the eye in SVO coordinates
+    glm::vec4 near_svo{0.0f};   // the cap plane: dot(near_svo, (p, 1)) >= 0 in front of it
+    glm::vec3 light_svo{0.0f};  // unit direction toward the key light, SVO axes
+    glm::vec3 up_svo{0.0f};     // world up, SVO axes
+    float pixel_angle = 0.0f;   // cone spread per unit distance (radians per pixel)
+    float extent = 0.0f;        // 2^depth: the box is [0, extent)^3
+    float view_depth = 0.0f;    // distance of the box centre along the view axis, for sorting
     uint32_t depth = 0;
-    uint32_t slot = PV_NONE;     // Head Buffer index
+    uint32_t slot = PV_NONE;  // Head Buffer index
 };
 
 // The near plane is moved this fraction of its distance forward for the cap, so that the GPU's

@@ -51,11 +51,11 @@ float pixel_angle(const View& view);
 
 struct FrameDesc {
     std::vector<SvoInstance> svos;
-    int selected = -1;                   // index into svos whose box outline is drawn; -1 none
-    std::vector<BrushPreview> brushes;   // one per controller
-    bool grid = true;                    // the floor grid at y = 0
+    int selected = -1;                  // index into svos whose box outline is drawn; -1 none
+    std::vector<BrushPreview> brushes;  // one per controller
+    bool grid = true;                   // the floor grid at y = 0
     glm::vec4 background{0.08f, 0.09f, 0.11f, 1.0f};
-    int output = 0;                      // PV_OUTPUT_SHADED or PV_OUTPUT_VISITS
+    int output = 0;  // PV_OUTPUT_SHADED or PV_OUTPUT_VISITS
 };
 
 }  // namespace pv::render

@@ -26,28 +26,56 @@ enum class WeightResponse : uint8_t {
 };
 
 struct Brush {
-    glm::vec3 extent{0.05f};     // full width, height, depth of the tip, metres
-    bool extent_locked = true;   // changing one of the three scales all three
+    glm::vec3 extent{0.05f};    // full width, height, depth of the tip, metres
+    bool extent_locked = true;  // changing one of the three scales all three
     TipShape shape = TipShape::kEllipsoid;
     WeightResponse response = WeightResponse::kLinear;
-    float weight = 1.0f;         // 0..1, the stroke weight at full trigger
+    float weight = 1.0f;                          // 0..1, the stroke weight at full trigger
     glm::vec4 colour{0.90f, 0.55f, 0.20f, 1.0f};  // linear RGBA 0..1
 };
 
 namespace action {
-struct SetTool { std::string name; };          // a tool of kernels/tools by name
-struct SetBrush { Brush brush; };               // the whole brush after one change
-struct NewLayer { float voxel_size; int depth; };
-struct SelectLayer { LayerId layer; };
-struct DeleteLayer { LayerId layer; };
-struct SetLayerVisible { LayerId layer; bool visible; };
-struct SetLayerVoxelSize { LayerId layer; float voxel_size; };  // metres per leaf voxel
-struct SetLayerDepth { LayerId layer; int depth; };             // only when MenuContext::backends.layer_depth
-struct SetRotationLock { bool on; };            // ui::apply() handles it
-struct MovePanel {};                            // start the move mode: Placement::begin_move()
-struct SetDominantHand { input::Hand hand; };      // ui::apply() handles it
-struct SetPanelDistance { float metres; };      // ui::apply() handles it
-struct SetPanelScale { float scale; };          // ui::apply() handles it
+struct SetTool {
+    std::string name;
+};  // a tool of kernels/tools by name
+struct SetBrush {
+    Brush brush;
+};  // the whole brush after one change
+struct NewLayer {
+    float voxel_size;
+    int depth;
+};
+struct SelectLayer {
+    LayerId layer;
+};
+struct DeleteLayer {
+    LayerId layer;
+};
+struct SetLayerVisible {
+    LayerId layer;
+    bool visible;
+};
+struct SetLayerVoxelSize {
+    LayerId layer;
+    float voxel_size;
+};  // metres per leaf voxel
+struct SetLayerDepth {
+    LayerId layer;
+    int depth;
+};  // only when MenuContext::backends.layer_depth
+struct SetRotationLock {
+    bool on;
+};                    // ui::apply() handles it
+struct MovePanel {};  // start the move mode: Placement::begin_move()
+struct SetDominantHand {
+    input::Hand hand;
+};  // ui::apply() handles it
+struct SetPanelDistance {
+    float metres;
+};  // ui::apply() handles it
+struct SetPanelScale {
+    float scale;
+};  // ui::apply() handles it
 struct Undo {};
 struct Redo {};
 struct Save {};

@@ -18,9 +18,9 @@
 
 #include <glm/glm.hpp>
 
+#include "polyvox/input/input_frame.h"
 #include "polyvox/ui/action.h"
 #include "polyvox/ui/settings.h"
-#include "polyvox/input/input_frame.h"
 
 namespace pv::ui {
 
@@ -68,7 +68,19 @@ struct MenuContext {
 
 enum class MenuState : uint8_t { kInactive, kActive };
 
-enum class Page : uint8_t { kInactive, kTop, kTools, kBrush, kColour, kLayers, kLayer, kEdit, kFile, kMemory, kSettings };
+enum class Page : uint8_t {
+    kInactive,
+    kTop,
+    kTools,
+    kBrush,
+    kColour,
+    kLayers,
+    kLayer,
+    kEdit,
+    kFile,
+    kMemory,
+    kSettings
+};
 const char* to_string(Page page);
 
 // What a row is. Every row takes the focus (so disabled rows and warnings can be read).
@@ -86,14 +98,43 @@ enum class ElementKind : uint8_t {
 
 // What a row controls; `arg` says which tool, layer or recent colour.
 enum class Control : uint8_t {
-    kNone, kBack, kOpenPage, kOpenMenu, kRotationLock, kMovePanel,
-    kTool, kBrushWidth, kBrushHeight, kBrushDepth, kBrushLock, kBrushShape, kBrushResponse, kBrushWeight,
-    kHue, kSaturation, kValue, kRecentColour,
-    kNewLayerVoxelSize, kNewLayerDepth, kNewLayer, kLayer, kLayerSelect, kLayerVisible, kLayerVoxelSize,
-    kLayerDepth, kLayerDelete,
-    kUndo, kRedo, kSave, kOpen, kExport,
-    kMemoryBar, kMemoryLine,
-    kDominantHand, kPanelDistance, kPanelScale,
+    kNone,
+    kBack,
+    kOpenPage,
+    kOpenMenu,
+    kRotationLock,
+    kMovePanel,
+    kTool,
+    kBrushWidth,
+    kBrushHeight,
+    kBrushDepth,
+    kBrushLock,
+    kBrushShape,
+    kBrushResponse,
+    kBrushWeight,
+    kHue,
+    kSaturation,
+    kValue,
+    kRecentColour,
+    kNewLayerVoxelSize,
+    kNewLayerDepth,
+    kNewLayer,
+    kLayer,
+    kLayerSelect,
+    kLayerVisible,
+    kLayerVoxelSize,
+    kLayerDepth,
+    kLayerDelete,
+    kUndo,
+    kRedo,
+    kSave,
+    kOpen,
+    kExport,
+    kMemoryBar,
+    kMemoryLine,
+    kDominantHand,
+    kPanelDistance,
+    kPanelScale,
 };
 
 struct Element {
@@ -103,17 +144,17 @@ struct Element {
     std::string key;    // stable path for tests and logs: "top/brush", "brush/width", "tools/add"
     std::string label;  // what is drawn
     bool enabled = true;
-    std::string note;   // why it is disabled (always set when !enabled), or a hint
-    Page target = Page::kTop;  // kPage
-    bool on = false;           // kToggle
+    std::string note;                  // why it is disabled (always set when !enabled), or a hint
+    Page target = Page::kTop;          // kPage
+    bool on = false;                   // kToggle
     std::vector<std::string> options;  // kChoice
     int choice = 0;
     float value = 0.0f, min = 0.0f, max = 1.0f, step = 0.1f;  // kSlider
-    bool log_steps = false;    // kSlider: a step multiplies by `step`
-    bool integer = false;      // kSlider: whole numbers
+    bool log_steps = false;                                   // kSlider: a step multiplies by `step`
+    bool integer = false;                                     // kSlider: whole numbers
     const char* format = "%.3f";
-    glm::vec4 colour{0.0f};    // kSwatch
-    float fraction = 0.0f;     // kBar
+    glm::vec4 colour{0.0f};  // kSwatch
+    float fraction = 0.0f;   // kBar
 };
 
 enum class NavEvent : uint8_t { kUp, kDown, kLeft, kRight, kPress };
@@ -144,7 +185,7 @@ public:
     std::optional<LayerId> page_layer() const;  // the layer a kLayer page is about
     std::vector<Page> path() const;             // top page first; empty when inactive
     const std::vector<Element>& elements() const { return elements_; }
-    int focus() const;                          // index into elements()
+    int focus() const;  // index into elements()
     const Element& focused() const { return elements_[size_t(focus())]; }
     std::string title() const;
 

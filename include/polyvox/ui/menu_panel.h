@@ -17,8 +17,8 @@
 #include <memory>
 #include <vector>
 
-#include "polyvox/gl/gl_handle.h"
 #include "polyvox/gl/eye_view.h"
+#include "polyvox/gl/gl_handle.h"
 #include "polyvox/ui/menu.h"
 #include "polyvox/ui/placement.h"
 
@@ -53,7 +53,8 @@ public:
 
     // Desktop mode: draws the menu into the bound framebuffer (width x height pixels, the mouse in
     // its pixels, y down) in a panel-sized window at the top-left.
-    std::vector<Action> render_on_screen(Menu& menu, const PointerInput& mouse, int width, int height, float dt_s);
+    std::vector<Action> render_on_screen(Menu& menu, const PointerInput& mouse, int width, int height,
+                                         float dt_s);
 
     GLuint texture() const { return colour_.get(); }
     int width() const { return width_; }
@@ -65,7 +66,8 @@ public:
     std::vector<uint8_t> read_texture() const;
 
 private:
-    std::vector<Action> build(Menu& menu, const PointerInput& pointer, int display_w, int display_h, float dt_s);
+    std::vector<Action> build(Menu& menu, const PointerInput& pointer, int display_w, int display_h,
+                              float dt_s);
 
     int width_, height_;
     ImGuiContext* imgui_ = nullptr;

@@ -15,18 +15,18 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "polyvox/ui/settings.h"
 #include "polyvox/input/input_frame.h"
+#include "polyvox/ui/settings.h"
 
 namespace pv::ui {
 
-inline constexpr float kPanelWidth = 0.32f;  // metres at scale 1
+inline constexpr float kPanelWidth = 0.32f;                     // metres at scale 1
 inline constexpr int kPanelPixelsX = 512, kPanelPixelsY = 640;  // the panel texture
 
 struct PanelPose {
     glm::vec3 centre{0.0f};
-    glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  // panel axes -> world
-    glm::vec2 size{kPanelWidth, kPanelWidth * kPanelPixelsY / kPanelPixelsX};  // metres
+    glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};                            // panel axes -> world
+    glm::vec2 size{kPanelWidth, kPanelWidth* kPanelPixelsY / kPanelPixelsX};  // metres
     glm::mat4 world_from_panel() const;  // scaled: maps [-0.5, 0.5]^2 onto the panel
 };
 
@@ -90,7 +90,7 @@ struct PointerInput {
     bool hovering = false;  // over the panel: the trigger belongs to the menu, not to painting
     glm::vec2 pixel{0.0f};  // x right, y down from the top-left
     bool down = false;
-    float wheel = 0.0f;     // scroll steps, + up
+    float wheel = 0.0f;  // scroll steps, + up
 };
 
 // The laser pointer of one hand: its aim ray against the panel, the trigger as the button.

@@ -7,8 +7,8 @@
 
 #include <glm/glm.hpp>
 
-#include "polyvox/ui/action.h"
 #include "polyvox/input/input_frame.h"
+#include "polyvox/ui/action.h"
 
 namespace pv::ui {
 
@@ -23,7 +23,7 @@ struct PanelSettings {
     // own frame), x right, y up, -z forward; times `distance` metres.
     glm::vec3 direction = glm::normalize(glm::vec3(-0.35f, -0.25f, -1.0f));
     float distance = 0.6f;
-    float scale = 1.0f;          // 1: the panel is kPanelWidth metres wide (placement.h)
+    float scale = 1.0f;  // 1: the panel is kPanelWidth metres wide (placement.h)
 
     friend bool operator==(const PanelSettings&, const PanelSettings&) = default;
 };

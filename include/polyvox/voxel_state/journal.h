@@ -27,7 +27,7 @@ void undo_on_host(VoxelStateSnapshot& after, const JournalRecord& record);
 inline constexpr uint32_t kDefaultJournalEntries = 1u << 16;  // 3.3 MB; grows on demand
 
 class Journal {
-  public:
+public:
     explicit Journal(VoxelState& state, uint32_t capacity_entries = kDefaultJournalEntries);
 
     cl_mem entries() const { return entries_.get(); }
@@ -43,7 +43,7 @@ class Journal {
     void mark_changed(uint32_t count);
     JournalRecord download(uint32_t count) const;
 
-  private:
+private:
     VoxelState& state_;
     uint32_t capacity_ = 0;
     cl::Buffer entries_;

@@ -18,7 +18,7 @@ struct ValidationReport {
     uint64_t used_nodes = 0;              // reachable from a head
     uint64_t free_nodes = 0;              // on a free list
     bool ok() const { return violations.empty(); }
-    std::string to_string() const;        // all violations, one a line
+    std::string to_string() const;  // all violations, one a line
 };
 
 inline constexpr size_t kMaxViolations = 64;

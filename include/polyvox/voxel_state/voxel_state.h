@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "polyvox/cl/cl_runtime.h"
 #include "polyvox/gpu/node_layout.h"
 #include "polyvox/voxel_state/node_range.h"
-#include "polyvox/cl/cl_runtime.h"
 
 namespace pv {
 
@@ -43,12 +43,12 @@ struct VoxelStateSnapshot {
 };
 
 class OutOfNodes : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 
 class VoxelState {
-  public:
+public:
     VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc = {});
 
     uint32_t capacity() const { return capacity_; }
@@ -102,7 +102,7 @@ class VoxelState {
     // Overwrites all three buffers; the snapshot must have this state's sizes.
     void restore(const VoxelStateSnapshot& snapshot);
 
-  private:
+private:
     void check_slot(SvoId svo, const char* what) const;
 
     cl::Runtime& runtime_;

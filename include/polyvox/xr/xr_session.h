@@ -52,7 +52,7 @@ struct EyeImage {
     int64_t colour_format = 0;    // GL internal format of colour_texture
     int64_t depth_format = 0;
     int width = 0, height = 0;
-    input::Pose pose;                   // T_world_eye
+    input::Pose pose;            // T_world_eye
     glm::mat4 view{1.0f};        // T_eye_world
     glm::mat4 projection{1.0f};  // GL clip from eye (near, far as in the desc)
 };

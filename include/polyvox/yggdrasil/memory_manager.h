@@ -51,7 +51,7 @@ struct CullResult {
 };
 
 class MemoryManager {
-  public:
+public:
     explicit MemoryManager(VoxelState& state);
     const VoxelState& state() const { return state_; }
 
@@ -75,8 +75,9 @@ class MemoryManager {
     // painting loses resolution, not shape. Refused at PV_MIN_DEPTH.
     CullResult cull(SvoId svo, const MemoryPolicy& policy);
 
-  private:
-    void run_passes(uint32_t passes, uint32_t walk_links, cl_mem journal, uint32_t journal_capacity, cl_mem counters);
+private:
+    void run_passes(uint32_t passes, uint32_t walk_links, cl_mem journal, uint32_t journal_capacity,
+                    cl_mem counters);
 
     VoxelState& state_;
     cl::Kernel balance_;

@@ -62,7 +62,7 @@ struct ReferenceStats {
 };
 
 class ReferenceSvo {
-  public:
+public:
     // depth: PV_MIN_DEPTH..PV_MAX_DEPTH, else std::invalid_argument.
     explicit ReferenceSvo(uint32_t depth);
 
@@ -86,7 +86,7 @@ class ReferenceSvo {
     void erase(uint32_t i, uint32_t j, uint32_t k);
     void clear() { voxels_.clear(); }
 
-  private:
+private:
     void check_key(uint32_t i, uint32_t j, uint32_t k) const;
 
     uint32_t depth_;

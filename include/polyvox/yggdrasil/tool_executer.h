@@ -23,13 +23,13 @@ namespace pv {
 // A stroke the executer refuses (NaN, zero extent, bad quaternion, unknown tool, ...). Nothing
 // in the Voxel State changed.
 class StrokeError : public std::invalid_argument {
-  public:
+public:
     using std::invalid_argument::invalid_argument;
 };
 
 // A tool file that does not build: names the file, the line and the compiler's message.
 class ToolBuildError : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 
@@ -56,14 +56,14 @@ const char* to_string(SegmentStatus status);
 // What one segment did, for the Interchange, benchmarks and the log.
 struct StrokeStats {
     SegmentStatus status = SegmentStatus::kUnchanged;
-    bool changed = false;              // status == kApplied
-    uint32_t levels = 0;               // levels descended
-    uint64_t frontier_nodes = 0;       // nodes visited over all levels
-    uint64_t applied = 0;              // nodes whose new state the tool's leaf function set
-    uint32_t journal_entries = 0;      // nodes saved by the segment's journal
-    uint32_t attempts = 0;             // runs of the segment (a full journal grows and reruns it)
+    bool changed = false;                  // status == kApplied
+    uint32_t levels = 0;                   // levels descended
+    uint64_t frontier_nodes = 0;           // nodes visited over all levels
+    uint64_t applied = 0;                  // nodes whose new state the tool's leaf function set
+    uint32_t journal_entries = 0;          // nodes saved by the segment's journal
+    uint32_t attempts = 0;                 // runs of the segment (a full journal grows and reruns it)
     uint32_t estimated_nodes_per_set = 0;  // the conservative need checked before the segment
-    bool balanced_first = false;       // the estimate asked for balancing before the segment
+    bool balanced_first = false;           // the estimate asked for balancing before the segment
 };
 
 // A conservative bound on the nodes one work item (heap set) may allocate for this prepared
@@ -80,7 +80,7 @@ struct ExecuterOptions {
 };
 
 class ToolExecuter {
-  public:
+public:
     explicit ToolExecuter(VoxelState& state, ExecuterOptions options = {});
     ~ToolExecuter();
 
@@ -99,7 +99,7 @@ class ToolExecuter {
     // The journal of the last applied segment, for undo.
     JournalRecord last_journal() const;
 
-  private:
+private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
