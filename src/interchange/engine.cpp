@@ -1,5 +1,7 @@
 #include "polyvox/interchange/engine.h"
 
+#include "polyvox/interchange/layer_stroke.h"
+
 #include "polyvox/core/finite.h"
 
 #include <algorithm>
@@ -20,27 +22,6 @@ CommandResult failed(std::string why) {
 }
 
 }  // namespace
-
-pv_stroke layer_stroke(const Layer& layer, const PaintSegment& segment) {
-    pv_stroke s{};
-    const glm::vec3 a = layer_from_world(layer, segment.p0), b = layer_from_world(layer, segment.p1);
-    const glm::vec3 extent = segment.brush.extent / layer.voxel_size;
-    const glm::quat q = layer_from_world(layer, segment.orientation);
-    for (int k = 0; k < 3; ++k) {
-        s.p0[k] = a[k];
-        s.p1[k] = b[k];
-        s.extent[k] = extent[k];
-        s.colour[k] = segment.brush.colour[k];
-    }
-    s.colour[3] = segment.brush.colour[3];
-    s.orientation[0] = q.w, s.orientation[1] = q.x, s.orientation[2] = q.y, s.orientation[3] = q.z;
-    for (int k = 0; k < 4; ++k) s.params[k] = segment.brush.params[k];
-    s.weight = segment.weight;
-    s.speed = segment.speed / layer.voxel_size;
-    s.phase = segment.phase;
-    s.shape = segment.brush.shape;
-    return s;
-}
 
 Engine::Engine(cl::Runtime& runtime, const EngineDesc& desc)
     : state_(runtime, desc.voxel_state),
@@ -149,19 +130,7 @@ CommandResult Engine::paint(const PaintSegment& segment) {
         return failed(
             "paint: the segment has a NaN or infinite position, orientation or weight (a lost pose?)");
     CommandResult result;
-    std::vector<pv_stroke> strokes{layer_stroke(*layer, segment)};
-    if (layer->mirror) {
-        PaintSegment mirrored = segment;
-        // Reflect in the layer's frame: world -> layer, reflect, back.
-        const auto reflect_world = [&](glm::vec3 p) {
-            return world_from_layer(*layer, reflect(*layer->mirror, layer_from_world(*layer, p)));
-        };
-        mirrored.p0 = reflect_world(segment.p0);
-        mirrored.p1 = reflect_world(segment.p1);
-        mirrored.orientation = glm::normalize(
-            layer->orientation * reflect(*layer->mirror, layer_from_world(*layer, segment.orientation)));
-        strokes.push_back(layer_stroke(*layer, mirrored));
-    }
+    std::vector<pv_stroke> strokes = layer_strokes(*layer, segment);
     if (segment.phase == PV_PHASE_BEGIN || !history_.stroke_open()) {
         finish_stroke();
         history_.begin_stroke();

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "polyvox/interchange/layer_stroke.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "polyvox/yggdrasil/reference_tools.h"

@@ -90,7 +90,4 @@ private:
     std::optional<LayerId> last_moved_;  // consecutive moves of one layer (a grab) are one entry
 };
 
-// The segment in the layer's leaf-voxel coordinates, as the Tool Executer takes it.
-pv_stroke layer_stroke(const Layer& layer, const PaintSegment& segment);
-
 }  // namespace pv::interchange
