@@ -120,10 +120,18 @@ void PaintingSession::save_to(const std::filesystem::path& path, const char* wha
     (void)what;
 }
 
-void PaintingSession::save_recovery() {
+bool PaintingSession::save_recovery() {
+    since_autosave_s_ = 0.0;
+    if (!dirty_) return false;
     save_to(recovery_path(), "recovery");
     dirty_ = false;
-    since_autosave_s_ = 0.0;
+    return true;
+}
+
+bool PaintingSession::ask_to_quit() {
+    // TODO(issue 14): ask when there are unsaved changes.
+    quit_confirmed_ = true;
+    return true;
 }
 
 ui::MenuContext PaintingSession::menu_context() {

@@ -41,7 +41,17 @@ public:
     std::filesystem::path export_path() const { return documents_ / "painting.glb"; }
     // Whether a recovery file newer than the last save is waiting (say so at start).
     bool recovery_newer_than_save() const;
-    void save_recovery();
+    // Writes the recovery file now (atomically) if the painting changed since the last save or
+    // autosave; returns whether it wrote. Throws on a write error.
+    bool save_recovery();
+    // Whether the painting has changes that no save or autosave holds.
+    bool dirty() const { return dirty_; }
+
+    // The artist asked to quit (Esc, the window's close button, the runtime's exit request).
+    // True when it may quit now (nothing unsaved); otherwise the menu asks (save and quit /
+    // quit without saving / cancel) and quit_confirmed() turns true once they choose to quit.
+    bool ask_to_quit();
+    bool quit_confirmed() const { return quit_confirmed_; }
 
     // One frame: the menu's trackpad navigation and laser, then strokes and grabs, then the
     // commands on the engine (the memory flag loop inside), warnings as toasts.
@@ -86,6 +96,7 @@ private:
     double autosave_s_ = 0.0;
     double since_autosave_s_ = 0.0;
     bool dirty_ = false;  // painted since the last save or autosave
+    bool quit_confirmed_ = false;
 };
 
 }  // namespace pv::interchange
