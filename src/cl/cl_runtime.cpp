@@ -102,8 +102,15 @@ void Runtime::run(cl_kernel kernel, size_t global_size, const char* name) const 
     // driver pick one per global size would recompile on almost every launch.
     const size_t local = std::min<size_t>(kWorkGroupSize, choice_.device.max_work_group_size);
     const size_t global = (global_size + local - 1) / local * local;
-    const cl_int status =
-        clEnqueueNDRangeKernel(queue_.get(), kernel, 1, nullptr, &global, &local, 0, nullptr, nullptr);
+    cl_int status = CL_SUCCESS;
+    if (inject_count_ > 0 && (inject_kernels_ == ",," ||
+                              inject_kernels_.find("," + std::string(name) + ",") != std::string::npos)) {
+        --inject_count_;
+        status = inject_code_;
+    } else {
+        status =
+            clEnqueueNDRangeKernel(queue_.get(), kernel, 1, nullptr, &global, &local, 0, nullptr, nullptr);
+    }
     if (status != CL_SUCCESS)
         throw_cl_error((std::string("clEnqueueNDRangeKernel(") + name + ")").c_str(), status, __FILE__,
                        __LINE__);

@@ -10,6 +10,7 @@
 
 #include "polyvox/core/overloaded.h"
 #include "polyvox/voxel_state/free_lists.h"
+#include "polyvox/voxel_state/validator.h"
 
 namespace pv::interchange {
 namespace {
@@ -30,9 +31,38 @@ Engine::Engine(cl::Runtime& runtime, const EngineDesc& desc)
       policy_(desc.memory),
       history_(desc.history_bytes) {}
 
-void Engine::finish_stroke() {
-    if (!history_.stroke_open()) return;
-    history_.end_stroke(state_.read_nodes(history_.touched()));
+std::optional<std::string> Engine::finish_stroke() {
+    if (!history_.stroke_open()) return std::nullopt;
+    const bool changed = history_.end_stroke(state_.read_nodes(history_.touched()));
+    const std::optional<LayerId> layer = stroke_layer_;
+    stroke_layer_.reset();
+    if (changed || !layer) return std::nullopt;
+    const Layer* l = find(*layer);
+    return "the stroke changed no voxel of layer " + (l ? "\"" + l->name + "\"" : to_string(*layer)) +
+           " (was it outside the layer, or a tool that had nothing to act on?)";
+}
+
+std::optional<std::string> Engine::grow_if_low() {
+    const MemoryReport before = memory_.report();
+    if (before.level == MemoryLevel::kOk) return std::nullopt;
+    const GrowResult grown = memory_.grow(policy_);
+    if (grown.grown) {
+        const MemoryReport after = memory_.report();
+        return "memory was " + std::string(to_string(before.level)) + ": the painting's buffer grew from " +
+               std::to_string(before.capacity_bytes >> 20) + " to " +
+               std::to_string(after.capacity_bytes >> 20) + " MiB";
+    }
+    return "memory is " + std::string(to_string(before.level)) + " and the buffer cannot grow (" +
+           grown.reason +
+           "): a large stroke may halve a layer's resolution and clear the undo history; save your work";
+}
+
+std::optional<std::string> Engine::end_stroke() {
+    try {
+        return finish_stroke();
+    } catch (const std::exception& e) {
+        return std::string("the stroke's undo record was lost: ") + e.what();
+    }
 }
 
 void Engine::record_layer_change(const Layer& before, const Layer& after) {
@@ -123,17 +153,24 @@ void Engine::replace_layers(std::vector<Layer> layers, std::optional<LayerId> se
 }
 
 CommandResult Engine::paint(const PaintSegment& segment) {
+    if (damaged())
+        return failed("paint: painting is stopped because the painting may be damaged (" + damage_ +
+                      "); save it under a new name and restart PolyVox");
     Layer* layer = find(segment.layer);
     if (!layer) return failed("paint: there is no layer " + to_string(segment.layer));
     if (!finite(segment.p0) || !finite(segment.p1) || !finite(segment.orientation) ||
         !std::isfinite(segment.weight))
         return failed(
             "paint: the segment has a NaN or infinite position, orientation or weight (a lost pose?)");
+    if (std::abs(glm::length(segment.orientation) - 1.0f) > kMaxQuaternionNormError)
+        return failed("paint: the segment's orientation is not a unit quaternion (length " +
+                      std::to_string(glm::length(segment.orientation)) + ")");
     CommandResult result;
     std::vector<pv_stroke> strokes = layer_strokes(*layer, segment);
-    if (segment.phase == PV_PHASE_BEGIN || !history_.stroke_open()) {
-        finish_stroke();
+    if (segment.phase == PV_PHASE_BEGIN || !history_.stroke_open() || stroke_layer_ != segment.layer) {
+        if (const auto w = finish_stroke()) result.warnings.push_back(*w);
         history_.begin_stroke();
+        stroke_layer_ = segment.layer;
     }
     for (pv_stroke& s : strokes) {
         PaintResult r;
@@ -171,15 +208,48 @@ CommandResult Engine::paint(const PaintSegment& segment) {
             result.warnings.push_back("the undo history was cleared: memory ran out and detail was culled");
         }
     }
-    if (segment.phase == PV_PHASE_END) finish_stroke();
+    if (segment.phase == PV_PHASE_END)
+        if (const auto w = finish_stroke()) result.warnings.push_back(*w);
     return result;
 }
 
 CommandResult Engine::run(const Command& command) {
     const auto start = std::chrono::steady_clock::now();
     ++totals_.commands;
+    try {
+        CommandResult result = run_checked(command);
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (std::holds_alternative<PaintSegment>(command)) {
+            totals_.segments += result.segments_applied;
+            totals_.segment_seconds += result.seconds;
+        }
+        return result;
+    } catch (const VoxelStateDamaged& e) {
+        // Check the buffers, and refuse to paint on: a half-applied segment must not be built on.
+        std::string check;
+        try {
+            const ValidationReport report = validate(state_.snapshot());
+            check = report.ok() ? "the validator found no fault"
+                                : "the validator says: " + report.violations.front();
+        } catch (const std::exception& v) {
+            check = std::string("the validator could not run: ") + v.what();
+        }
+        damage_ = std::string(e.what()) + "; " + check;
+        CommandResult r = failed(describe(command) + ": " + damage_);
+        r.damaged = true;
+        return r;
+    } catch (const std::exception& e) {
+        // A device error (rolled back), an allocation failure, anything else: the command failed,
+        // the session goes on.
+        stroke_layer_.reset();
+        return failed(describe(command) + ": " + e.what());
+    }
+}
+
+CommandResult Engine::run_checked(const Command& command) {
     const bool is_paint = std::holds_alternative<PaintSegment>(command);
-    if (!is_paint) finish_stroke();
+    std::optional<std::string> ended;
+    if (!is_paint) ended = finish_stroke();
     const TransformLayer* move = std::get_if<TransformLayer>(&command);
     if (!move || last_moved_ != move->layer) last_moved_.reset();
     CommandResult result = std::visit(
@@ -277,11 +347,7 @@ CommandResult Engine::run(const Command& command) {
             // Files belong to the application (polyvox_scene sits above the Engine: scene_io.h).
         },
         command);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (std::holds_alternative<PaintSegment>(command)) {
-        totals_.segments += result.segments_applied;
-        totals_.segment_seconds += result.seconds;
-    }
+    if (ended) result.warnings.insert(result.warnings.begin(), *ended);
     return result;
 }
 

@@ -1,5 +1,7 @@
 #include "polyvox/interchange/history.h"
 
+#include <cstring>
+
 namespace pv::interchange {
 
 size_t entry_bytes(const HistoryEntry& entry) {
@@ -23,18 +25,23 @@ void History::add_segment(const JournalRecord& journal) {
 
 std::vector<uint32_t> History::touched() const { return open_ ? open_->order : std::vector<uint32_t>{}; }
 
-void History::end_stroke(const std::vector<pv_node>& after_images) {
-    if (!open_) return;
+bool History::end_stroke(const std::vector<pv_node>& after_images) {
+    if (!open_) return false;
     StrokeRecord record;
+    bool changed = false;
     for (size_t i = 0; i < open_->order.size(); ++i) {
         const uint32_t n = open_->order[i];
         const pv_node& before = open_->first.at(n);
+        // Descent writes nodes that aggregation folds back: only a byte difference is a change.
+        if (i < after_images.size() && std::memcmp(&before, &after_images[i], sizeof(pv_node)) != 0)
+            changed = true;
         if (before.meta != PV_META_FREE) record.before.push_back({n, before});
         if (i < after_images.size() && after_images[i].meta != PV_META_FREE)
             record.after.push_back({n, after_images[i]});
     }
     open_.reset();
-    if (!record.before.empty() || !record.after.empty()) push(std::move(record));
+    if (changed) push(std::move(record));
+    return changed;
 }
 
 void History::push(HistoryEntry entry) {

@@ -16,6 +16,7 @@ FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Com
     context.menu = menu;
     if (const auto id = engine_.selected())
         if (const Layer* l = engine_.layer(*id)) context.layer = *l;
+    const bool stroke_was_open = state_.stroke_open;
     ControlStep s = step_controls(input, context);
     report.stroke_began = s.stroke_began;
     std::vector<Command> commands = extra;
@@ -25,8 +26,13 @@ FrameReport MainLoop::step(const input::InputFrame& input, const std::vector<Com
         ++report.commands;
         report.segments += r.segments_applied;
         report.warnings.insert(report.warnings.end(), r.warnings.begin(), r.warnings.end());
-        if (!r.ok) report.errors.push_back(describe(c) + ": " + r.error);
+        if (!r.ok) report.errors.push_back(r.damaged ? r.error : describe(c) + ": " + r.error);
+        report.damaged = report.damaged || r.damaged;
     }
+    // A release with the brush standing still ends the stroke without a last segment: close it in
+    // the Engine too (its undo entry, the warning for a stroke that changed nothing).
+    if (stroke_was_open && !state_.stroke_open)
+        if (const auto w = engine_.end_stroke()) report.warnings.push_back(*w);
     report.engine_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     last_input_ = input;

@@ -222,6 +222,8 @@ ReplaySummary replay(Engine& engine, const ReplayScript& script, std::ostream& l
             next_report += script.commands.size() / 10;
         }
     }
+    // The script's last stroke has no command after it to close it.
+    if (const auto w = engine.end_stroke()) log << "warning: " << *w << '\n';
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.used_nodes = engine.state().capacity() - engine.state().free_nodes();
     return summary;

@@ -1,6 +1,8 @@
 #include "polyvox/interchange/session.h"
 
+#include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <sstream>
 
@@ -13,6 +15,13 @@
 
 namespace pv::interchange {
 namespace {
+
+// The questions the session asks through the menu.
+constexpr uint32_t kQuestionQuit = 1;
+constexpr uint32_t kQuestionOpen = 2;
+constexpr uint32_t kQuestionRecovery = 3;
+// How long past its interval an autosave waits for a stroke to end.
+constexpr double kMaxAutosaveDelay_s = 10.0;
 
 std::filesystem::path default_documents() {
     const char* home = std::getenv("HOME");
@@ -72,14 +81,54 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
       settings_path_(desc.settings_path.empty() ? ui::default_settings_path() : desc.settings_path),
       documents_(desc.documents.empty() ? default_documents() : desc.documents),
       autosave_s_(desc.autosave_s) {
+    // The starting scene (an empty canvas, a script's painting, an opened file) is where undo stops.
+    engine_->start_history_here();
+    std::error_code ec;
     if (desc.recover) {
-        if (!std::filesystem::exists(recovery_path()))
-            throw std::runtime_error("--recover: there is no recovery file " + recovery_path().string());
-        open_scene_file(*engine_, recovery_path().string());
-        std::cout << "polyvox: restored the autosaved painting from " << recovery_path() << '\n';
-    } else if (recovery_newer_than_save()) {
-        std::cout << "polyvox: an autosaved painting newer than your last save is waiting in "
-                  << recovery_path() << "; start with --recover to restore it\n";
+        // The newest autosave: this folder's recovery.pvox or one an earlier start moved aside.
+        std::filesystem::path newest;
+        for (const auto& entry : std::filesystem::directory_iterator(documents_, ec)) {
+            const std::string name = entry.path().filename().string();
+            if (name != "recovery.pvox" &&
+                !(name.rfind("recovery-", 0) == 0 && entry.path().extension() == ".pvox"))
+                continue;
+            if (newest.empty() || entry.last_write_time(ec) > std::filesystem::last_write_time(newest, ec))
+                newest = entry.path();
+        }
+        if (newest.empty())
+            throw std::runtime_error("--recover: there is no recovery file in " + documents_.string());
+        open_scene_file(*engine_, newest.string());
+        std::cout << "polyvox: restored the autosaved painting from " << newest << '\n';
+        if (newest != recovery_path()) {
+            dirty_ = unsaved_ = true;
+            save_recovery();
+            std::filesystem::remove(newest, ec);
+        }
+    } else if (std::filesystem::exists(recovery_path(), ec)) {
+        // Never overwrite an earlier session's work: move it aside, under a name of its own, and
+        // offer it (restore / keep for later / discard).
+        const auto written = std::filesystem::last_write_time(recovery_path(), ec);
+        const auto since_epoch = std::chrono::duration_cast<std::chrono::seconds>(
+            std::chrono::file_clock::to_sys(written).time_since_epoch());
+        const std::time_t t = std::time_t(since_epoch.count());
+        std::tm tm{};
+        gmtime_r(&t, &tm);
+        char stamp[32];
+        std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+        std::filesystem::path aside = documents_ / (std::string("recovery-") + stamp + ".pvox");
+        for (int n = 2; std::filesystem::exists(aside, ec); ++n)
+            aside = documents_ / (std::string("recovery-") + stamp + "-" + std::to_string(n) + ".pvox");
+        std::filesystem::rename(recovery_path(), aside, ec);
+        if (ec)
+            throw std::runtime_error("the earlier session's recovery file " + recovery_path().string() +
+                                     " could not be moved aside (" + ec.message() +
+                                     "); it is left as it is: start with --recover, or move it yourself");
+        earlier_recovery_ = aside;
+        std::cout << "polyvox: an earlier session's autosaved painting is kept as " << aside
+                  << "; the menu offers to restore it\n";
+        menu_.ask({kQuestionRecovery,
+                   "An earlier session's autosaved painting was found (" + std::string(stamp) + " UTC).",
+                   {"Restore it (replaces this canvas)", "Keep it for later", "Discard it"}});
     }
     const ui::SettingsLoad loaded = ui::load_settings(settings_path_);
     settings_ = loaded.settings;
@@ -106,14 +155,6 @@ PaintingSession::~PaintingSession() {
     }
 }
 
-bool PaintingSession::recovery_newer_than_save() const {
-    std::error_code ec;
-    if (!std::filesystem::exists(recovery_path(), ec)) return false;
-    if (!std::filesystem::exists(scene_path(), ec)) return true;
-    return std::filesystem::last_write_time(recovery_path(), ec) >
-           std::filesystem::last_write_time(scene_path(), ec);
-}
-
 void PaintingSession::save_to(const std::filesystem::path& path, const char* what) {
     std::filesystem::create_directories(path.parent_path());
     save_engine_scene(*engine_, path.string(), menu_.recent_colours());
@@ -129,9 +170,78 @@ bool PaintingSession::save_recovery() {
 }
 
 bool PaintingSession::ask_to_quit() {
-    // TODO(issue 14): ask when there are unsaved changes.
-    quit_confirmed_ = true;
-    return true;
+    if (!unsaved_) {
+        quit_confirmed_ = true;
+        return true;
+    }
+    quit_confirmed_ = false;
+    menu_.ask({kQuestionQuit,
+               "The painting has changes you have not saved.",
+               {"Save and quit", "Quit without saving", "Cancel"}});
+    return false;
+}
+
+bool PaintingSession::save_scene_now() {
+    try {
+        save_to(scene_path(), "save");
+        dirty_ = unsaved_ = false;
+        menu_.toast(ui::Severity::kInfo, "saved " + scene_path().string());
+        return true;
+    } catch (const std::exception& e) {
+        menu_.toast(ui::Severity::kError, std::string("saving failed: ") + e.what(), 8.0f);
+        return false;
+    }
+}
+
+void PaintingSession::open_scene_now() {
+    try {
+        open_scene_file(*engine_, scene_path().string());
+        dirty_ = unsaved_ = false;
+        menu_.toast(ui::Severity::kInfo, "opened " + scene_path().string());
+    } catch (const std::exception& e) {
+        // The open scene is untouched: the file is checked before anything changes.
+        menu_.toast(ui::Severity::kError, std::string("opening failed: ") + e.what(), 8.0f);
+    }
+}
+
+void PaintingSession::restore_earlier_recovery() {
+    try {
+        open_scene_file(*engine_, earlier_recovery_.string());
+        // Into recovery.pvox at once, so the file moved aside can go without a gap.
+        dirty_ = unsaved_ = true;
+        save_recovery();
+        std::error_code ec;
+        std::filesystem::remove(earlier_recovery_, ec);
+        menu_.toast(ui::Severity::kInfo, "restored the autosaved painting");
+        std::cout << "polyvox: restored the autosaved painting from " << earlier_recovery_ << '\n';
+        earlier_recovery_.clear();
+    } catch (const std::exception& e) {
+        menu_.toast(ui::Severity::kError, std::string("restoring failed: ") + e.what(), 8.0f);
+    }
+}
+
+void PaintingSession::answer(const ui::action::Answer& a) {
+    switch (a.question) {
+        case kQuestionQuit:
+            if (a.choice == 0 && save_scene_now()) quit_confirmed_ = true;
+            if (a.choice == 1) quit_confirmed_ = true;
+            break;
+        case kQuestionOpen:
+            if (a.choice == 0 && !save_scene_now()) break;
+            if (a.choice == 0 || a.choice == 1) open_scene_now();
+            break;
+        case kQuestionRecovery:
+            if (a.choice == 0) restore_earlier_recovery();
+            if (a.choice == 2) {
+                std::error_code ec;
+                std::filesystem::remove(earlier_recovery_, ec);
+                std::cout << "polyvox: discarded " << earlier_recovery_ << '\n';
+                earlier_recovery_.clear();
+            }
+            break;
+        default:
+            break;
+    }
 }
 
 ui::MenuContext PaintingSession::menu_context() {
@@ -141,8 +251,6 @@ ui::MenuContext PaintingSession::menu_context() {
     for (const Layer& l : engine_->layers())
         c.layers.push_back({l.id, l.name, l.visible, l.voxel_size, int(engine_->state().depth(l.svo))});
     if (const auto s = engine_->selected()) c.selected = *s;
-    // The report costs a reduction and a read: twice a second is enough for a bar.
-    if (frames_ % 45 == 0) memory_ = engine_->memory().report();
     c.memory.capacity_bytes = memory_.capacity_bytes;
     c.memory.used_bytes = memory_.used_bytes;
     c.memory.heap_sets = memory_.heap_sets;
@@ -222,24 +330,14 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                 [&](const ui::action::Undo&) { out.emplace_back(std::in_place_type<Undo>, Undo{}); },
                 [&](const ui::action::Redo&) { out.emplace_back(std::in_place_type<Redo>, Redo{}); },
                 // Files: here, above the Engine (the scene library depends on it).
-                [&](const ui::action::Save&) {
-                    try {
-                        save_to(scene_path(), "save");
-                        dirty_ = false;
-                        menu_.toast(ui::Severity::kInfo, "saved " + scene_path().string());
-                    } catch (const std::exception& e) {
-                        menu_.toast(ui::Severity::kError, std::string("saving failed: ") + e.what(), 8.0f);
-                    }
-                },
+                [&](const ui::action::Save&) { save_scene_now(); },
                 [&](const ui::action::Open&) {
-                    try {
-                        open_scene_file(*engine_, scene_path().string());
-                        menu_.toast(ui::Severity::kInfo, "opened " + scene_path().string());
-                    } catch (const std::exception& e) {
-                        // The open scene is untouched: the file is checked before anything changes.
-                        menu_.toast(ui::Severity::kError, std::string("opening failed: ") + e.what(), 8.0f);
-                    }
+                    if (!unsaved_) return open_scene_now();
+                    menu_.ask({kQuestionOpen,
+                               "Opening replaces the painting, which has changes you have not saved.",
+                               {"Save, then open", "Open without saving", "Cancel"}});
                 },
+                [&](const ui::action::Answer& q) { answer(q); },
                 [&](const ui::action::Export&) {
                     try {
                         std::filesystem::create_directories(export_path().parent_path());
@@ -299,19 +397,74 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     for (const std::string& w : report.warnings) menu_.toast(ui::Severity::kWarning, w, 6.0f);
     for (const std::string& e : report.errors) menu_.toast(ui::Severity::kError, e, 6.0f);
     if (report.stroke_began) menu_.close();
-    if (report.segments > 0 || !commands.empty()) dirty_ = true;
-    since_autosave_s_ += dt_s;
-    if (autosave_s_ > 0.0 && dirty_ && since_autosave_s_ >= autosave_s_ &&
-        !loop_.engine().history().stroke_open()) {
+    if (report.segments > 0 || !commands.empty()) dirty_ = unsaved_ = true;
+    if (report.damaged) {
+        // Keep what can be kept at once. The scene writer refuses a broken tree, so a damaged
+        // painting never overwrites the last good autosave.
+        dirty_ = true;
         try {
             save_recovery();
+            menu_.toast(ui::Severity::kError,
+                        "the painting may be damaged; it was saved to " + recovery_path().string() +
+                            "; painting is stopped: save under a new name and restart",
+                        30.0f);
         } catch (const std::exception& e) {
-            menu_.toast(ui::Severity::kWarning, std::string("autosave failed: ") + e.what());
-            since_autosave_s_ = 0.0;
+            menu_.toast(ui::Severity::kError,
+                        std::string("the painting is damaged and could not be saved as it is (") + e.what() +
+                            "); the last autosave, " + recovery_path().string() +
+                            ", holds your work up to then; painting is stopped",
+                        30.0f);
+            dirty_ = false;  // do not write the broken tree over the last good autosave on exit
         }
     }
+    watch_memory(!loop_.stroke_open());
+    autosave(dt_s);
     last_input_ = input;
     return report;
+}
+
+FrameReport PaintingSession::frame_actions(const std::vector<ui::Action>& actions) {
+    FrameReport report;
+    for (const Command& c : carry_out(actions, last_input_)) {
+        const CommandResult r = engine_->run(c);
+        ++report.commands;
+        if (!r.ok) report.errors.push_back(describe(c) + ": " + r.error);
+        dirty_ = unsaved_ = true;
+    }
+    return report;
+}
+
+void PaintingSession::autosave(float dt_s) {
+    since_autosave_s_ += dt_s;
+    if (autosave_s_ <= 0.0 || !dirty_ || since_autosave_s_ < autosave_s_) return;
+    // Between strokes; a stroke that lasts long past the interval is saved as it is so far.
+    if (loop_.stroke_open() && since_autosave_s_ < autosave_s_ + kMaxAutosaveDelay_s) return;
+    try {
+        if (!loop_.stroke_open())
+            if (const auto w = engine_->end_stroke()) menu_.toast(ui::Severity::kWarning, *w, 6.0f);
+        save_recovery();
+    } catch (const std::exception& e) {
+        menu_.toast(ui::Severity::kWarning, std::string("autosave failed: ") + e.what());
+        since_autosave_s_ = 0.0;
+    }
+}
+
+void PaintingSession::watch_memory(bool between_strokes) {
+    // The report costs a reduction and a read: twice a second is enough for a bar and a warning.
+    if (frames_ % 45 != 1) return;
+    memory_ = engine_->memory().report();
+    if (memory_.level == MemoryLevel::kOk) {
+        announced_level_ = MemoryLevel::kOk;
+        return;
+    }
+    if (memory_.level == announced_level_ || !between_strokes) return;
+    announced_level_ = memory_.level;
+    if (const auto said = engine_->grow_if_low()) {
+        menu_.toast(ui::Severity::kWarning, *said, 8.0f);
+        std::cout << "polyvox: " << *said << '\n';
+        memory_ = engine_->memory().report();
+        if (memory_.level == MemoryLevel::kOk) announced_level_ = MemoryLevel::kOk;
+    }
 }
 
 render::FrameDesc PaintingSession::scene() const {

@@ -55,6 +55,8 @@ std::string describe(const Action& action) {
                 return "save";
             else if constexpr (std::is_same_v<T, action::Open>)
                 return "open";
+            else if constexpr (std::is_same_v<T, action::Answer>)
+                return "answer " + num(a.question) + " " + std::to_string(a.choice);
             else
                 return "export";
         },

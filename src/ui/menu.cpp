@@ -126,6 +126,8 @@ const char* page_key(Page page) {
             return "memory";
         case Page::kSettings:
             return "settings";
+        case Page::kQuestion:
+            return "question";
     }
     return "?";
 }
@@ -325,6 +327,15 @@ void Menu::build_page(Page page, uint32_t arg) {
                        0.1f, false, "%.1f"),
                 "scale");
             break;
+        case Page::kQuestion:
+            if (!question_) break;
+            add(text(Control::kNone, question_->text), "text");
+            for (size_t i = 0; i < question_->answers.size(); ++i) {
+                Element e = button(Control::kAnswer, question_->answers[i]);
+                e.arg = uint32_t(i);
+                add(std::move(e), "answer" + std::to_string(i));
+            }
+            break;
     }
 }
 
@@ -401,6 +412,8 @@ std::string Menu::title() const {
             return "Memory";
         case Page::kSettings:
             return "Settings";
+        case Page::kQuestion:
+            return "Question";
     }
     return "?";
 }
@@ -422,7 +435,22 @@ void Menu::pop() {
 }
 
 void Menu::close() {
+    while (!stack_.empty() && stack_.back().page != Page::kQuestion) pop();
+}
+
+void Menu::ask(Question question) {
+    question_ = std::move(question);
     while (!stack_.empty()) pop();
+    push(Page::kQuestion, question_->id);
+    set_focus(question_->answers.empty() ? 0 : 2);  // the first answer (after Back and the text)
+}
+
+std::vector<Action> Menu::answer(int choice) {
+    if (!question_) return {};
+    const uint32_t id = question_->id;
+    question_.reset();
+    while (!stack_.empty()) pop();
+    return {action::Answer{id, choice}};
 }
 
 std::vector<Action> Menu::navigate(NavEvent event) {
@@ -437,6 +465,7 @@ std::vector<Action> Menu::navigate(NavEvent event) {
             return {};
         case NavEvent::kLeft:
             if (adjustable) return adjust(e, -1);
+            if (page() == Page::kQuestion) return answer(-1);
             pop();
             return {};
         case NavEvent::kRight:
@@ -463,8 +492,11 @@ std::vector<Action> Menu::press(const Element& e) {
     const MenuContext& c = context_;
     switch (e.control) {
         case Control::kBack:
+            if (page() == Page::kQuestion) return answer(-1);
             pop();
             return {};
+        case Control::kAnswer:
+            return answer(int(e.arg));
         case Control::kOpenMenu:
             push(Page::kTop, 0);
             return {};

@@ -316,15 +316,18 @@ struct ToolExecuter::Impl {
             uint32_t status = PV_STATUS_OK;
             try {
                 status = run_segment(tool, s, stats.balanced_first, stats, journal_count);
-            } catch (const cl::ClError&) {
-                // Put back what the kernels that did run wrote, then report the error itself.
-                if (options.journal) {
-                    std::array<uint32_t, PV_COUNTER_COUNT> c{};
-                    try {
-                        c = read_counters();
-                        journal.rollback(c[PV_COUNTER_JOURNAL]);
-                    } catch (const cl::ClError&) {
-                    }
+            } catch (const cl::ClError& error) {
+                // Put back what the kernels that did run wrote, then report the error itself. If
+                // that fails too, say so: the state may hold half a segment.
+                if (!options.journal)
+                    throw VoxelStateDamaged(std::string(error.what()) +
+                                            "; with the journal off nothing could be rolled back");
+                try {
+                    const std::array<uint32_t, PV_COUNTER_COUNT> c = read_counters();
+                    journal.rollback(c[PV_COUNTER_JOURNAL]);
+                } catch (const std::exception& rollback) {
+                    throw VoxelStateDamaged(std::string(error.what()) +
+                                            "; the rollback failed too: " + rollback.what());
                 }
                 throw;
             }

@@ -76,14 +76,155 @@ TEST(PaintingSession, PaintsUndoesAndKeepsARecoveryFile) {
         EXPECT_EQ(voxels(session), painted);
         EXPECT_FALSE(fs::exists(session.recovery_path()));
     }
-    // Leaving wrote the recovery file; the next start says so, and --recover restores it.
+    // Leaving wrote the recovery file; the next start keeps it aside and offers it, and
+    // --recover restores it.
     ASSERT_TRUE(fs::exists(docs.dir / "recovery.pvox"));
-    PaintingSession again(desc(docs.dir, 0.0));
-    EXPECT_TRUE(again.recovery_newer_than_save());
-    EXPECT_EQ(voxels(again), 0u);
+    {
+        PaintingSession again(desc(docs.dir, 0.0));
+        EXPECT_FALSE(again.earlier_recovery().empty());
+        EXPECT_EQ(voxels(again), 0u);
+    }
     PaintingSession recovered(desc(docs.dir, 0.0, true));
     EXPECT_GT(voxels(recovered), 100u);
     PV_EXPECT_VALID(recovered.engine().state());
+}
+
+// Paints one short stroke along x at height 1 m; `release_still`: the release frame does not move.
+int64_t paint_stroke(PaintingSession& session, int64_t t, float x0, bool release_still = false) {
+    float x = x0;
+    for (int f = 0; f < 5; ++f, t += 11'000'000, x += 0.02f) {
+        const FrameReport r = session.frame(input({x, 1.0f, -0.6f}, 1.0f, t), 0.011f);
+        EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+    }
+    session.frame(input({release_still ? x - 0.02f : x, 1.0f, -0.6f}, 0.0f, t), 0.011f);
+    return t + 11'000'000;
+}
+
+// Presses the menu's focused rows down to the answer `choice` of the question page it shows.
+void answer(PaintingSession& session, int choice) {
+    ui::Menu& m = session.menu();
+    ASSERT_EQ(m.page(), ui::Page::kQuestion);
+    int index = -1;
+    for (size_t i = 0; i < m.elements().size(); ++i)
+        if (m.elements()[i].control == ui::Control::kAnswer && int(m.elements()[i].arg) == choice)
+            index = int(i);
+    ASSERT_GE(index, 0);
+    const std::vector<ui::Action> actions = m.activate(index);
+    ASSERT_EQ(actions.size(), 1u);
+    // The session carries out what the menu returns on its next frame; here, directly.
+    session.frame_actions(actions);
+}
+
+TEST(PaintingSession, UndoOnAFreshCanvasKeepsTheCanvas) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    const CommandResult r = session.engine().run(Undo{});
+    EXPECT_FALSE(r.ok) << "the starting canvas is not an undo step";
+    EXPECT_EQ(session.engine().layers().size(), 1u);
+}
+
+TEST(PaintingSession, AutosaveRunsAfterAStrokeReleasedWithTheBrushStill) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.2));
+    int64_t t = paint_stroke(session, 0, -0.1f, true);
+    // Nothing happens for a second: the timer alone must save.
+    for (int f = 0; f < 40; ++f, t += 30'000'000) session.frame(input({0, 1.0f, -0.6f}, 0.0f, t), 0.03f);
+    ASSERT_TRUE(fs::exists(session.recovery_path()));
+    EXPECT_FALSE(session.dirty());
+    EXPECT_EQ(session.engine().history().undo_count(), 1u) << "the stroke is one closed undo step";
+}
+
+TEST(PaintingSession, AnEarlierRecoveryFileIsNeverOverwrittenAndCanBeRestored) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    size_t first = 0;
+    {
+        PaintingSession one(desc(docs.dir, 0.0));
+        paint_stroke(one, 0, -0.1f);
+        first = voxels(one);
+    }  // leaving writes recovery.pvox
+    PaintingSession two(desc(docs.dir, 0.05));
+    ASSERT_FALSE(two.earlier_recovery().empty());
+    EXPECT_TRUE(fs::exists(two.earlier_recovery()));
+    ASSERT_TRUE(two.menu().question()) << "the menu offers the earlier painting";
+    // Session two paints elsewhere and autosaves: the earlier file is untouched.
+    int64_t t = paint_stroke(two, 0, 0.2f);
+    for (int f = 0; f < 4; ++f, t += 30'000'000) two.frame(input({0, 1.0f, -0.6f}, 0.0f, t), 0.03f);
+    ASSERT_TRUE(fs::exists(two.recovery_path()));
+    ASSERT_TRUE(fs::exists(two.earlier_recovery()));
+    answer(two, 0);  // restore
+    EXPECT_EQ(voxels(two), first);
+    EXPECT_TRUE(two.earlier_recovery().empty());
+}
+
+TEST(PaintingSession, QuitAndOpenAskWhenThereAreUnsavedChanges) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    EXPECT_TRUE(session.ask_to_quit()) << "nothing to lose: quit at once";
+    paint_stroke(session, 0, -0.1f);
+    EXPECT_FALSE(session.ask_to_quit());
+    EXPECT_FALSE(session.quit_confirmed());
+    answer(session, 2);  // cancel
+    EXPECT_FALSE(session.quit_confirmed());
+    EXPECT_GT(voxels(session), 0u);
+
+    // Open asks too; "save, then open" keeps the painting in the file it opens.
+    session.frame_actions({ui::action::Open{}});
+    answer(session, 0);
+    EXPECT_TRUE(fs::exists(session.scene_path()));
+    EXPECT_FALSE(session.unsaved());
+    EXPECT_GT(voxels(session), 0u);
+
+    paint_stroke(session, 100'000'000, 0.2f);
+    EXPECT_FALSE(session.ask_to_quit());
+    answer(session, 0);  // save and quit
+    EXPECT_TRUE(session.quit_confirmed());
+    EXPECT_FALSE(session.unsaved());
+}
+
+TEST(PaintingSession, ADeviceErrorInACommandIsReportedAndTheSessionGoesOn) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    session.runtime().inject_launch_failures("te_leaf", 1, CL_OUT_OF_RESOURCES);
+    const FrameReport r = session.frame(input({0, 1.0f, -0.6f}, 1.0f, 0), 0.011f);
+    ASSERT_FALSE(r.errors.empty()) << "the failed launch is a failed command";
+    EXPECT_NE(r.errors.front().find("CL_OUT_OF_RESOURCES"), std::string::npos) << r.errors.front();
+    EXPECT_FALSE(r.damaged) << "the rollback worked";
+    session.frame(input({0, 1.0f, -0.6f}, 0.0f, 11'000'000), 0.011f);
+    EXPECT_EQ(voxels(session), 0u) << "the failed segment was rolled back";
+    PV_EXPECT_VALID(session.engine().state());
+    paint_stroke(session, 30'000'000, -0.1f);
+    EXPECT_GT(voxels(session), 0u) << "painting goes on after the error";
+}
+
+TEST(PaintingSession, AFailedRollbackStopsPaintingAndSavesTheRecoveryFile) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    paint_stroke(session, 0, -0.3f);
+    ASSERT_TRUE(session.save_recovery()) << "an autosave of the good painting";
+    session.runtime().inject_launch_failures("te_leaf,journal_rollback", 2,
+                                             CL_OUT_OF_RESOURCES);  // the rollback fails too
+    const FrameReport r = session.frame(input({0, 1.0f, -0.6f}, 1.0f, 100'000'000), 0.011f);
+    session.runtime().inject_launch_failures("", 0, CL_SUCCESS);
+    ASSERT_TRUE(r.damaged);
+    EXPECT_TRUE(session.engine().damaged());
+    EXPECT_NE(r.errors.front().find("rollback failed"), std::string::npos) << r.errors.front();
+    EXPECT_NE(r.errors.front().find("validator"), std::string::npos) << r.errors.front();
+    // The damaged tree is not written over the last good autosave (the writer refuses broken trees).
+    ASSERT_TRUE(fs::exists(session.recovery_path()));
+    bool told = false;
+    for (const ui::Toast& t : session.menu().toasts())
+        told = told || t.text.find("damaged") != std::string::npos;
+    EXPECT_TRUE(told) << "the artist is told";
+    session.frame(input({0, 1.0f, -0.6f}, 0.0f, 111'000'000), 0.011f);
+    const FrameReport again = session.frame(input({0.1f, 1.0f, -0.6f}, 1.0f, 122'000'000), 0.011f);
+    ASSERT_FALSE(again.errors.empty()) << "painting is refused from now on";
+    EXPECT_NE(again.errors.front().find("damaged"), std::string::npos) << again.errors.front();
 }
 
 TEST(PaintingSession, AutosavesWhileThePaintingChanges) {

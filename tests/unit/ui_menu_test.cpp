@@ -450,5 +450,25 @@ TEST(UiMenu, HsvRoundTrip) {
     }
 }
 
+TEST(UiMenu, AQuestionWaitsForItsAnswerAndBackDismissesIt) {
+    Menu m = menu_with();
+    m.ask({7, "Unsaved changes.", {"Save and quit", "Quit without saving", "Cancel"}});
+    EXPECT_EQ(m.page(), Page::kQuestion);
+    EXPECT_EQ(m.focused().key, "question/answer0") << "the first answer has the focus";
+    m.close();  // painting started: a question stays
+    EXPECT_EQ(m.page(), Page::kQuestion);
+    run(m, {E::kDown});
+    const action::Answer a = only<action::Answer>(m.navigate(E::kPress));
+    EXPECT_EQ(a.question, 7u);
+    EXPECT_EQ(a.choice, 1);
+    EXPECT_EQ(m.state(), MenuState::kInactive);
+    EXPECT_FALSE(m.question());
+
+    m.ask({8, "Restore?", {"Restore", "Discard"}});
+    const action::Answer dismissed = only<action::Answer>(m.navigate(E::kLeft));
+    EXPECT_EQ(dismissed.question, 8u);
+    EXPECT_EQ(dismissed.choice, -1);
+}
+
 }  // namespace
 }  // namespace pv::ui

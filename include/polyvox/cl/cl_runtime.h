@@ -40,6 +40,12 @@ public:
     // every kernel must ignore work items at or past the size it was asked for. Global 0 is a
     // no-op. The kernel's name goes into any error.
     void run(cl_kernel kernel, size_t global_size, const char* name) const;
+    // Fault injection, for tests of what a device error does to a session: the next `count`
+    // launches of the kernels named in `kernels` (comma-separated; empty: any) fail with `code`,
+    // as a failed clEnqueueNDRangeKernel would.
+    void inject_launch_failures(std::string kernels, uint32_t count, cl_int code) const {
+        inject_kernels_ = "," + std::move(kernels) + ",", inject_count_ = count, inject_code_ = code;
+    }
     static constexpr size_t kWorkGroupSize = 64;
     void finish() const;
 
@@ -54,6 +60,9 @@ private:
     Context context_;
     Queue queue_;
     std::map<std::string, Program> programs_;
+    mutable std::string inject_kernels_;
+    mutable uint32_t inject_count_ = 0;
+    mutable cl_int inject_code_ = CL_SUCCESS;
 };
 
 // Sets every argument of a kernel in order; a failure names the argument's position.

@@ -25,9 +25,12 @@ struct EngineDesc {
 };
 
 // What one command did. `ok` false: it was refused or failed, `error` says why; nothing painted
-// changed. Warnings are for the artist (toasts).
+// changed — unless `damaged`: a device error struck and its rollback failed too, so the Voxel
+// State may hold part of a segment (the Engine refuses to paint from then on; the session saves
+// a recovery file and says so). Warnings are for the artist (toasts).
 struct CommandResult {
     bool ok = true;
+    bool damaged = false;
     std::string error;
     std::vector<std::string> warnings;
     uint32_t segments_applied = 0;  // a mirrored segment counts twice
@@ -35,6 +38,9 @@ struct CommandResult {
     uint32_t culls = 0;
     double seconds = 0.0;  // wall time in the engine
 };
+
+// A segment's orientation further than this from unit length is refused (a runtime's bad pose).
+inline constexpr float kMaxQuaternionNormError = 0.1f;
 
 struct EngineTotals {
     uint64_t commands = 0;
@@ -47,7 +53,23 @@ class Engine {
 public:
     Engine(cl::Runtime& runtime, const EngineDesc& desc = {});
 
+    // Runs one command. Never throws for the command's own failures (a refused segment, a tool
+    // that does not build, a device error): they come back as a failed result.
     CommandResult run(const Command& command);
+
+    // Ends the open stroke now (the control function ended it without a last segment, or a
+    // save is due). Returns a warning when the whole stroke changed no voxel of its layer.
+    std::optional<std::string> end_stroke();
+    // Forgets the undo history: the scene as it is now is where undo stops (a new session's
+    // starting canvas is not an undo step).
+    void start_history_here() { history_.clear(); }
+    // Between strokes: when free memory is low, grow the Data Buffer now (so no stroke has to
+    // wait for it, or cull detail). Returns what happened, for the artist; nothing when memory is
+    // fine.
+    std::optional<std::string> grow_if_low();
+    // Set after a failed rollback: painting is refused; `damage()` says what happened.
+    bool damaged() const { return !damage_.empty(); }
+    const std::string& damage() const { return damage_; }
 
     const std::vector<Layer>& layers() const { return layers_; }
     const Layer* layer(LayerId id) const;
@@ -67,13 +89,14 @@ public:
     ToolExecuter& executer() { return executer_; }
 
 private:
+    CommandResult run_checked(const Command& command);
     CommandResult paint(const PaintSegment& segment);
     CommandResult undo();
     CommandResult redo();
     // Applies one history entry backwards (undo) or forwards (redo) on a host snapshot, rebuilds
     // the free lists, and puts the result on the device.
     void apply_entry(const HistoryEntry& entry, bool forwards);
-    void finish_stroke();
+    std::optional<std::string> finish_stroke();
     void record_layer_change(const Layer& before, const Layer& after);
     Layer* find(LayerId id);
 
@@ -87,7 +110,9 @@ private:
     Brush brush_;
     EngineTotals totals_;
     History history_;
-    std::optional<LayerId> last_moved_;  // consecutive moves of one layer (a grab) are one entry
+    std::optional<LayerId> last_moved_;
+    std::optional<LayerId> stroke_layer_;  // the layer the open stroke paints
+    std::string damage_;                   // consecutive moves of one layer (a grab) are one entry
 };
 
 }  // namespace pv::interchange

@@ -62,7 +62,8 @@ public:
     void add_segment(const JournalRecord& journal);
     // The indices the open stroke wrote, for reading their after-images.
     std::vector<uint32_t> touched() const;
-    void end_stroke(const std::vector<pv_node>& after_images);
+    // Returns whether the stroke changed any node (a stroke that changed nothing leaves no entry).
+    bool end_stroke(const std::vector<pv_node>& after_images);
 
     void push(HistoryEntry entry);
     // When the newest entry is a change of `after`'s layer, makes `after` its new end state (one

@@ -18,6 +18,7 @@ struct FrameReport {
     bool stroke_began = false;          // for a haptic pulse
     std::vector<std::string> warnings;  // for the artist: toasts
     std::vector<std::string> errors;    // commands refused, with the reason
+    bool damaged = false;               // a command left the painting possibly damaged (engine.h)
     double engine_ms = 0.0;
 };
 
@@ -33,6 +34,8 @@ public:
     // Where each hand's brush tip is now (for the preview), when tracked.
     std::optional<input::Pose> tip(input::Hand hand) const;
     const ControlSettings& settings() const { return settings_; }
+    // Whether the painting hand is in a stroke (its trigger held), whatever the Engine has seen.
+    bool stroke_open() const { return state_.stroke_open; }
     void set_settings(const ControlSettings& s) { settings_ = s; }
     Engine& engine() { return engine_; }
 

@@ -39,13 +39,18 @@ public:
     std::filesystem::path scene_path() const { return documents_ / "painting.pvox"; }
     std::filesystem::path recovery_path() const { return documents_ / "recovery.pvox"; }
     std::filesystem::path export_path() const { return documents_ / "painting.glb"; }
-    // Whether a recovery file newer than the last save is waiting (say so at start).
-    bool recovery_newer_than_save() const;
+    // An earlier session's recovery file found at start, moved aside so this session's autosave
+    // cannot overwrite it (recovery-YYYYMMDD-HHMMSS.pvox), and offered: restore / keep / discard.
+    const std::filesystem::path& earlier_recovery() const { return earlier_recovery_; }
     // Writes the recovery file now (atomically) if the painting changed since the last save or
     // autosave; returns whether it wrote. Throws on a write error.
     bool save_recovery();
     // Whether the painting has changes that no save or autosave holds.
     bool dirty() const { return dirty_; }
+    // Whether it has changes since the last Save (or Open): what quitting would ask about.
+    bool unsaved() const { return unsaved_; }
+    // Seconds between autosaves while there are changes (0: never; on exit still).
+    double autosave_interval() const { return autosave_s_; }
 
     // The artist asked to quit (Esc, the window's close button, the runtime's exit request).
     // True when it may quit now (nothing unsaved); otherwise the menu asks (save and quit /
@@ -56,6 +61,8 @@ public:
     // One frame: the menu's trackpad navigation and laser, then strokes and grabs, then the
     // commands on the engine (the memory flag loop inside), warnings as toasts.
     FrameReport frame(const input::InputFrame& input, float dt_s);
+    // Carries out menu actions outside a frame (what a frame does with the menu's own).
+    FrameReport frame_actions(const std::vector<ui::Action>& actions);
 
     // The scene for this frame: visible layers, the brush previews, the selected layer's outline.
     render::FrameDesc scene() const;
@@ -65,6 +72,7 @@ public:
     void upload() { renderer_.upload(); }
 
     Engine& engine() { return *engine_; }
+    cl::Runtime& runtime() { return *runtime_; }
     render::Renderer& renderer() { return renderer_; }
     ui::Menu& menu() { return menu_; }
     const ui::PanelPose& panel_pose() const { return panel_pose_; }
@@ -74,6 +82,12 @@ private:
     std::vector<Command> carry_out(const std::vector<ui::Action>& actions, const input::InputFrame& input);
     void save_to(const std::filesystem::path& path, const char* what);
     ui::MenuContext menu_context();
+    void answer(const ui::action::Answer& a);
+    void open_scene_now();
+    bool save_scene_now();
+    void restore_earlier_recovery();
+    void autosave(float dt_s);
+    void watch_memory(bool between_strokes);
 
     std::unique_ptr<cl::Runtime> runtime_;
     std::unique_ptr<Engine> engine_;
@@ -95,8 +109,11 @@ private:
     std::filesystem::path documents_;
     double autosave_s_ = 0.0;
     double since_autosave_s_ = 0.0;
-    bool dirty_ = false;  // painted since the last save or autosave
+    bool dirty_ = false;    // changed since the last save or autosave
+    bool unsaved_ = false;  // changed since the last Save or Open
     bool quit_confirmed_ = false;
+    std::filesystem::path earlier_recovery_;
+    MemoryLevel announced_level_ = MemoryLevel::kOk;
 };
 
 }  // namespace pv::interchange

@@ -81,13 +81,20 @@ struct Redo {};
 struct Save {};
 struct Open {};
 struct Export {};
+// The artist answered a question the menu asked (Menu::ask): `choice` indexes its answers; -1
+// when they dismissed it with Back.
+struct Answer {
+    uint32_t question = 0;
+    int choice = -1;
+};
 }  // namespace action
 
-using Action = std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,
-                            action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
-                            action::SetLayerDepth, action::SetRotationLock, action::MovePanel,
-                            action::SetDominantHand, action::SetPanelDistance, action::SetPanelScale,
-                            action::Undo, action::Redo, action::Save, action::Open, action::Export>;
+using Action =
+    std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,
+                 action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
+                 action::SetLayerDepth, action::SetRotationLock, action::MovePanel, action::SetDominantHand,
+                 action::SetPanelDistance, action::SetPanelScale, action::Undo, action::Redo, action::Save,
+                 action::Open, action::Export, action::Answer>;
 
 // "set_tool add", "set_layer_visible 3 false", ...: for logs and test messages.
 std::string describe(const Action& action);

@@ -79,7 +79,8 @@ enum class Page : uint8_t {
     kEdit,
     kFile,
     kMemory,
-    kSettings
+    kSettings,
+    kQuestion,  // what Menu::ask asked: the question, then one button per answer
 };
 const char* to_string(Page page);
 
@@ -135,6 +136,7 @@ enum class Control : uint8_t {
     kDominantHand,
     kPanelDistance,
     kPanelScale,
+    kAnswer,  // arg: the answer's index
 };
 
 struct Element {
@@ -161,6 +163,14 @@ enum class NavEvent : uint8_t { kUp, kDown, kLeft, kRight, kPress };
 const char* to_string(NavEvent event);
 
 enum class Severity : uint8_t { kInfo, kWarning, kError };
+
+// A question that needs the artist's answer before PolyVox goes on (unsaved changes before quit
+// or open, an autosaved painting to restore). `id` comes back in action::Answer.
+struct Question {
+    uint32_t id = 0;
+    std::string text;
+    std::vector<std::string> answers;
+};
 
 struct Toast {
     Severity severity = Severity::kInfo;
@@ -198,8 +208,14 @@ public:
     std::vector<Action> set_value(int index, float value);
     void set_focus(int index);
 
-    // Closes the tree (back to the inactive state), e.g. when painting starts.
+    // Closes the tree (back to the inactive state), e.g. when painting starts. A question stays
+    // open until it is answered.
     void close();
+
+    // Opens the menu on a page that asks `question` (replacing one already asked); its answers
+    // and Back (dismiss) come back as action::Answer.
+    void ask(Question question);
+    const std::optional<Question>& question() const { return question_; }
 
     // Short messages for warnings and errors the engine raises; the oldest go when there are too many.
     void toast(Severity severity, std::string text, float lifetime_s = 4.0f);
@@ -225,6 +241,7 @@ private:
     void push(Page page, uint32_t arg);
     void pop();
     std::vector<Action> press(const Element& e);
+    std::vector<Action> answer(int choice);
     std::vector<Action> adjust(const Element& e, int direction);
     std::vector<Action> apply_value(const Element& e, float value);
     std::vector<Action> set_brush(const Brush& brush);
@@ -233,6 +250,7 @@ private:
     void sync_hsv();
 
     MenuContext context_;
+    std::optional<Question> question_;
     std::vector<Frame> stack_;  // empty: inactive
     int inactive_focus_ = 0;
     std::vector<Element> elements_;

@@ -33,6 +33,13 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// A device error during a segment whose rollback failed too: the Voxel State may hold part of
+// the segment. what() has both errors. The caller must validate the state and stop painting.
+class VoxelStateDamaged : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 // How a tool reads the stroke's weight, from the tool file's `// @weight` line.
 enum class WeightMode { kScalesTip, kStrength };
 
