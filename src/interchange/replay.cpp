@@ -91,7 +91,16 @@ std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points,
         s.p0 = points[i - 1];
         s.p1 = points[i];
         s.phase = i + 1 == points.size() ? PV_PHASE_END : PV_PHASE_MIDDLE;
-        for (PaintSegment& piece : split_segment(s, prototype.orientation, max_length)) out.push_back(piece);
+        // A script's points are the artist's own, not a runtime's jump: a long straight line is
+        // fine, up to a bound that keeps a typo (a point 10 km away) from taking minutes.
+        constexpr int kMaxScriptPieces = 1 << 16;
+        const std::vector<PaintSegment> pieces =
+            split_segment(s, prototype.orientation, max_length, kMaxScriptPieces);
+        if (pieces.empty())
+            throw std::invalid_argument("the stroke's points " + std::to_string(i - 1) + " and " +
+                                        std::to_string(i) + " are too far apart for its tip (more than " +
+                                        std::to_string(kMaxScriptPieces) + " pieces)");
+        out.insert(out.end(), pieces.begin(), pieces.end());
     }
     return out;
 }
@@ -157,7 +166,11 @@ ReplayScript parse_replay(const json& script, const std::string& name) {
             std::vector<glm::vec3> path;
             for (size_t p = 0; p < points.size(); ++p)
                 path.push_back(r.vec<3>(points[p], where + "/points/" + std::to_string(p)));
-            for (const PaintSegment& s : stroke_segments(path, prototype)) out.commands.push_back(s);
+            try {
+                for (const PaintSegment& s : stroke_segments(path, prototype)) out.commands.push_back(s);
+            } catch (const std::invalid_argument& e) {
+                r.fail(where + "/points", e.what());
+            }
             ++out.strokes;
         } else if (op == "mirror") {
             SetMirror m{r.layer_id(r.field(v, "layer", where), where + "/layer"), std::nullopt};

@@ -2,6 +2,11 @@
 // when fast, paused on tracking loss; grabs that move, turn and scale the selected layer.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
 #include "polyvox/interchange/controls.h"
 
 namespace pv::interchange {
@@ -202,6 +207,253 @@ TEST(Controls, SplitKeepsPhasesAtTheEnds) {
     ASSERT_EQ(pieces.size(), 4u);
     EXPECT_EQ(pieces.front().phase, PV_PHASE_MIDDLE);
     EXPECT_EQ(pieces.back().phase, PV_PHASE_END);
+}
+
+// --- Bad input from the runtime or the hand (issue 14).
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::quat q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+
+TEST(Controls, AJumpEndsTheStrokeAndBeginsANewOneAtTheNewPose) {
+    for (const float jump : {20.0f, 200.0f, 10'000.0f}) {
+        Session s;
+        s.feed(s.frame({0, 1, 0}, 1.0f));
+        s.feed(s.frame({0.005f, 1, 0}, 1.0f));
+        ASSERT_EQ(s.segments.size(), 2u);
+        const glm::vec3 far(jump, 1, 0);
+        const ControlStep jumped = s.feed(s.frame(far, 1.0f));
+        EXPECT_EQ(jumped.commands.size(), 1u) << jump << " m: no column of pieces towards the jump";
+        ASSERT_EQ(s.segments.size(), 3u) << jump << " m";
+        EXPECT_EQ(s.segments[2].phase, PV_PHASE_BEGIN) << "a new stroke, with a dab at the new pose";
+        EXPECT_NEAR(glm::length(s.segments[2].p0 - far), 0.0f, 1e-3f);
+        EXPECT_EQ(s.segments[2].p0, s.segments[2].p1);
+        s.feed(s.frame(far + glm::vec3(0.005f, 0, 0), 1.0f));  // and it goes on from there
+        ASSERT_EQ(s.segments.size(), 4u);
+        EXPECT_EQ(s.segments[3].phase, PV_PHASE_MIDDLE);
+        for (const PaintSegment& seg : s.segments) EXPECT_LT(glm::length(seg.p1 - seg.p0), 0.011f);
+    }
+}
+
+TEST(Controls, HugeOrInfiniteJumpsNeitherFreezeNorOverflow) {
+    const float inf = std::numeric_limits<float>::infinity();
+    for (const float jump : {10'000.0f, 1e19f, 3e38f, inf}) {
+        Session s;
+        s.feed(s.frame({0, 1, 0}, 1.0f));
+        const ControlStep jumped = s.feed(s.frame({jump, 1, 0}, 1.0f));
+        EXPECT_LE(jumped.commands.size(), 1u) << jump;
+        const ControlStep back = s.feed(s.frame({0.01f, 1, 0}, 1.0f));
+        EXPECT_LE(back.commands.size(), 1u) << jump;
+        const ControlStep released = s.feed(s.frame({jump, 1, 0}, 0.0f));
+        EXPECT_LE(released.commands.size(), 1u) << jump << ": the release does not paint the jump either";
+        for (const PaintSegment& seg : s.segments) {
+            EXPECT_TRUE(finite(seg.p0) && finite(seg.p1) && finite(seg.orientation)) << jump;
+            EXPECT_LT(glm::length(seg.p1 - seg.p0), 0.011f) << jump;
+        }
+    }
+}
+
+TEST(Controls, HandSpeedsAreAllowedUpTo20MetresASecondAndHalfAMetreAFrame) {
+    // 15 m/s at 90 Hz (16.5 cm a frame) is a fast gesture: it paints on, split.
+    Session fast;
+    fast.feed(fast.frame({0, 1, 0}, 1.0f));
+    fast.feed(fast.frame({0.165f, 1, 0}, 1.0f));
+    ASSERT_EQ(fast.segments.size(), 1u + 17u);
+    EXPECT_EQ(fast.segments[1].phase, PV_PHASE_MIDDLE);
+    // 25 cm in 11 ms is 23 m/s: faster than a hand.
+    Session faster;
+    faster.feed(faster.frame({0, 1, 0}, 1.0f));
+    faster.feed(faster.frame({0.25f, 1, 0}, 1.0f));
+    ASSERT_EQ(faster.segments.size(), 2u);
+    EXPECT_EQ(faster.segments[1].phase, PV_PHASE_BEGIN);
+    // A long frame (a hitch of 100 ms) excuses 39.5 cm (4 m/s), but not 60 cm even after a second.
+    Session hitch;
+    hitch.feed(hitch.frame({0, 1, 0}, 1.0f));
+    hitch.t += 89'000'000;
+    hitch.feed(hitch.frame({0.395f, 1, 0}, 1.0f));
+    ASSERT_EQ(hitch.segments.size(), 1u + 40u);
+    EXPECT_EQ(hitch.segments.back().phase, PV_PHASE_MIDDLE);
+    hitch.t += 1'000'000'000;
+    hitch.feed(hitch.frame({1.0f, 1, 0}, 1.0f));
+    ASSERT_EQ(hitch.segments.size(), 1u + 40u + 1u);
+    EXPECT_EQ(hitch.segments.back().phase, PV_PHASE_BEGIN);
+}
+
+TEST(Controls, AClockThatStandsStillOrGoesBackStillCapsTheStep) {
+    for (const int64_t back : {int64_t{11'000'000}, int64_t{1'000'000'000}}) {
+        Session s;
+        s.feed(s.frame({0, 1, 0}, 1.0f));
+        s.t -= back;  // the same time stamp again, or one from before
+        s.feed(s.frame({0.005f, 1, 0}, 1.0f));
+        ASSERT_EQ(s.segments.size(), 2u) << "a small move still paints";
+        EXPECT_EQ(s.segments[1].phase, PV_PHASE_MIDDLE);
+        EXPECT_EQ(s.segments[1].speed, 0.0f) << "no speed without elapsed time";
+        s.t -= back;
+        s.feed(s.frame({0.605f, 1, 0}, 1.0f));
+        ASSERT_EQ(s.segments.size(), 3u) << "60 cm in one frame is a jump";
+        EXPECT_EQ(s.segments[2].phase, PV_PHASE_BEGIN);
+    }
+}
+
+TEST(Controls, SplitIsBoundedTo256PiecesAndRefusesMore) {
+    PaintSegment s;
+    s.p0 = {0, 0, 0};
+    s.p1 = {64.0f, 0, 0};
+    EXPECT_EQ(split_segment(s, glm::quat(1, 0, 0, 0), 0.25f).size(), 256u);
+    s.p1 = {64.1f, 0, 0};
+    EXPECT_TRUE(split_segment(s, glm::quat(1, 0, 0, 0), 0.25f).empty()) << "257 pieces: refused";
+    for (const float far : {10'000.0f, 1e19f, std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN()}) {
+        s.p1 = {far, 0, 0};
+        EXPECT_TRUE(split_segment(s, glm::quat(1, 0, 0, 0), 0.25f).empty()) << far;
+    }
+}
+
+TEST(Controls, ASegmentTooLongForAThinTipBeginsANewStroke) {
+    Session s;
+    s.context.brush.extent = glm::vec3(0.001f);  // half a millimetre a piece: 20 cm is 400 pieces
+    s.feed(s.frame({0, 1, 0}, 1.0f));
+    const ControlStep step = s.feed(s.frame({0.2f, 1, 0}, 1.0f));
+    ASSERT_EQ(step.commands.size(), 1u);
+    EXPECT_EQ(s.segments.back().phase, PV_PHASE_BEGIN);
+    EXPECT_NEAR(s.segments.back().p0.x, 0.2f, 1e-6f);
+}
+
+// The right hand's aim or grip pose, spoilt in one way.
+enum class Spoil { kAimOrientation, kGripOrientation, kAimPosition, kGripPosition };
+void spoil(input::HandInput& h, Spoil how, glm::quat q, glm::vec3 p) {
+    switch (how) {
+        case Spoil::kAimOrientation:
+            h.aim.orientation = q;
+            break;
+        case Spoil::kGripOrientation:
+            h.grip.orientation = q;
+            break;
+        case Spoil::kAimPosition:
+            h.aim.position = p;
+            break;
+        case Spoil::kGripPosition:
+            h.grip.position = p;
+            break;
+    }
+}
+
+TEST(Controls, ABadQuaternionOrPositionPausesTheStrokeLikeTrackingLoss) {
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const glm::quat bad_quats[] = {{nan, 0, 0, 0}, {1, inf, 0, 0},   {0, 0, 0, 0},
+                                   {2, 0, 0, 0},   {0.85f, 0, 0, 0}, {1.12f, 0, 0, 0}};
+    const glm::vec3 bad_positions[] = {{nan, 1, 0}, {0, inf, 0}, {0, 1, -inf}};
+    const auto check = [&](Spoil how, glm::quat q, glm::vec3 p, const std::string& what) {
+        Session s;
+        s.feed(s.frame({0, 1, 0}, 1.0f));
+        s.feed(s.frame({0.005f, 1, 0}, 1.0f));
+        ASSERT_EQ(s.segments.size(), 2u) << what;
+        input::InputFrame f = s.frame({0.01f, 1, 0}, 1.0f);
+        spoil(f.hand(input::Hand::kRight), how, q, p);
+        const ControlStep bad = s.feed(f);
+        EXPECT_TRUE(bad.commands.empty()) << what << ": the pose is refused";
+        s.feed(s.frame({0.1f, 1, 0}, 1.0f));  // good again, far away: resumes, no segment across the gap
+        EXPECT_EQ(s.segments.size(), 2u) << what;
+        s.feed(s.frame({0.105f, 1, 0}, 1.0f));
+        ASSERT_EQ(s.segments.size(), 3u) << what;
+        EXPECT_NEAR(s.segments[2].p0.x, 0.1f, 1e-6f) << what;
+        for (const PaintSegment& seg : s.segments) {
+            EXPECT_TRUE(finite(seg.p0) && finite(seg.p1) && finite(seg.orientation)) << what;
+            EXPECT_NEAR(glm::length(seg.orientation), 1.0f, 1e-4f) << what;
+        }
+    };
+    int n = 0;
+    for (const Spoil how : {Spoil::kAimOrientation, Spoil::kGripOrientation}) {
+        for (const glm::quat& q : bad_quats) check(how, q, {}, "quaternion case " + std::to_string(n++));
+    }
+    for (const Spoil how : {Spoil::kAimPosition, Spoil::kGripPosition}) {
+        for (const glm::vec3& p : bad_positions) check(how, {}, p, "position case " + std::to_string(n++));
+    }
+}
+
+TEST(Controls, AQuaternionNearUnitLengthIsNormalisedAndPaints) {
+    Session s;
+    input::InputFrame f = s.frame({0, 1, 0}, 1.0f);
+    input::HandInput& h = f.hand(input::Hand::kRight);
+    h.aim.orientation = 1.05f * glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
+    s.feed(f);
+    ASSERT_EQ(s.segments.size(), 1u);
+    EXPECT_NEAR(glm::length(s.segments[0].orientation), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(s.segments[0].p0 - h.aim.position), s.context.settings.tip_offset, 1e-6f)
+        << "the tip offset is not stretched by |q|^2";
+}
+
+TEST(Controls, ReleasingAfterAGapPaintsNothingAcrossIt) {
+    Session s;
+    s.feed(s.frame({0, 1, 0}, 1.0f));
+    s.feed(s.frame({0.005f, 1, 0}, 1.0f));
+    s.feed(s.frame({0.2f, 1, 0}, 1.0f, false));
+    s.feed(s.frame({0.1f, 1, 0}, 0.0f));  // tracked again as the trigger is released
+    EXPECT_EQ(s.segments.size(), 2u);
+}
+
+// A frame with the left hand gripping at `left` (and the right at `right`, when given).
+input::InputFrame grab_frame(const Session& s, glm::vec3 left, std::optional<glm::vec3> right = std::nullopt,
+                             glm::quat left_q = {1, 0, 0, 0}) {
+    input::InputFrame f = s.frame({0, 1, 0}, 0.0f);
+    input::HandInput& l = f.hand(input::Hand::kLeft);
+    l.grip_valid = l.aim_valid = l.grip_click = true;
+    l.grip.position = l.aim.position = left;
+    l.grip.orientation = l.aim.orientation = left_q;
+    if (right) {
+        input::HandInput& r = f.hand(input::Hand::kRight);
+        r.grip_click = true;
+        r.grip.position = r.aim.position = *right;
+    }
+    return f;
+}
+
+void expect_sane(const Session& s, const std::string& what) {
+    for (const TransformLayer& m : s.moves) {
+        EXPECT_TRUE(finite(m.position) && finite(m.orientation)) << what;
+        EXPECT_LT(glm::length(m.position), 5.0f) << what << ": the layer stays near the hands";
+        EXPECT_TRUE(std::isfinite(m.voxel_size) && m.voxel_size > 0.0f) << what;
+        EXPECT_LE(m.voxel_size, 10.0f * s.context.layer->voxel_size) << what;
+    }
+}
+
+TEST(Controls, AGrabIgnoresJumpsAndBadPoses) {
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    for (const float jump : {20.0f, 10'000.0f, 1e19f, inf, nan}) {
+        Session one;
+        one.feed(grab_frame(one, {1, 1, 0}));
+        one.feed(grab_frame(one, {1, 1.01f, 0}));
+        one.feed(grab_frame(one, {jump, 1, 0}));
+        one.feed(grab_frame(one, {1, 1.02f, 0}));
+        one.feed(grab_frame(one, {1, 1.03f, 0}));
+        expect_sane(one, "one hand, jump " + std::to_string(jump));
+        Session two;
+        two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(0.5f, 1, 0)));
+        two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(jump, 1, 0)));
+        two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(0.5f, 1, 0)));
+        expect_sane(two, "two hands, jump " + std::to_string(jump));
+    }
+    const glm::quat bad_quats[] = {{nan, 0, 0, 0}, {1, inf, 0, 0}, {0, 0, 0, 0}, {3, 0, 0, 0}};
+    for (const glm::quat& q : bad_quats) {
+        Session s;
+        s.feed(grab_frame(s, {1, 1, 0}));
+        s.feed(grab_frame(s, {1, 1, 0}, std::nullopt, q));
+        s.feed(grab_frame(s, {1, 1.01f, 0}));
+        expect_sane(s, "a bad quaternion");
+        for (const TransformLayer& m : s.moves) EXPECT_NEAR(glm::length(m.orientation), 1.0f, 1e-4f);
+    }
+}
+
+TEST(Controls, TwoGripsAtOnePointNeitherDivideByZeroNorBlowUpTheScale) {
+    for (const float apart : {0.0f, 2e-4f, 0.005f}) {
+        Session s;
+        s.feed(grab_frame(s, {0, 1, 0}, glm::vec3(apart, 1, 0)));
+        s.feed(grab_frame(s, {-0.05f, 1, 0}, glm::vec3(0.05f + apart, 1, 0)));
+        s.feed(grab_frame(s, {0, 1.01f, 0}, glm::vec3(0, 1.01f, 0)));
+        ASSERT_FALSE(s.moves.empty());
+        expect_sane(s, "hands " + std::to_string(apart) + " m apart");
+    }
 }
 
 }  // namespace
