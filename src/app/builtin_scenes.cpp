@@ -81,8 +81,7 @@ Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecut
         ex.apply(svo, "add", stroke({120, 60, 380}, {400, 200, 140}, vec3(36), {0.95f, 0.8f, 0.2f, 1.0f}));
         pv_stroke tilted = box({300, 150, 150}, {80, 60, 80}, {0.3f, 0.75f, 0.35f, 1.0f});
         const glm::quat q = about({1, 1, 0}, 30.0f);
-        tilted.orientation[0] = q.x, tilted.orientation[1] = q.y, tilted.orientation[2] = q.z,
-        tilted.orientation[3] = q.w;
+        tilted.orientation = to_pv_quat(q);
         ex.apply(svo, "add", tilted);
         ex.apply(svo, "remove", dab({215, 150, 235}, 50, {1, 1, 1, 1}));
         ex.apply(svo, "paint",

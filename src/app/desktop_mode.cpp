@@ -1,5 +1,7 @@
 // desktop_mode.cpp — PolyVox in a desktop window: the desktop simulator's input (mouse and
-// keyboard as a headset and two controllers) as a frame source, the window as the presenter.
+// keyboard as a headset and two controllers) as a frame source, the window as the presenter. It
+// ends when the artist quits (Esc or the window's close button, as the painting session allows),
+// after --frames, or at the frame after a stop signal (SIGTERM, SIGINT, SIGHUP).
 #include "session_modes.h"
 
 #include <glad/gl.h>
@@ -15,6 +17,7 @@
 #include "polyvox/gl/window_gl.h"
 #include "polyvox/input/desktop_simulator.h"
 #include "polyvox/interchange/frame_loop.h"
+#include "stop_signals.h"
 
 namespace pv::app {
 namespace {
@@ -23,13 +26,29 @@ using Clock = std::chrono::steady_clock;
 
 class DesktopFrames final : public interchange::FrameSource, public interchange::Presenter {
 public:
-    DesktopFrames(const SessionOptions& o, gl::WindowGl& window)
-        : o_(o), window_(window), log_(o.input_log) {}
+    DesktopFrames(const SessionOptions& o, gl::WindowGl& window, interchange::PaintingSession& world,
+                  Autosave& autosave)
+        : o_(o), window_(window), world_(world), autosave_(autosave), log_(o.input_log) {}
 
     std::optional<interchange::FrameStart> begin_frame() override {
-        if (window_.should_close() || (o_.frames > 0 && frames_done_ >= o_.frames)) return std::nullopt;
+        if (stop_requested()) {
+            stopped_ = true;
+            say("polyvox: " + signal_name(stop_signal()) + " received; stopping after " +
+                std::to_string(frames_done_) + " frames");
+            return std::nullopt;
+        }
+        if (o_.frames > 0 && frames_done_ >= o_.frames) return std::nullopt;
         window_.poll_events();
-        if (glfwGetKey(window_.handle(), GLFW_KEY_ESCAPE) == GLFW_PRESS) return std::nullopt;
+        // Esc (pressed, not held) or the close button: the session says whether it may quit now;
+        // otherwise it asks, and quit_confirmed() turns true once the artist chooses to.
+        const bool esc = glfwGetKey(window_.handle(), GLFW_KEY_ESCAPE) == GLFW_PRESS;
+        const bool quit_asked = window_.should_close() || (esc && !esc_down_);
+        esc_down_ = esc;
+        if (quit_asked) {
+            glfwSetWindowShouldClose(window_.handle(), GLFW_FALSE);
+            if (world_.ask_to_quit()) return std::nullopt;
+        }
+        if (world_.quit_confirmed()) return std::nullopt;
         const auto now = Clock::now();
         const double dt = std::chrono::duration<double>(now - last_).count();
         last_ = now;
@@ -60,9 +79,11 @@ public:
         window_.swap_buffers();
         log_.write(f.input, "desktop");
         ++frames_done_;
+        autosave_.after_frame(f.dt_s, static_cast<uint64_t>(frames_done_));
     }
 
     int frames_done() const { return frames_done_; }
+    bool stopped() const { return stopped_; }
     void write_shot() const {
         if (o_.eye_shots.empty() || shot_.empty()) return;
         gl::write_png_rgba8(o_.eye_shots + "-desktop.png", shot_w_, shot_h_, shot_, true);
@@ -72,23 +93,29 @@ public:
 private:
     const SessionOptions& o_;
     gl::WindowGl& window_;
+    interchange::PaintingSession& world_;
+    Autosave& autosave_;
     InputLog log_;
     input::DesktopSimulator sim_;
     Clock::time_point last_ = Clock::now();
     int width_ = 0, height_ = 0;
     int frames_done_ = 0;
+    bool esc_down_ = false;
+    bool stopped_ = false;
     std::vector<uint8_t> shot_;
     int shot_w_ = 0, shot_h_ = 0;
 };
 
 }  // namespace
 
-int run_desktop(const SessionOptions& o, gl::WindowGl& window, interchange::PaintingSession& world) {
+int run_desktop(const SessionOptions& o, gl::WindowGl& window, interchange::PaintingSession& world,
+                Autosave& autosave) {
     say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space "
         "trackpad, "
         "G grip, M menu, Esc quits");
-    DesktopFrames frames(o, window);
+    DesktopFrames frames(o, window, world, autosave);
     interchange::run_frames(frames, frames, world);
+    if (frames.stopped()) autosave.save_now();
     frames.write_shot();
     say("polyvox: desktop session ended after " + std::to_string(frames.frames_done()) + " frames");
     return 0;

@@ -29,7 +29,8 @@ void InputLog::write(const input::InputFrame& f, const std::string& state) {
 }
 
 std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene,
-                                                           const std::string& cl_device, bool recover) {
+                                                           const std::string& cl_device, bool recover,
+                                                           const std::string& documents) {
     if (scene.rfind("builtin:", 0) == 0)
         throw std::invalid_argument(
             "--scene " + scene +
@@ -39,7 +40,49 @@ std::unique_ptr<interchange::PaintingSession> make_session(const std::string& sc
     desc.cl_device = cl_device;
     desc.script = scene;
     desc.recover = recover;
+    desc.documents = documents;
+    desc.autosave_s = 0.0;  // Autosave runs it, so it can say which frame each file holds
     return std::make_unique<interchange::PaintingSession>(desc);
+}
+
+Autosave::Autosave(interchange::PaintingSession& session, double interval_s)
+    : session_(session), interval_s_(interval_s) {}
+
+std::filesystem::path Autosave::path() const { return session_.recovery_path(); }
+
+void Autosave::after_frame(float dt_s, uint64_t frames_done) {
+    since_s_ += dt_s;
+    if (interval_s_ <= 0.0 || since_s_ < interval_s_ || !session_.dirty() ||
+        session_.engine().history().stroke_open())
+        return;
+    since_s_ = 0.0;
+    try {
+        if (session_.save_recovery()) {
+            wrote_ = true;
+            say("polyvox: autosave after " + std::to_string(frames_done) + " frames: wrote " +
+                path().string());
+        }
+    } catch (const std::exception& e) {
+        say(std::string("polyvox: autosave failed: ") + e.what());
+    }
+}
+
+void Autosave::save_now() {
+    try {
+        if (session_.save_recovery()) {
+            wrote_ = true;
+            say("polyvox: saved the painting to the recovery file " + path().string() +
+                " (start with --recover to restore it)");
+        } else if (wrote_) {
+            say("polyvox: the recovery file " + path().string() +
+                " holds the painting (nothing changed since its last autosave; --recover restores it)");
+        } else {
+            say("polyvox: the painting has not changed; no recovery file written (it would be " +
+                path().string() + ")");
+        }
+    } catch (const std::exception& e) {
+        say("polyvox: the recovery file " + path().string() + " could not be written: " + e.what());
+    }
 }
 
 void write_voxels(interchange::PaintingSession& session, const std::string& path) {

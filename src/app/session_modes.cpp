@@ -11,6 +11,7 @@
 #include "polyvox/gl/window_gl.h"
 #include "polyvox/xr/runtime_probe.h"
 #include "polyvox/xr/xr_check.h"
+#include "stop_signals.h"
 
 namespace pv::app {
 namespace {
@@ -42,6 +43,12 @@ void add_session_options(CLI::App& app, SessionOptions& o) {
     app.add_flag("--recover", o.recover, "Start from the autosaved painting (~/PolyVox/recovery.pvox)");
     app.add_option("--eye-width", o.eye_width, "XR: cap each eye's swapchain width in pixels")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--documents", o.documents,
+                   "Folder for the painting, its exports and the recovery file (default: ~/PolyVox)");
+    app.add_option("--autosave", o.autosave_s,
+                   "Seconds between autosaves of the recovery file (0: never; a signal still saves)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
 }
 
 bool session_options_given(const SessionOptions& o) {
@@ -49,6 +56,7 @@ bool session_options_given(const SessionOptions& o) {
 }
 
 int run_session(const SessionOptions& o, int (*fallback)()) {
+    const StopSignals signals;  // SIGTERM, SIGINT, SIGHUP end the run cleanly from here on
     std::string why_not_xr;
     bool use_xr = false;
     if (o.mode != SessionMode::kDesktop) {
@@ -62,7 +70,8 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
     if (!use_xr && !has_display()) {
         if (o.mode == SessionMode::kAuto && fallback != nullptr) {
             say("polyvox: OpenXR not used (" + why_not_xr + ") and no display for the desktop simulator");
-            return fallback();
+            const int rc = fallback();
+            return stop_requested() ? signal_exit_status(stop_signal()) : rc;
         }
         throw std::runtime_error(
             "the desktop simulator needs a display (DISPLAY or WAYLAND_DISPLAY); OpenXR not used: " +
@@ -72,20 +81,37 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
 
     gl::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720,
                         use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
-    const std::unique_ptr<interchange::PaintingSession> world = make_session(o.scene, o.cl_device, o.recover);
+    const std::unique_ptr<interchange::PaintingSession> world =
+        make_session(o.scene, o.cl_device, o.recover, o.documents);
+    Autosave autosave(*world, o.autosave_s);
     int rc = 0;
-    if (!use_xr) {
-        rc = run_desktop(o, window, *world);
-    } else {
-        try {
-            rc = run_xr(o, window, *world);
-        } catch (const xr::XrError& e) {
-            if (o.mode != SessionMode::kAuto || !xr::means_no_runtime(e.result())) throw;
-            say(std::string("polyvox: OpenXR not used (") + e.what() + "); using the desktop simulator");
-            rc = run_desktop(o, window, *world);
+    try {
+        if (!use_xr) {
+            rc = run_desktop(o, window, *world, autosave);
+        } else {
+            try {
+                rc = run_xr(o, window, *world, autosave);
+            } catch (const xr::XrError& e) {
+                if (o.mode != SessionMode::kAuto || !xr::means_no_runtime(e.result())) throw;
+                say(std::string("polyvox: OpenXR not used (") + e.what() + "); using the desktop simulator");
+                rc = run_desktop(o, window, *world, autosave);
+            }
         }
+    } catch (const std::exception&) {
+        autosave.save_now();  // main reports the error and exits 1; the painting is kept
+        throw;
     }
+    // A signal after the mode's last frame: the mode did not see it, so the file is written here.
+    if (stop_requested() && world->dirty()) autosave.save_now();
     write_voxels(*world, o.voxels);
+    if (stop_requested()) {
+        rc = signal_exit_status(stop_signal());
+        say("polyvox: stopped by " + signal_name(stop_signal()) + "; exit status " + std::to_string(rc));
+    } else if (rc == kExitRuntimeLost) {
+        say("polyvox: the OpenXR runtime was lost and did not come back; the outputs asked for are written; "
+            "exit status " +
+            std::to_string(rc));
+    }
     return rc;
 }
 

@@ -14,6 +14,13 @@ class PaintingSession;
 
 namespace pv::app {
 
+class Autosave;
+
+// Exit statuses of a session or a replay (docs/xr.md, "When things go wrong"): 0 a normal end; 1 an
+// error (main prints it); 128 + N stopped by signal N (signal_exit_status); this one when the
+// OpenXR runtime was lost and no new session could be built. The painting is saved in each case.
+inline constexpr int kExitRuntimeLost = 3;
+
 enum class SessionMode { kAuto, kXr, kDesktop };
 
 struct SessionOptions {
@@ -24,11 +31,14 @@ struct SessionOptions {
     std::string scene;                      // a stroke script or .pvox to start from; empty: a canvas
     int eye_width = 0;                      // XR: cap the swapchain width (0: runtime's recommendation)
     std::string cl_device;
-    std::string voxels;    // CSV of every filled voxel, written on exit
-    bool recover = false;  // start from the autosaved recovery file
+    std::string voxels;         // CSV of every filled voxel, written on exit
+    bool recover = false;       // start from the autosaved recovery file
+    std::string documents;      // where Save and the recovery file go; empty: ~/PolyVox
+    double autosave_s = 180.0;  // seconds between autosaves; 0: never (a signal still saves)
 };
 
-// Adds --frames, --input-log, --desktop, --xr, --eye-shots, --scene, --eye-width to `app`.
+// Adds --frames, --input-log, --desktop, --xr, --eye-shots, --scene, --voxels, --recover,
+// --eye-width, --documents, --autosave to `app`.
 void add_session_options(CLI::App& app, SessionOptions& options);
 bool session_options_given(const SessionOptions& options);
 
@@ -48,10 +58,15 @@ struct ReplayOptions {
     std::string scene;  // a timeline's starting painting
     std::string size = "960x540";
     std::string cl_device;
+    std::string documents;      // timeline: where the recovery file goes; empty: ~/PolyVox
+    double autosave_s = 180.0;  // timeline: autosave interval in timeline seconds; 0: never
 };
-// The two interactive modes, on a window whose GL context is current (for XR, the mirror).
-int run_xr(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session);
-int run_desktop(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session);
+// The two interactive modes, on a window whose GL context is current (for XR, the mirror). Each
+// returns the exit status; after a stop signal or a lost runtime it has saved the recovery file.
+int run_xr(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session,
+           Autosave& autosave);
+int run_desktop(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session,
+                Autosave& autosave);
 
 CLI::App* add_replay_command(CLI::App& app, ReplayOptions& options);
 int run_replay_command(const ReplayOptions& options);

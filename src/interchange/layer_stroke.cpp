@@ -16,7 +16,7 @@ pv_stroke layer_stroke(const Layer& layer, const PaintSegment& segment) {
         s.colour[k] = segment.brush.colour[k];
     }
     s.colour[3] = segment.brush.colour[3];
-    s.orientation[0] = q.w, s.orientation[1] = q.x, s.orientation[2] = q.y, s.orientation[3] = q.z;
+    s.orientation = to_pv_quat(q);
     for (int k = 0; k < 4; ++k) s.params[k] = segment.brush.params[k];
     s.weight = segment.weight;
     s.speed = segment.speed / layer.voxel_size;

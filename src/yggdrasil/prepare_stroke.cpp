@@ -28,8 +28,9 @@ std::string not_finite_message(const pv_stroke& s) {
         const float* v;
         int shown;  // components that mean something (p0, p1, extent: xyz)
     };
+    const float q[4] = {s.orientation.x, s.orientation.y, s.orientation.z, s.orientation.w};
     for (const Field& f : {Field{"p0", s.p0, 3}, Field{"p1", s.p1, 3}, Field{"extent", s.extent, 3},
-                           Field{"orientation quaternion", s.orientation, 4}, Field{"colour", s.colour, 4},
+                           Field{"orientation quaternion (x, y, z, w)", q, 4}, Field{"colour", s.colour, 4},
                            Field{"params", s.params, 4}}) {
         if (pv::finite(f.v, 4)) continue;
         // An unused w component that is not finite is shown too, so the message explains itself.
@@ -59,10 +60,11 @@ void prepare_stroke(pv_stroke& stroke, WeightMode mode) {
                 << stroke.extent[2] << ")";
             break;
         case PV_STROKE_BAD_QUATERNION: {
-            const float* q = stroke.orientation;
+            const pv_quat& o = stroke.orientation;
+            const float q[4] = {o.x, o.y, o.z, o.w};
             const float length = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-            out << "stroke orientation quaternion " << components(q, 4) << " is not near unit length (length "
-                << length << ", must be within 0.5..2)";
+            out << "stroke orientation quaternion (x, y, z, w) " << components(q, 4)
+                << " is not near unit length (length " << length << ", must be within 0.5..2)";
             break;
         }
         case PV_STROKE_BAD_SHAPE:
@@ -88,7 +90,7 @@ pv_stroke make_stroke(float x0, float y0, float z0, float x1, float y1, float z1
     s.p1[1] = y1;
     s.p1[2] = z1;
     for (int k = 0; k < 3; ++k) s.extent[k] = diameter;
-    s.orientation[3] = 1.0f;
+    s.orientation = pv_quat{0.0f, 0.0f, 0.0f, 1.0f};
     for (float& c : s.colour) c = 1.0f;
     s.weight = 1.0f;
     s.speed = 0.0f;

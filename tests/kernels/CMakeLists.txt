@@ -18,3 +18,9 @@ polyvox_add_test(NAME interchange_test LABEL kernels SOURCES interchange_test.cp
 polyvox_add_test(NAME history_test LABEL kernels SOURCES history_test.cpp LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME scene_io_test LABEL kernels SOURCES scene_io_test.cpp
                  LIBS polyvox_scene PkgConfig::XXHASH ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME tip_orientation_test LABEL kernels SOURCES tip_orientation_test.cpp
+                 LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME tip_ties_test LABEL kernels SOURCES tip_ties_test.cpp
+                 LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME script_engine_test LABEL kernels SOURCES script_engine_test.cpp
+                 LIBS polyvox_interchange ${KERNEL_TEST_LIBS})

@@ -1,5 +1,7 @@
-// The Interchange's engine on PoCL: replayed scripts against the CPU reference, memory pressure
-// through the flag loop, strokes into rotated and scaled layers, mirrors, and bad input.
+// The Interchange's engine on PoCL: replayed scripts against the CPU reference (placed in its
+// layers by this file's own arithmetic, not by layer_stroke), memory pressure through the flag
+// loop, strokes into rotated and scaled layers, mirrors, and bad input. tip_orientation_test.cpp
+// checks the tips' turn in the world; tip_ties_test.cpp the voxels on their surfaces.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -7,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "polyvox/interchange/layer_stroke.h"
+#include "polyvox/interchange/engine.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "polyvox/yggdrasil/reference_tools.h"
@@ -36,27 +38,83 @@ json painting_script(uint32_t capacity_nodes) {
         {"stroke": {"points": [[0.75, 0.6, 0.6]], "weight": 0.7}},
         {"select": 1},
         {"brush": {"tool": "add", "size": 0.05, "shape": "box", "colour": [0.2, 0.8, 0.3, 1]}},
-        {"stroke": {"points": [[0.3, 0.2, 0.4], [0.4, 0.3, 0.45]]}}
+        {"stroke": {"points": [[0.3, 0.2, 0.4], [0.4, 0.3, 0.45]]}},
+        {"brush": {"extent": [0.09, 0.02, 0.04]}},
+        {"stroke": {"points": [[0.35, 0.3, 0.35], [0.38, 0.32, 0.3]], "orientation": [0.9659, 0.2588, 0, 0]}}
       ]})");
     j["memory"]["capacity_nodes"] = capacity_nodes;
     return j;
 }
 
-// The same commands on the CPU reference: one ReferenceSvo per layer, strokes through layer_stroke.
+// The reference's own placement arithmetic, written out here so that it shares nothing with
+// layer.cpp or layer_stroke.cpp (which the engine uses): quaternions as (w, x, y, z) doubles read
+// from glm::quat by name, Hamilton products and rotations by hand.
+struct HandQuat {
+    double w, x, y, z;
+};
+
+HandQuat hand_quat(const glm::quat& q) {
+    const double n = std::sqrt(double(q.w) * q.w + double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z);
+    return {q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+HandQuat conjugate(const HandQuat& q) { return {q.w, -q.x, -q.y, -q.z}; }
+
+HandQuat product(const HandQuat& a, const HandQuat& b) {
+    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+// v + 2 w (q x v) + 2 q x (q x v)
+void rotate(const HandQuat& q, const double v[3], double out[3]) {
+    const double c[3] = {q.y * v[2] - q.z * v[1], q.z * v[0] - q.x * v[2], q.x * v[1] - q.y * v[0]};
+    const double cc[3] = {q.y * c[2] - q.z * c[1], q.z * c[0] - q.x * c[2], q.x * c[1] - q.y * c[0]};
+    for (int k = 0; k < 3; ++k) out[k] = v[k] + 2.0 * q.w * c[k] + 2.0 * cc[k];
+}
+
+// A world-space segment in the layer's voxels: p_layer = R^-1 (p_world - position) / voxel_size,
+// tip orientation R^-1 q, extents and speed in voxels.
+pv_stroke reference_stroke(const CreateLayer& layer, const PaintSegment& p) {
+    const HandQuat to_layer = conjugate(hand_quat(layer.orientation));
+    pv_stroke s{};
+    for (int e = 0; e < 2; ++e) {
+        const glm::vec3 world = e == 0 ? p.p0 : p.p1;
+        const double d[3] = {double(world.x) - layer.position.x, double(world.y) - layer.position.y,
+                             double(world.z) - layer.position.z};
+        double local[3];
+        rotate(to_layer, d, local);
+        float* out = e == 0 ? s.p0 : s.p1;
+        for (int k = 0; k < 3; ++k) out[k] = float(local[k] / layer.voxel_size);
+    }
+    const HandQuat q = product(to_layer, hand_quat(p.orientation));
+    s.orientation.x = float(q.x);
+    s.orientation.y = float(q.y);
+    s.orientation.z = float(q.z);
+    s.orientation.w = float(q.w);
+    for (int k = 0; k < 3; ++k) s.extent[k] = p.brush.extent[k] / layer.voxel_size;
+    for (int k = 0; k < 4; ++k) {
+        s.colour[k] = p.brush.colour[k];
+        s.params[k] = p.brush.params[k];
+    }
+    s.weight = p.weight;
+    s.speed = p.speed / layer.voxel_size;
+    s.phase = p.phase;
+    s.shape = p.brush.shape;
+    return s;
+}
+
+// The same commands on the CPU reference: one ReferenceSvo per layer, each segment placed in its
+// layer by reference_stroke above (not by layer_stroke), then painted by the reference tools.
 std::vector<std::vector<ReferenceVoxel>> reference_painting(const ReplayScript& script,
                                                             const Engine& engine) {
     std::vector<reference::ReferenceSvo> svos;
-    std::vector<Layer> layers;
+    std::vector<CreateLayer> layers;
     for (const Command& c : script.commands) {
         if (const auto* l = std::get_if<CreateLayer>(&c)) {
             svos.emplace_back(l->depth);
-            Layer layer;
-            layer.position = l->position;
-            layer.orientation = glm::normalize(l->orientation);
-            layer.voxel_size = l->voxel_size;
-            layers.push_back(layer);
+            layers.push_back(*l);
         } else if (const auto* p = std::get_if<PaintSegment>(&c)) {
-            svos[p->layer.value].apply(p->brush.tool, layer_stroke(layers[p->layer.value], *p));
+            svos[p->layer.value].apply(p->brush.tool, reference_stroke(layers[p->layer.value], *p));
         }
     }
     EXPECT_EQ(layers.size(), engine.layers().size());
@@ -80,7 +138,7 @@ std::vector<std::vector<ReferenceVoxel>> engine_painting(Engine& engine) {
 
 TEST(Interchange, AReplayedScriptPaintsWhatTheCpuReferencePaints) {
     const ReplayScript script = parse_replay(painting_script(1u << 19), "painting");
-    EXPECT_EQ(script.strokes, 4u);
+    EXPECT_EQ(script.strokes, 5u);
     Engine engine(test::runtime(), script.engine);
     std::ostringstream log;
     const ReplaySummary summary = replay(engine, script, log, false);
@@ -125,7 +183,12 @@ TEST(Interchange, AStrokeInARotatedScaledLayerLandsWhereTheTipWasInTheWorld) {
     ASSERT_GT(voxels.size(), 100u);
     glm::vec3 centre(0.0f);
     for (const LeafVoxel& v : voxels) {
-        const glm::vec3 world = world_from_layer(layer, glm::vec3(v.i, v.j, v.k) + 0.5f);
+        // p_world = position + R (voxel_size p_layer), by hand.
+        const double local[3] = {(v.i + 0.5) * 0.004, (v.j + 0.5) * 0.004, (v.k + 0.5) * 0.004};
+        double turned[3];
+        rotate(hand_quat(turn), local, turned);
+        const glm::vec3 world =
+            glm::vec3(0.4f, -0.2f, 0.1f) + glm::vec3(float(turned[0]), float(turned[1]), float(turned[2]));
         ASSERT_LE(glm::length(world - dab.p0), 0.025f + 0.004f) << "a voxel outside the tip, in the world";
         centre += world;
     }

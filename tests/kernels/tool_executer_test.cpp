@@ -211,7 +211,7 @@ TEST(ToolExecuter, BadStrokesAreRefusedAndChangeNothing) {
     s.extent[1] = -2.0f;
     expect_refused(s, "extent");
     s = make_stroke(10, 10, 10, 12, 10, 10, 6);
-    s.orientation[3] = 0.0f;
+    s.orientation.w = 0.0f;
     expect_refused(s, "quaternion");
     EXPECT_THROW(f.executer.apply(f.svo, "no_such_tool", make_stroke(1, 1, 1, 1, 1, 1, 2)), StrokeError);
     EXPECT_THROW(f.executer.apply(f.svo, "../voxel_state", make_stroke(1, 1, 1, 1, 1, 1, 2)), StrokeError);
@@ -223,8 +223,11 @@ TEST(ToolExecuter, OutOfRangeWeightIsClampedAndAScaledQuaternionNormalised) {
     Fixture a(6), b(6);
     pv_stroke s = make_stroke(30, 30, 30, 34, 31, 30, 9);
     a.executer.apply(a.svo, "add", s);
-    s.weight = 1.7f;                           // clamped to 1
-    for (float& q : s.orientation) q *= 2.0f;  // normalised
+    s.weight = 1.7f;          // clamped to 1
+    s.orientation.x *= 2.0f;  // normalised
+    s.orientation.y *= 2.0f;
+    s.orientation.z *= 2.0f;
+    s.orientation.w *= 2.0f;
     b.executer.apply(b.svo, "add", s);
     EXPECT_EQ(a.voxels().size(), b.voxels().size());
     pv_stroke zero = make_stroke(50, 50, 50, 50, 50, 50, 8);

@@ -24,7 +24,7 @@ pv_stroke random_stroke(std::mt19937& rng) {
     for (int k = 0; k < 3; ++k) s.extent[k] = base * (0.5f + unit(rng));
     float q[4] = {gauss(rng), gauss(rng), gauss(rng), gauss(rng)};
     const float n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    for (int k = 0; k < 4; ++k) s.orientation[k] = q[k] / n;
+    s.orientation = pv_quat{q[0] / n, q[1] / n, q[2] / n, q[3] / n};
     s.shape = unit(rng) < 0.3f ? PV_TIP_BOX : PV_TIP_ELLIPSOID;
     for (int k = 0; k < 3; ++k) s.colour[k] = unit(rng);
     s.weight = unit(rng) < 0.5f ? 1.0f : 0.2f + 0.8f * unit(rng);

@@ -110,6 +110,50 @@ TEST(ReferenceTools, ASegmentFillsACapsule) {
             }
 }
 
+// A 6 x 4 x 4 box (half extents 3, 2, 2) from p0 to p1, painted with "add".
+pv_stroke box_segment(float x0, float x1) {
+    pv_stroke s = make_stroke(x0, 16.5f, 16.5f, x1, 16.5f, 16.5f, 1.0f);
+    s.shape = PV_TIP_BOX;
+    s.extent[0] = 6.0f;
+    s.extent[1] = s.extent[2] = 4.0f;
+    return s;
+}
+
+TEST(ReferenceTools, ABoxStrokeGivesTheSameVoxelsAsOneSegmentOrAsSplitPiecesEndFacesIncluded) {
+    // Issue 14: every value is exact in binary and both end faces lie on voxel centres. By hand:
+    // x centres 13.5 .. 23.5 (16.5 - 3 .. 20.5 + 3: 11 of them), y and z 14.5 .. 18.5 (5 each),
+    // so 11 x 5 x 5 = 275 voxels, whether painted as one segment, after a dab (as a controller's
+    // stroke begins), or as pieces of a split segment (split_segment's pieces, here of 2 and 1
+    // voxels).
+    std::set<Key> expected;
+    for (uint32_t i = 13; i <= 23; ++i)
+        for (uint32_t j = 14; j <= 18; ++j)
+            for (uint32_t k = 14; k <= 18; ++k) expected.insert({i, j, k});
+    ASSERT_EQ(expected.size(), 275u);
+
+    ReferenceSvo one(6);
+    one.apply("add", box_segment(16.5f, 20.5f));
+    EXPECT_EQ(keys(one), expected);
+
+    ReferenceSvo dab_then_segment(6);
+    dab_then_segment.apply("add", box_segment(16.5f, 16.5f));
+    EXPECT_EQ(dab_then_segment.size(), 7u * 5u * 5u);  // x 13.5 .. 19.5: a dab's faces are inside
+    dab_then_segment.apply("add", box_segment(16.5f, 20.5f));
+    EXPECT_EQ(keys(dab_then_segment), expected);
+
+    for (const float step : {2.0f, 1.0f}) {
+        ReferenceSvo pieces(6);
+        pieces.apply("add", box_segment(16.5f, 16.5f));
+        for (float x = 16.5f; x < 20.5f; x += step) pieces.apply("add", box_segment(x, x + step));
+        EXPECT_EQ(keys(pieces), expected) << "pieces of " << step;
+    }
+
+    // Backwards, the same box.
+    ReferenceSvo back(6);
+    back.apply("add", box_segment(20.5f, 16.5f));
+    EXPECT_EQ(keys(back), expected);
+}
+
 TEST(ReferenceTools, RemoveASmallerDabInside) {
     ReferenceSvo svo(6);
     svo.apply("add", make_stroke(32, 32, 32, 32, 32, 32, 20.0f));

@@ -42,11 +42,10 @@ struct Tip {
     bool box;
 
     explicit Tip(const pv_stroke& given, WeightMode mode = WeightMode::kScalesTip) {
-        double q[4], len = 0.0;
-        for (int k = 0; k < 4; ++k) len += double(given.orientation[k]) * given.orientation[k];
-        len = std::sqrt(len);
-        for (int k = 0; k < 4; ++k) q[k] = given.orientation[k] / len;
-        const double x = q[0], y = q[1], z = q[2], w = q[3];
+        const pv_quat& o = given.orientation;
+        const double len =
+            std::sqrt(double(o.x) * o.x + double(o.y) * o.y + double(o.z) * o.z + double(o.w) * o.w);
+        const double x = o.x / len, y = o.y / len, z = o.z / len, w = o.w / len;
         r[0][0] = 1 - 2 * (y * y + z * z);
         r[0][1] = 2 * (x * y - z * w);
         r[0][2] = 2 * (x * z + y * w);
@@ -93,8 +92,9 @@ struct Tip {
     }
 };
 
-// A random unit quaternion (x, y, z, w).
-void random_quaternion(std::mt19937& rng, float q[4]) {
+// A random unit quaternion.
+void random_quaternion(std::mt19937& rng, pv_quat& out) {
+    float q[4];
     std::normal_distribution<float> g(0.0f, 1.0f);
     float len = 0.0f;
     do {
@@ -105,7 +105,7 @@ void random_quaternion(std::mt19937& rng, float q[4]) {
         }
     } while (len < 1e-3f);
     len = std::sqrt(len);
-    for (int k = 0; k < 4; ++k) q[k] /= len;
+    out = pv_quat{q[0] / len, q[1] / len, q[2] / len, q[3] / len};
 }
 
 // A random stroke inside a 64^3 grid: rotated, non-uniform extents, sometimes a dab.
@@ -213,6 +213,77 @@ TEST(SweptTip, AxisAlignedSphereAndBoxOnVoxelCentres) {
     EXPECT_FALSE(contains(box, 10.0, 10.0, 4.99));
 }
 
+// Exactly, in integers on doubled coordinates (2 x + 1 for the centre of voxel x): is the centre
+// of voxel (i, j, k) inside an axis-aligned tip of full extents `e` (integers) swept from `a` to
+// `b` (doubled, integers), which differ along one axis at most? The surface counts as inside.
+bool exact_inside(const int64_t a[3], const int64_t b[3], const int64_t e[3], bool box, int64_t i, int64_t j,
+                  int64_t k) {
+    const int64_t p[3] = {2 * i + 1, 2 * j + 1, 2 * k + 1};
+    int64_t g[3];
+    for (int c = 0; c < 3; ++c) {
+        const int64_t lo = std::min(a[c], b[c]), hi = std::max(a[c], b[c]);
+        g[c] = p[c] < lo ? lo - p[c] : p[c] > hi ? p[c] - hi : 0;  // to the nearest point of the segment
+    }
+    if (box) return g[0] <= e[0] && g[1] <= e[1] && g[2] <= e[2];  // doubled half extent = e
+    // sum g_c^2 / e_c^2 <= 1, times the product of the e_c^2.
+    const int64_t e2[3] = {e[0] * e[0], e[1] * e[1], e[2] * e[2]};
+    return g[0] * g[0] * e2[1] * e2[2] + g[1] * g[1] * e2[0] * e2[2] + g[2] * g[2] * e2[0] * e2[1] <=
+           e2[0] * e2[1] * e2[2];
+}
+
+TEST(SweptTip, ACentreOnTheSurfaceIsInsideForDabsSegmentsAndBothEnds) {
+    // Axis-aligned tips whose positions (voxel centres) and extents are exact in binary, swept
+    // along each axis both ways: many voxel centres lie exactly on the surface, on the sides and
+    // on both end faces or caps, and every one of them is inside, as for a dab (issue 14).
+    // Even extents put faces on voxel centres (ties); odd ones put them between centres.
+    const int extents[][3] = {{6, 4, 4}, {4, 4, 4}, {5, 3, 7}, {10, 6, 12}, {2, 2, 2}, {6, 10, 14}};
+    for (unsigned shape : {PV_TIP_BOX, PV_TIP_ELLIPSOID})
+        for (const auto& ext : extents)
+            for (int axis = 0; axis < 3; ++axis)
+                for (int length : {0, 1, 2, 3, 4, 5, 7, 8, 12, -1, -4, -5}) {
+                    pv_stroke given = stroke_at(24.5f, 24.5f, 24.5f, 24.5f, 24.5f, 24.5f, 1.0f);
+                    given.p1[axis] += float(length);
+                    given.shape = shape;
+                    int64_t a[3], b[3], e[3];
+                    for (int c = 0; c < 3; ++c) {
+                        given.extent[c] = float(ext[c]);
+                        a[c] = int64_t(2 * given.p0[c]);
+                        b[c] = int64_t(2 * given.p1[c]);
+                        e[c] = ext[c];
+                    }
+                    const pv_stroke s = prepared(given);
+                    int wrong = 0;
+                    for (int64_t i = 10; i < 40; ++i)
+                        for (int64_t j = 10; j < 40; ++j)
+                            for (int64_t k = 10; k < 40; ++k) {
+                                const bool expected = exact_inside(a, b, e, shape == PV_TIP_BOX, i, j, k);
+                                wrong += contains(s, double(i) + 0.5, double(j) + 0.5, double(k) + 0.5) !=
+                                         expected;
+                            }
+                    EXPECT_EQ(wrong, 0)
+                        << (shape == PV_TIP_BOX ? "box " : "ellipsoid ") << ext[0] << " x " << ext[1] << " x "
+                        << ext[2] << ", length " << length << " along axis " << axis;
+                }
+}
+
+TEST(SweptTip, TheEndFaceOfABoxSegmentIsInsideAsADabsFaceIs) {
+    // The issue's case: a 6 x 4 x 4 box (half extents 3, 2, 2; 1 / 3 is not exact in binary) from
+    // (16.5, 16.5, 16.5) to (20.5, 16.5, 16.5). Its end faces are the planes x = 13.5 and x = 23.5.
+    pv_stroke given = stroke_at(16.5f, 16.5f, 16.5f, 20.5f, 16.5f, 16.5f, 1.0f);
+    given.shape = PV_TIP_BOX;
+    given.extent[0] = 6.0f;
+    given.extent[1] = given.extent[2] = 4.0f;
+    const pv_stroke s = prepared(given);
+    for (double y : {14.5, 16.5, 18.5})
+        for (double z : {14.5, 18.5}) {
+            EXPECT_TRUE(contains(s, 23.5, y, z)) << y << ", " << z;  // the end face
+            EXPECT_TRUE(contains(s, 13.5, y, z)) << y << ", " << z;  // the start face
+            EXPECT_FALSE(contains(s, 24.5, y, z)) << y << ", " << z;
+            EXPECT_FALSE(contains(s, 12.5, y, z)) << y << ", " << z;
+        }
+    EXPECT_FALSE(contains(s, 20.5, 19.5, 16.5));
+}
+
 TEST(SweptTip, RotatedBoxSegmentIsACorrectlyOrientedSlab) {
     // A flat box tip (1 x 10 x 10), rotated 90 degrees about z, so its thin axis is SVO y.
     pv_stroke given = stroke_at(20.0f, 20.0f, 20.0f, 30.0f, 20.0f, 20.0f, 1.0f);
@@ -221,10 +292,7 @@ TEST(SweptTip, RotatedBoxSegmentIsACorrectlyOrientedSlab) {
     given.extent[1] = 10.0f;
     given.extent[2] = 10.0f;
     const float h = std::sqrt(0.5f);
-    given.orientation[0] = 0.0f;
-    given.orientation[1] = 0.0f;
-    given.orientation[2] = h;
-    given.orientation[3] = h;
+    given.orientation = pv_quat{0.0f, 0.0f, h, h};  // x, y, z, w
     const pv_stroke s = prepared(given);
     EXPECT_TRUE(contains(s, 25.0, 20.4, 24.9));
     EXPECT_FALSE(contains(s, 25.0, 20.6, 20.0));
@@ -520,8 +588,10 @@ TEST(PrepareStroke, MakeStrokeDefaults) {
     EXPECT_EQ(s.p1[1], 5.0f);
     EXPECT_EQ(s.p0[3], 0.0f);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(s.extent[k], 7.0f);
-    EXPECT_EQ(s.orientation[3], 1.0f);
-    EXPECT_EQ(s.orientation[0], 0.0f);
+    EXPECT_EQ(s.orientation.w, 1.0f);
+    EXPECT_EQ(s.orientation.x, 0.0f);
+    EXPECT_EQ(s.orientation.y, 0.0f);
+    EXPECT_EQ(s.orientation.z, 0.0f);
     for (float c : s.colour) EXPECT_EQ(c, 1.0f);
     EXPECT_EQ(s.weight, 1.0f);
     EXPECT_EQ(s.speed, 0.0f);
@@ -544,8 +614,8 @@ TEST(PrepareStroke, RefusesNonFiniteValuesNamingThem) {
     s.p0[3] = nan;  // unused, but checked
     EXPECT_EQ(error_of(s), "stroke p0 is not finite (1, 1, 1, nan)");
     s = stroke_at(1, 1, 1, 1, 1, 1, 4);
-    s.orientation[1] = nan;
-    EXPECT_NE(error_of(s).find("orientation quaternion is not finite (0, nan, 0, 1)"), std::string::npos);
+    s.orientation.y = nan;
+    EXPECT_EQ(error_of(s), "stroke orientation quaternion (x, y, z, w) is not finite (0, nan, 0, 1)");
     s = stroke_at(1, 1, 1, 1, 1, 1, 4);
     s.colour[3] = inf;
     EXPECT_EQ(error_of(s), "stroke colour is not finite (1, 1, 1, inf)");
@@ -568,14 +638,17 @@ TEST(PrepareStroke, RefusesZeroAndNegativeExtents) {
 
 TEST(PrepareStroke, RefusesQuaternionsFarFromUnitLength) {
     pv_stroke s = stroke_at(1, 1, 1, 1, 1, 1, 3);
-    s.orientation[3] = 0.0f;
-    EXPECT_EQ(error_of(s).rfind("stroke orientation quaternion (0, 0, 0, 0) is not near unit length", 0), 0u)
-        << error_of(s);
-    s.orientation[3] = 0.1f;
-    EXPECT_EQ(error_of(s).rfind("stroke orientation quaternion (0, 0, 0, 0.1) is not near unit length", 0),
+    s.orientation.w = 0.0f;
+    EXPECT_EQ(error_of(s).rfind(
+                  "stroke orientation quaternion (x, y, z, w) (0, 0, 0, 0) is not near unit length", 0),
               0u)
         << error_of(s);
-    s.orientation[3] = 2.5f;
+    s.orientation.w = 0.1f;
+    EXPECT_EQ(error_of(s).rfind(
+                  "stroke orientation quaternion (x, y, z, w) (0, 0, 0, 0.1) is not near unit length", 0),
+              0u)
+        << error_of(s);
+    s.orientation.w = 2.5f;
     EXPECT_NE(error_of(s), "");
 }
 
@@ -593,22 +666,25 @@ TEST(PrepareStroke, RefusesBadDepthAndShape) {
 
 TEST(PrepareStroke, NormalisesTheQuaternionAndClampsWeightAndColour) {
     pv_stroke s = stroke_at(1, 1, 1, 1, 1, 1, 3);
-    s.orientation[0] = s.orientation[1] = s.orientation[2] = s.orientation[3] = 1.0f;  // length 2
+    s.orientation = pv_quat{1.0f, 1.0f, 1.0f, 1.0f};  // length 2
     s.weight = 1.7f;
     s.colour[0] = 2.0f;
     s.colour[1] = -0.5f;
     prepare_stroke(s, WeightMode::kScalesTip);
-    for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(s.orientation[k], 0.5f);
+    EXPECT_FLOAT_EQ(s.orientation.x, 0.5f);
+    EXPECT_FLOAT_EQ(s.orientation.y, 0.5f);
+    EXPECT_FLOAT_EQ(s.orientation.z, 0.5f);
+    EXPECT_FLOAT_EQ(s.orientation.w, 0.5f);
     EXPECT_EQ(s.weight, 1.0f);
     EXPECT_EQ(s.colour[0], 1.0f);
     EXPECT_EQ(s.colour[1], 0.0f);
     EXPECT_FLOAT_EQ(s.scale[0], 1.5f);
 
     s = stroke_at(1, 1, 1, 1, 1, 1, 3);
-    s.orientation[3] = 2.0f;
+    s.orientation.w = 2.0f;
     s.weight = -1.0f;
     prepare_stroke(s, WeightMode::kScalesTip);
-    EXPECT_FLOAT_EQ(s.orientation[3], 1.0f);
+    EXPECT_FLOAT_EQ(s.orientation.w, 1.0f);
     EXPECT_EQ(s.weight, 0.0f);
     EXPECT_EQ(s.scale[3], 0.0f);
 

@@ -25,6 +25,12 @@ if(TARGET polyvox)
             --input-log ${CMAKE_CURRENT_BINARY_DIR}/desktop-input.jsonl)
   set_tests_properties(xr_no_runtime_falls_back_to_desktop PROPERTIES LABELS xr ENVIRONMENT "${_no_runtime};${_pocl}"
     PASS_REGULAR_EXPRESSION "OpenXR not used \\(xrCreateInstance returned XR_ERROR_RUNTIME_UNAVAILABLE[^\n]*\\); using the desktop simulator.*desktop session ended after 3 frames")
+  # Stop signals end the desktop session cleanly: the recovery file, --voxels, --eye-shots, 128 + N.
+  add_test(NAME desktop_stops_on_signals
+    COMMAND xvfb-run -a -s "-screen 0 1280x800x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/desktop_signals.sh
+            $<TARGET_FILE:polyvox> ${CMAKE_CURRENT_BINARY_DIR}/desktop-signals)
+  set_tests_properties(desktop_stops_on_signals PROPERTIES LABELS "xr;crash" TIMEOUT 300
+    ENVIRONMENT "${_no_runtime};${_pocl}" PASS_REGULAR_EXPRESSION "desktop_stops_on_signals: PASS")
   # --xr insists: no fallback, a message naming the result.
   add_test(NAME xr_required_without_runtime_fails COMMAND $<TARGET_FILE:polyvox> --xr --frames 1)
   set_tests_properties(xr_required_without_runtime_fails PROPERTIES LABELS xr ENVIRONMENT "${_no_runtime};${_pocl}"
@@ -40,6 +46,12 @@ if(TARGET polyvox)
   # Against a real runtime: Monado in a Debian 13 chroot (scripts/xr-runtime). Needs root and, the
   # first time, Debian's mirrors; fails saying so when it cannot set up.
   add_test(NAME xr_runtime_e2e
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime_e2e.sh ${CMAKE_BINARY_DIR})
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime_e2e.sh ${CMAKE_BINARY_DIR} main)
   set_tests_properties(xr_runtime_e2e PROPERTIES LABELS xr TIMEOUT 900 RUN_SERIAL TRUE)
+  # The same chroot, with faults mid-stroke (issue 14): the runtime killed (the recovery file at
+  # once, 10 tries to rebuild, exit 3 with the outputs), then SIGTERM to polyvox (exit 143).
+  add_test(NAME xr_runtime_faults
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime_e2e.sh ${CMAKE_BINARY_DIR} lost sigterm)
+  set_tests_properties(xr_runtime_faults PROPERTIES LABELS "xr;crash" TIMEOUT 900 RUN_SERIAL TRUE
+    PASS_REGULAR_EXPRESSION "xr_runtime_e2e: PASS \\(lost sigterm\\)")
 endif()
