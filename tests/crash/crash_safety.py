@@ -2,7 +2,7 @@
 """Crash safety (issue 14, ctest crash_safety): killing polyvox loses at most what came after its
 last autosave, and SIGTERM loses nothing.
 
-Usage: crash_safety.py POLYVOX TIMELINE EMPTY_TIMELINE WORK_DIR
+Usage: crash_safety.py POLYVOX OPENER TIMELINE EMPTY_TIMELINE WORK_DIR
 
 `polyvox replay TIMELINE --fps 10 --autosave 1 --documents DIR` paints the timeline's strokes; its
 autosave runs on timeline time, so the frames it saves after are the same every run, and it prints
@@ -10,8 +10,9 @@ autosave runs on timeline time, so the frames it saves after are the same every 
   1. runs it once to the end (the autosave frames; status 0);
   2. kills it with SIGKILL at random points (after a random number of autosaves, plus a random
      delay) and checks that the recovery file opens and holds exactly the painting after its last
-     reported autosave: its voxels (`polyvox replay EMPTY_TIMELINE --scene recovery.pvox --voxels`)
-     equal those of a run stopped there with --frames N. (A kill between the file's rename and its
+     reported autosave: its voxels (OPENER, polyvox_crash_open, opens every file as polyvox does,
+     in one process, and writes the CSV --voxels writes) equal those of a run stopped there with
+     --frames N. (A kill between the file's rename and its
      line may leave the next autosave's painting instead; that is accepted too.) Before any autosave
      there must be no recovery file;
   3. sends SIGTERM at random points and checks the status (143), the line naming the recovery file,
@@ -49,8 +50,8 @@ def fail(message):
 
 
 class Test:
-    def __init__(self, polyvox, timeline, empty, work):
-        self.polyvox, self.timeline, self.empty, self.work = polyvox, timeline, empty, work
+    def __init__(self, polyvox, opener, timeline, empty, work):
+        self.polyvox, self.opener, self.timeline, self.empty, self.work = polyvox, opener, timeline, empty, work
         self.env = dict(os.environ)
         self.env.setdefault("POCL_CACHE_DIR", os.path.join(work, "pocl-cache"))
         self.refs = {}
@@ -131,7 +132,7 @@ class Test:
         return future.result()
 
     def open_scene(self, scene):
-        """The voxels of a scene file, opened by polyvox (or the empty canvas for None)."""
+        """The voxels of polyvox's empty canvas (scene None), or of a scene file polyvox opens."""
         folder = self.folder("open")
         csv = os.path.join(folder, "voxels.csv")
         args = [self.polyvox, "replay", self.empty, "--documents", os.path.join(folder, "documents"),
@@ -140,6 +141,16 @@ class Test:
             args += ["--scene", scene]
         self.run(args, folder, f"opening {scene or 'the empty canvas'}")
         return read_voxels(csv)
+
+    def open_scenes(self, scenes):
+        """The voxels of each scene file, all opened by one OPENER process."""
+        if not scenes:
+            return {}
+        folder = self.folder("open")
+        csvs = [os.path.join(folder, f"{i}.csv") for i in range(len(scenes))]
+        self.run([self.opener] + [x for pair in zip(scenes, csvs) for x in pair], folder,
+                 "opening the recovery files")
+        return {scene: read_voxels(csv) for scene, csv in zip(scenes, csvs)}
 
 
 def read_voxels(path):
@@ -154,22 +165,24 @@ def describe(a, b):
 
 
 def main(argv):
-    if len(argv) != 5:
-        fail("usage: crash_safety.py POLYVOX TIMELINE EMPTY_TIMELINE WORK_DIR")
-    polyvox, timeline, empty, work = argv[1:]
+    if len(argv) != 6:
+        fail("usage: crash_safety.py POLYVOX OPENER TIMELINE EMPTY_TIMELINE WORK_DIR")
+    polyvox, opener, timeline, empty, work = argv[1:]
     for path in (timeline, empty):
         if not os.path.isfile(path):
             fail(f"{path} is missing")
-    if not (os.path.isfile(polyvox) and os.access(polyvox, os.X_OK)):
-        fail(f"{polyvox} is not built")
+    for path in (polyvox, opener):
+        if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+            fail(f"{path} is not built")
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     seed = int(os.environ.get("CRASH_SEED", random.randrange(1 << 30)))
     print(f"crash_safety: seed {seed} (set CRASH_SEED to repeat)", flush=True)
     rng = random.Random(seed)
-    t = Test(polyvox, timeline, empty, work)
+    t = Test(polyvox, opener, timeline, empty, work)
     t0 = time.monotonic()
-    pool = concurrent.futures.ThreadPoolExecutor(max_workers=2)
+    # Three at a time on two cores: much of a start is waiting (the OpenCL runtime, EGL).
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=3)
 
     # 1. The whole painting, uninterrupted.
     def full():
@@ -221,7 +234,7 @@ def main(argv):
             if not reported:
                 if os.path.exists(recovery):
                     # Killed between the first autosave's rename and its line.
-                    checks.append((where, "recovery file", lambda rec=recovery: t.open_scene(rec), [saves[0]]))
+                    checks.append((where, "recovery file", ("scene", recovery), [saves[0]]))
                 else:
                     print(f"crash_safety: {where}: killed before the first autosave: no recovery file, "
                           "nothing promised", flush=True)
@@ -231,7 +244,7 @@ def main(argv):
             allowed = [reported[-1]] + saves[len(reported):len(reported) + 1]
             if r["status"] == 0:  # whole: the exit's own save may hold the last frames too
                 allowed.append(total)
-            checks.append((where, "recovery file", lambda rec=recovery: t.open_scene(rec), allowed))
+            checks.append((where, "recovery file", ("scene", recovery), allowed))
         else:
             stopped = [int(m.group(1)) for m in map(STOPPED_LINE.match, r["lines"]) if m]
             if not stopped:  # the signal came after the last frame
@@ -240,21 +253,28 @@ def main(argv):
                 fail(f"{where}: SIGTERM gave status {r['status']} (want 143) and the lines\n  " +
                      "\n  ".join(r["lines"][-12:]))
             frames = stopped[0]
-            checks.append((where, "--voxels output", lambda csv=r["csv"]: read_voxels(csv), [frames]))
+            checks.append((where, "--voxels output", ("csv", r["csv"]), [frames]))
             named = [m.group(2) for m in map(RECOVERY_LINE.match, r["lines"]) if m]
             unchanged = [m.group(1) for m in map(UNCHANGED_LINE.match, r["lines"]) if m]
             if named and named[0] == recovery and os.path.exists(recovery):
-                checks.append((where, "recovery file", lambda rec=recovery: t.open_scene(rec), [frames]))
+                checks.append((where, "recovery file", ("scene", recovery), [frames]))
             elif unchanged and unchanged[0] == recovery and not os.path.exists(recovery):
                 # Nothing painted yet: then the painting at that frame is the empty canvas.
-                checks.append((where, "(unchanged) painting", lambda: t.reference(0), [frames]))
+                checks.append((where, "(unchanged) painting", ("reference", 0), [frames]))
             else:
                 fail(f"{where}: stopped after {frames} frames, but no line names the recovery file {recovery} "
                      f"(named: {named}, unchanged: {unchanged}) or it is missing")
 
+    # The recovery files (one process) and the references of the first frames allowed, together.
+    scenes = sorted({what[1] for _, _, what, _ in checks if what[0] == "scene"})
+    opened = pool.submit(t.open_scenes, scenes)
+    for frames in sorted({allowed[0] for _, _, _, allowed in checks}):
+        pool.submit(t.reference, frames)
+    opened = opened.result()
+
     def check(item):
-        where, what, got_fn, allowed = item
-        got = got_fn()
+        where, what, (kind, source), allowed = item
+        got = opened[source] if kind == "scene" else read_voxels(source) if kind == "csv" else t.reference(source)
         for frames in allowed:
             want = t.reference(frames)
             if got == want:

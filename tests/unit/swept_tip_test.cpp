@@ -581,6 +581,31 @@ std::string error_of(pv_stroke s, WeightMode mode = WeightMode::kScalesTip) {
     return "";
 }
 
+TEST(PvQuat, ConvertsFromAndToGlmByName) {
+    // glm::quat's constructor takes (w, x, y, z); pv_quat's fields are named. 90 degrees about z:
+    // w = cos 45, z = sin 45.
+    const float h = std::sqrt(0.5f);
+    const pv_quat q = to_pv_quat(glm::quat(h, 0.0f, 0.0f, h));
+    EXPECT_EQ(q.x, 0.0f);
+    EXPECT_EQ(q.y, 0.0f);
+    EXPECT_EQ(q.z, h);
+    EXPECT_EQ(q.w, h);
+    const pv_quat identity = to_pv_quat(glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
+    EXPECT_EQ(identity.w, 1.0f);
+    EXPECT_EQ(identity.x, 0.0f);
+    const glm::quat back = to_glm_quat(pv_quat{0.1f, 0.2f, 0.3f, 0.9f});
+    EXPECT_EQ(back.x, 0.1f);
+    EXPECT_EQ(back.y, 0.2f);
+    EXPECT_EQ(back.z, 0.3f);
+    EXPECT_EQ(back.w, 0.9f);
+    // The matrix the tip is turned by: x -> y.
+    float m[3][3];
+    pv_quat_matrix(&q, m);
+    EXPECT_NEAR(m[0][0], 0.0f, 1e-6f);
+    EXPECT_NEAR(m[1][0], 1.0f, 1e-6f);
+    EXPECT_NEAR(m[2][0], 0.0f, 1e-6f);
+}
+
 TEST(PrepareStroke, MakeStrokeDefaults) {
     const pv_stroke s = make_stroke(1, 2, 3, 4, 5, 6, 7);
     EXPECT_EQ(s.p0[0], 1.0f);
