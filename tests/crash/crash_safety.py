@@ -63,7 +63,8 @@ class Test:
         with self.count_lock:
             self.count += 1
             path = os.path.join(self.work, f"{self.count:02d}-{name}")
-        os.makedirs(path)
+        shutil.rmtree(path, ignore_errors=True)  # left by an earlier run that was stopped
+        os.makedirs(path, exist_ok=True)
         return path
 
     def replay(self, folder, *extra):
