@@ -28,6 +28,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -175,8 +176,11 @@ def main(argv):
     for path in (polyvox, opener):
         if not (os.path.isfile(path) and os.access(path, os.X_OK)):
             fail(f"{path} is not built")
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    # A folder of this run's own under WORK_DIR: two runs at once (two ctest in one build) must not
+    # share files. Kept when the test fails, removed when it passes.
+    os.makedirs(work, exist_ok=True)
+    work = tempfile.mkdtemp(prefix="run-", dir=work)
+    print(f"crash_safety: files in {work}", flush=True)
     seed = int(os.environ.get("CRASH_SEED", random.randrange(1 << 30)))
     print(f"crash_safety: seed {seed} (set CRASH_SEED to repeat)", flush=True)
     rng = random.Random(seed)
@@ -287,6 +291,7 @@ def main(argv):
     for line in pool.map(check, checks):
         print(line, flush=True)
     pool.shutdown()
+    shutil.rmtree(work, ignore_errors=True)
     print(f"crash_safety: PASS ({KILLS} kills, {TERMS} SIGTERMs, {time.monotonic() - t0:.0f} s)", flush=True)
 
 

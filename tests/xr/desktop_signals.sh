@@ -13,8 +13,8 @@ out="${2:?usage: desktop_signals.sh POLYVOX OUT_DIR}"
 fail() { echo "desktop_stops_on_signals: FAIL: $*" >&2; exit 1; }
 [[ -x "$polyvox" ]] || fail "$polyvox is not built"
 [[ -n "${DISPLAY:-}" ]] || fail "no DISPLAY (run it under xvfb-run, as ctest does)"
-rm -rf "$out"
 mkdir -p "$out"
+out="$(mktemp -d "$out/run-XXXXXX")"  # this run's own: two at once must not share files
 
 for sig in TERM INT HUP; do
     dir="$out/$sig"
@@ -44,4 +44,5 @@ for sig in TERM INT HUP; do
     ((n > 1000)) || fail "SIG$sig: $dir/voxels.csv holds $n voxels, not the sphere"
     echo "desktop_stops_on_signals: SIG$sig: exit $rc, $n voxels written"
 done
+rm -rf "$out"
 echo "desktop_stops_on_signals: PASS"
