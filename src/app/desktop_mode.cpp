@@ -79,7 +79,7 @@ public:
         window_.swap_buffers();
         log_.write(f.input, "desktop");
         ++frames_done_;
-        autosave_.after_frame(f.dt_s, static_cast<uint64_t>(frames_done_));
+        autosave_.after_frame(report, static_cast<uint64_t>(frames_done_));
     }
 
     int frames_done() const { return frames_done_; }

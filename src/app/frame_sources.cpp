@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
+#include "polyvox/core/files.h"
 #include "polyvox/input/input_script.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/render/view.h"
@@ -13,24 +15,33 @@ namespace pv::app {
 
 void say(const std::string& line) { std::cout << line << std::endl; }
 
-InputLog::InputLog(const std::string& path) {
+InputLog::InputLog(const std::string& path) : path_(path) {
     if (path.empty()) return;
+    check_output_path(path, "--input-log");  // not a FIFO, which would block the open
+    report_file_size_limit_as_error();
     out_.emplace(path, std::ios::trunc);
-    if (!*out_) throw std::runtime_error("cannot write the input log " + path);
+    if (!*out_) throw std::runtime_error("--input-log: cannot write " + path);
 }
 
 void InputLog::write(const input::InputFrame& f, const std::string& state) {
     for (int h = 0; h < input::kHandCount; ++h) mappings_[h].update(f.hands[h], f.focused);
-    if (!out_) return;
+    if (!out_ || failed_) return;
     *out_ << input::input_log_line(f, state, input::to_string(mappings_[0].event),
                                    input::to_string(mappings_[1].event))
           << '\n';
     out_->flush();  // a killed run still leaves what it saw
+    if (!*out_) {
+        failed_ = true;
+        std::cerr << "polyvox: --input-log: " << path_
+                  << ": writing failed (is the disk full?); the log ends before frame " << f.frame
+                  << std::endl;
+    }
 }
 
 std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene,
                                                            const std::string& cl_device, bool recover,
-                                                           const std::string& documents) {
+                                                           const std::string& documents, double autosave_s,
+                                                           bool keep_recovery) {
     if (scene.rfind("builtin:", 0) == 0)
         throw std::invalid_argument(
             "--scene " + scene +
@@ -41,36 +52,33 @@ std::unique_ptr<interchange::PaintingSession> make_session(const std::string& sc
     desc.script = scene;
     desc.recover = recover;
     desc.documents = documents;
-    desc.autosave_s = 0.0;  // Autosave runs it, so it can say which frame each file holds
+    desc.autosave_s = autosave_s;
+    desc.recovery = keep_recovery;
     return std::make_unique<interchange::PaintingSession>(desc);
 }
 
-Autosave::Autosave(interchange::PaintingSession& session, double interval_s)
-    : session_(session), interval_s_(interval_s) {}
+Autosave::Autosave(interchange::PaintingSession& session) : session_(session) {}
 
 std::filesystem::path Autosave::path() const { return session_.recovery_path(); }
 
-void Autosave::after_frame(float dt_s, uint64_t frames_done) {
-    since_s_ += dt_s;
-    if (interval_s_ <= 0.0 || since_s_ < interval_s_ || !session_.dirty() ||
-        session_.engine().history().stroke_open())
-        return;
-    since_s_ = 0.0;
-    try {
-        if (session_.save_recovery()) {
-            wrote_ = true;
-            say("polyvox: autosave after " + std::to_string(frames_done) + " frames: wrote " +
-                path().string());
-        }
-    } catch (const std::exception& e) {
-        say(std::string("polyvox: autosave failed: ") + e.what());
+void Autosave::after_frame(const interchange::FrameReport& report, uint64_t frames_done) {
+    if (report.autosaved) {
+        wrote_ = true;
+        wrote_after_ = frames_done;
+        say("polyvox: autosave after " + std::to_string(frames_done) + " frames: wrote " + path().string());
     }
+    if (!report.autosave_error.empty()) say("polyvox: autosave failed: " + report.autosave_error);
 }
 
-void Autosave::save_now() {
+bool Autosave::save_now() {
+    if (!session_.keeps_recovery()) {
+        say("polyvox: this run keeps no recovery file (a replay keeps one only with --documents)");
+        return true;
+    }
     try {
         if (session_.save_recovery()) {
             wrote_ = true;
+            wrote_after_ = 0;  // the frame count is the mode's to say
             say("polyvox: saved the painting to the recovery file " + path().string() +
                 " (start with --recover to restore it)");
         } else if (wrote_) {
@@ -81,15 +89,56 @@ void Autosave::save_now() {
                 path().string() + ")");
         }
     } catch (const std::exception& e) {
-        say("polyvox: the recovery file " + path().string() + " could not be written: " + e.what());
+        say("polyvox: the recovery file " + path().string() + " could not be written: " + e.what() +
+            where_else(""));
+        return false;
+    }
+    return true;
+}
+
+bool Autosave::save_at_end(const std::string& elsewhere) {
+    try {
+        if (session_.save_recovery()) {
+            wrote_ = true;
+            wrote_after_ = 0;
+        }
+        return true;
+    } catch (const std::exception& e) {
+        std::cerr << "polyvox: the recovery file " << path().string() << " could not be written: " << e.what()
+                  << where_else(elsewhere) << std::endl;
+        return false;
+    }
+}
+
+std::string Autosave::where_else(const std::string& elsewhere) const {
+    std::string where;
+    if (wrote_)
+        where = "; it still holds the painting as this run last saved it" +
+                (wrote_after_ > 0 ? " (after " + std::to_string(wrote_after_) + " frames)" : std::string());
+    if (!elsewhere.empty()) return where + "; the painting is in " + elsewhere;
+    return where.empty() ? "; the painting is not saved anywhere" : where + " (what came after is not saved)";
+}
+
+void check_outputs(std::initializer_list<std::pair<const char*, std::string>> outputs) {
+    for (const auto& [option, path] : outputs)
+        if (!path.empty()) check_output_path(path, option);
+}
+
+bool write_output(const char* option, const std::function<void()>& write) {
+    try {
+        write();
+        return true;
+    } catch (const std::exception& e) {
+        std::cerr << "polyvox: " << option << ": " << e.what() << std::endl;
+        return false;
     }
 }
 
 void write_voxels(interchange::PaintingSession& session, const std::string& path) {
     if (path.empty()) return;
-    std::ofstream out(path);
-    interchange::write_voxels_csv(session.engine(), out);
-    if (!out) throw std::runtime_error("--voxels: cannot write " + path);
+    std::ostringstream csv;
+    interchange::write_voxels_csv(session.engine(), csv);
+    write_file_atomically(path, csv.str());
     say("polyvox: wrote " + path);
     for (const interchange::Layer& l : session.engine().layers()) {
         char line[256];

@@ -24,17 +24,10 @@
 namespace pv::app {
 namespace {
 
-void parse_size(const std::string& text, int& w, int& h) {
-    const size_t x = text.find('x');
-    try {
-        if (x == std::string::npos) throw std::invalid_argument(text);
-        w = std::stoi(text.substr(0, x));
-        h = std::stoi(text.substr(x + 1));
-    } catch (const std::exception&) {
-        throw std::invalid_argument("--size must be WxH, e.g. 960x540, not \"" + text + "\"");
-    }
-    if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
-        throw std::invalid_argument("--size " + text + " is out of range");
+// What --select may name: "no SVO", "1 SVO (0 to 0)", "3 SVOs (0 to 2)".
+std::string svos_text(size_t n) {
+    if (n == 0) return "no SVO";
+    return std::to_string(n) + (n == 1 ? " SVO" : " SVOs") + " (0 to " + std::to_string(n - 1) + ")";
 }
 
 struct Camera {
@@ -99,11 +92,15 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     cmd->add_option("--scene", o.scene,
                     "builtin:NAME (voxel, sphere, room, pair, painted) or a stroke script (JSON)")
         ->capture_default_str();
-    cmd->add_option("--camera", o.camera, "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]: eye and target in metres");
-    cmd->add_option("--size", o.size, "Image size per eye, WxH")->capture_default_str();
+    cmd->add_option("--camera", o.camera,
+                    "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]: eye and target in metres (within 1e6), fov 0.1 to 179");
+    cmd->add_option("--size", o.size, "Image size per eye, WxH (each 1 to 16384, at most 2^25 pixels in all)")
+        ->capture_default_str();
     cmd->add_option("--out", o.out, "PNG file to write")->capture_default_str();
-    cmd->add_option("--brush", o.brush, "X,Y,Z,DIAMETER[,R,G,B]: draw a brush-tip preview there");
-    cmd->add_option("--select", o.selected, "Outline the box of this SVO (index in the scene)");
+    cmd->add_option(
+        "--brush", o.brush,
+        "X,Y,Z,DIAMETER[,R,G,B]: draw a brush-tip preview there (diameter up to 10 m, colour 0..1)");
+    cmd->add_option("--select", o.selected, "Outline the box of this SVO (index in the scene; -1: none)");
     cmd->add_flag("--stereo", o.stereo, "Both eyes side by side (the image is 2W x H)");
     cmd->add_flag("--no-grid", o.no_grid, "Leave out the floor grid");
     cmd->add_flag("--visits", o.visits, "Show nodes visited per pixel (white = 64) instead of colour");
@@ -113,8 +110,15 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
 }
 
 int run_render_command(const RenderOptions& o) {
-    int w = 0, h = 0;
-    parse_size(o.size, w, h);
+    // Every value before any work (cli_numbers.h's ranges): nothing is opened, painted or written
+    // for a bad one. --select is checked against the scene once it is made.
+    const ImageSize size = parse_image_size(o.size, "--size", o.stereo ? 2 : 1);
+    const int w = size.width, h = size.height;
+    const CameraValue camera = o.camera.empty() ? CameraValue{} : parse_camera(o.camera, "--camera");
+    const BrushValue brush = o.brush.empty() ? BrushValue{} : parse_brush(o.brush, "--brush");
+    if (o.selected < -1)
+        throw std::invalid_argument("--select: must be -1 (none) or an SVO of the scene, not " +
+                                    std::to_string(o.selected));
     // The GL context first: its errors (no EGL, no 4.5 core) are the likeliest and the clearest.
     std::unique_ptr<gl::HeadlessGl> headless;
     std::unique_ptr<gl::WindowGl> window;
@@ -143,14 +147,14 @@ int run_render_command(const RenderOptions& o) {
     const double paint_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_paint).count();
 
+    if (o.selected >= 0 && size_t(o.selected) >= scene.svos.size())
+        throw std::invalid_argument("--select: the scene has " + svos_text(scene.svos.size()) + ", not " +
+                                    std::to_string(o.selected));
     Camera cam{scene.eye, scene.target, scene.fovy};
     if (!o.camera.empty()) {
-        const std::vector<float> c = parse_numbers(o.camera, "--camera");
-        if (c.size() != 6 && c.size() != 7)
-            throw std::invalid_argument("--camera needs 6 or 7 numbers: EX,EY,EZ,TX,TY,TZ[,FOV]");
-        cam.eye = {c[0], c[1], c[2]};
-        cam.target = {c[3], c[4], c[5]};
-        if (c.size() == 7) cam.fovy = glm::radians(c[6]);
+        cam.eye = camera.eye;
+        cam.target = camera.target;
+        if (camera.fovy) cam.fovy = *camera.fovy;
     }
     render::FrameDesc frame;
     frame.svos = scene.svos;
@@ -158,13 +162,10 @@ int run_render_command(const RenderOptions& o) {
     frame.selected = o.selected;
     frame.output = o.visits ? PV_OUTPUT_VISITS : PV_OUTPUT_SHADED;
     if (!o.brush.empty()) {
-        const std::vector<float> b = parse_numbers(o.brush, "--brush");
-        if (b.size() != 4 && b.size() != 7)
-            throw std::invalid_argument("--brush needs X,Y,Z,DIAMETER[,R,G,B]");
         render::BrushPreview p;
-        p.position = {b[0], b[1], b[2]};
-        p.extent = glm::vec3(b[3]);
-        if (b.size() == 7) p.colour = {b[4], b[5], b[6], 1.0f};
+        p.position = brush.position;
+        p.extent = glm::vec3(brush.diameter);
+        if (brush.colour) p.colour = glm::vec4(*brush.colour, 1.0f);
         frame.brushes.push_back(p);
     }
 

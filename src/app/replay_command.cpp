@@ -2,18 +2,24 @@
 // or an input timeline through the same frame loop as the headset and the window, headless, into
 // an off-screen target. A stop signal (SIGTERM, SIGINT, SIGHUP) ends a timeline at the next frame;
 // the recovery file and the outputs asked for are written, and the exit status is 128 + the signal.
+// Every output is checked before the run and written on its own after it (docs/replay.md,
+// "Outputs"); a timeline keeps a recovery file only in a --documents folder.
 #include "session_modes.h"
 
 #include <cstdio>
+#include <filesystem>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 
+#include "cli_numbers.h"
 #include "frame_sources.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/offscreen_target.h"
 #include "polyvox/gl/png_writer.h"
 #include "polyvox/input/input_script.h"
 #include "polyvox/interchange/frame_loop.h"
+#include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
 #include "script_replay.h"
 #include "stop_signals.h"
@@ -57,9 +63,10 @@ public:
     void end_frame(const interchange::FrameStart& f, const interchange::FrameReport& report) override {
         for (const std::string& e : report.errors) say("polyvox: " + e);
         log_.write(f.input, "scripted");
-        autosave_.after_frame(f.dt_s, static_cast<uint64_t>(next_));  // next_: the frames ticked
+        autosave_.after_frame(report, static_cast<uint64_t>(next_));  // next_: the frames ticked
     }
     const gl::OffscreenTarget& target() const { return target_; }
+    bool log_failed() const { return log_.failed(); }
     int frames_done() const { return next_; }
     bool stopped() const { return stopped_; }
 
@@ -74,29 +81,47 @@ private:
     bool stopped_ = false;
 };
 
+// An output's name given as "" is a mistake, not "no output": said at once, naming the option.
+const CLI::Validator kFileName(
+    [](std::string& name) { return name.empty() ? std::string("the file name is empty") : std::string(); },
+    "FILE");
+
+// The values this command reads, checked before any work (docs/replay.md): a bad one is refused
+// with nothing read, painted or written.
+void check_values(const ReplayOptions& o) {
+    check_number(o.fps, "--fps", kMinFps, kMaxFps);
+    check_integer(o.frames, "--frames", 0, kMaxReplayFrames);
+    parse_image_size(o.size, "--size");
+    if (!o.camera.empty()) parse_camera(o.camera, "--camera");
+}
+
 }  // namespace
 
 CLI::App* add_replay_command(CLI::App& app, ReplayOptions& o) {
     CLI::App* cmd = app.add_subcommand(
         "replay", "Replay a stroke script (docs/replay.md) or an input timeline (docs/xr.md) headless");
     cmd->add_option("script", o.timeline, "Stroke script or input timeline (JSON)")->required();
-    cmd->add_option("--frames", o.frames, "Timeline: frames to run (default: its length)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--fps", o.fps, "Timeline: frames per second of timeline time")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    // --frames, --fps, --size and --camera are checked by check_values (cli_numbers.h's ranges).
+    cmd->add_option("--frames", o.frames, "Timeline: frames to run, 0 to 3600000 (default: its length)");
+    cmd->add_option("--fps", o.fps, "Timeline: frames per second of timeline time, 0.01 to 1000")
+        ->capture_default_str();
     cmd->add_option("--input-log", o.input_log,
-                    "Timeline: write each frame's input (JSON lines) to this file");
-    cmd->add_option("--png", o.png, "Write a PNG of the painting (a timeline: seen from the scripted head)");
+                    "Timeline: write each frame's input (JSON lines) to this file")
+        ->check(kFileName);
+    cmd->add_option("--png", o.png, "Write a PNG of the painting (a timeline: seen from the scripted head)")
+        ->check(kFileName);
     cmd->add_option("--camera", o.camera, "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES] for --png (default: framed)");
-    cmd->add_option("--voxels", o.voxels, "Write every filled voxel as CSV (layer,i,j,k,r,g,b,a)");
-    cmd->add_option("--out", o.out, "Save the painting as a scene file (.pvox)");
+    cmd->add_option("--voxels", o.voxels, "Write every filled voxel as CSV (layer,i,j,k,r,g,b,a)")
+        ->check(kFileName);
+    cmd->add_option("--out", o.out, "Save the painting as a scene file (.pvox)")->check(kFileName);
     cmd->add_option("--scene", o.scene,
                     "Timeline: the stroke script or .pvox to start from (default: an empty canvas)");
     cmd->add_option("--size", o.size, "Image size WxH")->capture_default_str();
     cmd->add_option("--cl-device", o.cl_device, "OpenCL device (as for --info)");
     cmd->add_option("--documents", o.documents,
-                    "Timeline: folder for the recovery file (default: ~/PolyVox)");
+                    "Timeline: keep a recovery file (autosaved, and on exit) in this folder "
+                    "(default: none; ~/PolyVox is never touched)")
+        ->check(kFileName);
     cmd->add_option("--autosave", o.autosave_s,
                     "Timeline: seconds of timeline time between autosaves of the recovery file (0: never)")
         ->capture_default_str()
@@ -106,7 +131,8 @@ CLI::App* add_replay_command(CLI::App& app, ReplayOptions& o) {
 
 int run_replay_command(const ReplayOptions& o) {
     const StopSignals signals;
-    if (is_stroke_script(o.timeline)) {
+    check_values(o);
+    if (interchange::replay_file_kind(o.timeline) == interchange::ReplayFileKind::kStrokeScript) {
         ScriptReplayOptions s;
         s.script = o.timeline;
         s.voxels = o.voxels;
@@ -126,30 +152,50 @@ int run_replay_command(const ReplayOptions& o) {
         return signal_exit_status(stop_signal());
     }
     const input::InputTimeline timeline = input::InputTimeline::load(o.timeline);
-    int w = 640, h = 480;
-    if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 8192 || h > 8192)
-        throw std::invalid_argument("--size must be WxH, not \"" + o.size + "\"");
+    const ImageSize size = parse_image_size(o.size, "--size");
+    const int w = size.width, h = size.height;
+    check_outputs({{"--png", o.png}, {"--voxels", o.voxels}, {"--out", o.out}, {"--input-log", o.input_log}});
+    std::error_code ec;
+    if (!o.documents.empty() && std::filesystem::exists(o.documents, ec) &&
+        !std::filesystem::is_directory(o.documents, ec))
+        throw std::invalid_argument(o.documents + ": --documents names a file, not a folder");
     gl::HeadlessGl gl;
+    // The user's own recovery file (~/PolyVox/recovery.pvox, perhaps waiting to be restored) is
+    // never read, moved aside or overwritten by a replay: only a folder it is given holds one.
     const std::unique_ptr<interchange::PaintingSession> world =
-        make_session(o.scene, o.cl_device, false, o.documents);
-    Autosave autosave(*world, o.autosave_s);
-    const int frames = o.frames > 0 ? o.frames : int(timeline.duration() * o.fps) + 1;
+        make_session(o.scene, o.cl_device, false, o.documents, o.autosave_s, !o.documents.empty());
+    Autosave autosave(*world);
+    const int frames = o.frames > 0 ? o.frames : timeline_frames(timeline.duration(), o.fps);
     TimelineFrames source(timeline, o.fps, frames, w, h, o.input_log, autosave);
     const size_t segments = interchange::run_frames(source, source, *world).segments;
     // A signal after the last frame still writes the recovery file before the outputs.
-    if (source.stopped() || (stop_requested() && world->dirty())) autosave.save_now();
-    if (!o.png.empty()) gl::write_png_rgba8(o.png, w, h, source.target().read_rgba(), true);
-    write_voxels(*world, o.voxels);
-    if (!o.out.empty()) {
+    const bool signalled = source.stopped() || (stop_requested() && world->dirty());
+    bool recovery_written = !signalled || autosave.save_now();
+    // Each output on its own: one that fails is reported, and the others are still written.
+    int failed = source.log_failed() ? 1 : 0;
+    const bool png_written = !o.png.empty() && write_output("--png", [&] {
+        gl::write_png_rgba8(o.png, w, h, source.target().read_rgba(), true);
+    });
+    if (!o.png.empty() && !png_written) ++failed;
+    if (!o.voxels.empty() && !write_output("--voxels", [&] { write_voxels(*world, o.voxels); })) ++failed;
+    const bool out_written = !o.out.empty() && write_output("--out", [&] {
         interchange::save_engine_scene(world->engine(), o.out);
         say("polyvox: wrote " + o.out);
-    }
+    });
+    if (!o.out.empty() && !out_written) ++failed;
     say("polyvox: replayed " + std::to_string(source.frames_done()) + " frames of " + o.timeline + " (" +
-        std::to_string(segments) + " segments painted)" + (o.png.empty() ? "" : "; wrote " + o.png));
-    if (!stop_requested()) return 0;
-    const int rc = signal_exit_status(stop_signal());
-    say("polyvox: stopped by " + signal_name(stop_signal()) + "; exit status " + std::to_string(rc));
-    return rc;
+        std::to_string(segments) + " segments painted)" + (png_written ? "; wrote " + o.png : ""));
+    if (!signalled) recovery_written = autosave.save_at_end(out_written ? o.out : "");
+    if (!recovery_written) ++failed;
+    if (stop_requested()) {
+        const int rc = signal_exit_status(stop_signal());
+        say("polyvox: stopped by " + signal_name(stop_signal()) + "; exit status " + std::to_string(rc));
+        return rc;
+    }
+    if (failed == 0) return 0;
+    std::cerr << "polyvox: " << failed << (failed == 1 ? " file" : " files")
+              << " asked for could not be written (see above); exit status 1" << std::endl;
+    return 1;
 }
 
 }  // namespace pv::app

@@ -1,33 +1,56 @@
+// script_replay.cpp — a stroke script's commands through the Engine, then its outputs. Every
+// output is checked, and the image's size and camera read, before the script runs; after it each
+// output is written on its own (atomically), so one that fails loses none of the others.
 #include "script_replay.h"
 
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cli_numbers.h"
+#include "frame_sources.h"
+#include "polyvox/core/files.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/offscreen_target.h"
 #include "polyvox/gl/png_writer.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
 #include "polyvox/render/renderer.h"
-#include "polyvox/voxel_state/leaf_voxels.h"
+#include "polyvox/voxel_state/surface_voxels.h"
 
 namespace pv::app {
 namespace {
 
-void write_png(interchange::Engine& engine, const ScriptReplayOptions& o) {
+// --size and --camera, read before the script runs.
+struct ImageOptions {
     int w = 0, h = 0;
+    std::vector<float> camera;  // empty: framed
+};
+
+ImageOptions image_options(const ScriptReplayOptions& o) {
+    ImageOptions image;
+    int& w = image.w;
+    int& h = image.h;
     if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
         throw std::invalid_argument("--size must be WxH, e.g. 960x540, not \"" + o.size + "\"");
-    const render::Scene scene = painting_scene(engine);
-    glm::vec3 eye = scene.eye, target = scene.target;
-    float fovy = scene.fovy;
     if (!o.camera.empty()) {
         const std::vector<float> c = parse_numbers(o.camera, "--camera");
         if (c.size() != 6 && c.size() != 7)
             throw std::invalid_argument("--camera needs EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]");
+        image.camera = c;
+    }
+    return image;
+}
+
+void write_png(interchange::Engine& engine, const ScriptReplayOptions& o, const ImageOptions& view) {
+    const int w = view.w, h = view.h;
+    const render::Scene scene = painting_scene(engine);
+    glm::vec3 eye = scene.eye, target = scene.target;
+    float fovy = scene.fovy;
+    if (!view.camera.empty()) {
+        const std::vector<float>& c = view.camera;
         eye = {c[0], c[1], c[2]};
         target = {c[3], c[4], c[5]};
         if (c.size() == 7) fovy = glm::radians(c[6]);
@@ -55,9 +78,14 @@ render::Scene painting_scene(interchange::Engine& engine) {
     const VoxelStateSnapshot snapshot = engine.state().snapshot();
     for (const interchange::Layer& l : engine.layers()) {
         if (!l.visible) continue;
-        for (const LeafVoxel& v :
-             leaf_voxels(snapshot, engine.state().root(l.svo), engine.state().depth(l.svo))) {
-            const glm::vec3 p = interchange::world_from_layer(l, glm::vec3(v.i, v.j, v.k) + 0.5f);
+        // From the tree's nodes, not its voxels: a SOLID root at depth 20 is one node, 2^60 voxels.
+        const auto box = filled_bounds(snapshot, engine.state().root(l.svo), engine.state().depth(l.svo));
+        if (!box) continue;
+        // The box of the filled voxels' centres (what the framing has always used).
+        const glm::dvec3 lo_c = box->lo + 0.5, hi_c = box->hi - 0.5;
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner(c & 1 ? hi_c.x : lo_c.x, c & 2 ? hi_c.y : lo_c.y, c & 4 ? hi_c.z : lo_c.z);
+            const glm::vec3 p = interchange::world_from_layer(l, corner);
             lo = glm::min(lo, p);
             hi = glm::max(hi, p);
         }
@@ -95,6 +123,8 @@ bool is_stroke_script(const std::string& path) {
 }
 
 int run_script_replay(const ScriptReplayOptions& o) {
+    check_outputs({{"--png", o.png}, {"--voxels", o.voxels}, {"--out", o.out}});
+    const std::optional<ImageOptions> image = o.png.empty() ? std::nullopt : std::optional(image_options(o));
     const interchange::ReplayScript script = interchange::load_replay(o.script);
     cl::Runtime runtime = cl::Runtime::create(o.cl_device);
     interchange::Engine engine(runtime, script.engine);  // not load_painting: this run reports its summary
@@ -107,20 +137,28 @@ int run_script_replay(const ScriptReplayOptions& o) {
               << (s.failed ? ", " + std::to_string(s.failed) + " commands refused (see above)"
                            : std::string())
               << '\n';
-    if (!o.voxels.empty()) {
-        std::ofstream out(o.voxels);
-        if (!out) throw std::runtime_error("--voxels: cannot write " + o.voxels);
-        interchange::write_voxels_csv(engine, out);
-        if (!out) throw std::runtime_error("--voxels: writing " + o.voxels + " failed");
-        std::cout << "Wrote " << o.voxels << '\n';
-    }
-    if (!o.png.empty()) {
-        write_png(engine, o);
-        std::cout << "Wrote " << o.png << '\n';
-    }
-    if (!o.out.empty()) {
-        interchange::save_engine_scene(engine, o.out);
-        std::cout << "Wrote " << o.out << '\n';
+    int failed = 0;
+    if (!o.voxels.empty() && !write_output("--voxels", [&] {
+            std::ostringstream csv;
+            interchange::write_voxels_csv(engine, csv);
+            write_file_atomically(o.voxels, csv.str());
+            std::cout << "Wrote " << o.voxels << std::endl;
+        }))
+        ++failed;
+    if (image && !write_output("--png", [&] {
+            write_png(engine, o, *image);
+            std::cout << "Wrote " << o.png << std::endl;
+        }))
+        ++failed;
+    if (!o.out.empty() && !write_output("--out", [&] {
+            interchange::save_engine_scene(engine, o.out);
+            std::cout << "Wrote " << o.out << std::endl;
+        }))
+        ++failed;
+    if (failed > 0) {
+        std::cerr << "polyvox replay: " << failed << (failed == 1 ? " file" : " files")
+                  << " asked for could not be written (see above); exit status 1" << std::endl;
+        return 1;
     }
     return s.failed ? 2 : 0;
 }

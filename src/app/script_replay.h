@@ -32,7 +32,9 @@ std::unique_ptr<interchange::Engine> load_painting(cl::Runtime& runtime, const s
 // The engine's visible layers as a render scene, with a camera that frames the painting.
 render::Scene painting_scene(interchange::Engine& engine);
 
-// 0 when every command ran, 2 when some were refused (each reported), 1 on a fatal error (thrown).
+// 0 when every command ran, 2 when some were refused (each reported), 1 when an output could not
+// be written (each reported; the others are written) or on a fatal error (thrown; outputs that
+// cannot be written, a bad --size or --camera are refused before the script runs).
 int run_script_replay(const ScriptReplayOptions& options);
 
 }  // namespace pv::app

@@ -1,9 +1,12 @@
 // session_modes.cpp — the command line of an interactive session and the choice of mode:
 // OpenXR when a runtime is active, else the desktop window when there is a display, else the
-// caller's fallback (the headless demo).
+// caller's fallback (the headless demo) — but never in place of what only a session does
+// (--recover, --voxels, --eye-shots): those say that they need a window or a headset.
 #include "session_modes.h"
 
 #include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 
@@ -22,13 +25,43 @@ bool has_display() {
     return (x && *x) || (wl && *wl);
 }
 
+std::string recovery_file_of(const SessionOptions& o) {
+    const char* home = std::getenv("HOME");
+    const std::filesystem::path documents =
+        o.documents.empty() ? std::filesystem::path(home && *home ? home : ".") / "PolyVox"
+                            : std::filesystem::path(o.documents);
+    return (documents / "recovery.pvox").string();
+}
+
+// What the headless demo cannot do for the options given, as an error; empty when it can.
+std::string needs_a_session(const SessionOptions& o, const std::string& why_not_xr) {
+    const std::string neither =
+        " needs the desktop window (DISPLAY or WAYLAND_DISPLAY) or an OpenXR runtime, and there is "
+        "neither (OpenXR: " +
+        why_not_xr + ")";
+    if (o.recover) {
+        const std::string file = recovery_file_of(o);
+        return "--recover: restoring the autosaved painting" + neither + "; the recovery file " + file +
+               " is left as it is (it is a scene file: `polyvox export " + file +
+               " --out painting.glb` reads it headless)";
+    }
+    if (!o.voxels.empty()) return "--voxels" + neither;
+    if (!o.eye_shots.empty()) return "--eye-shots" + neither;
+    return "";
+}
+
+const CLI::Validator kFileName(
+    [](std::string& name) { return name.empty() ? std::string("the file name is empty") : std::string(); },
+    "FILE");
+
 }  // namespace
 
 void add_session_options(CLI::App& app, SessionOptions& o) {
     app.add_option("--frames", o.frames, "Run this many frames, then end the session cleanly")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--input-log", o.input_log,
-                   "Write each frame's input (JSON, one line a frame) to this file");
+                   "Write each frame's input (JSON, one line a frame) to this file")
+        ->check(kFileName);
     auto* desktop = app.add_flag_callback(
         "--desktop", [&o] { o.mode = SessionMode::kDesktop; },
         "Use the desktop simulator (mouse and keyboard) even when OpenXR is available");
@@ -37,9 +70,11 @@ void add_session_options(CLI::App& app, SessionOptions& o) {
            "Use OpenXR and fail when no runtime is active (default: fall back to the desktop)")
         ->excludes(desktop);
     app.add_option("--eye-shots", o.eye_shots,
-                   "Write the last frame's eye images to PREFIX-left.png and PREFIX-right.png");
+                   "Write the last frame's eye images to PREFIX-left.png and PREFIX-right.png")
+        ->check(kFileName);
     app.add_option("--scene", o.scene, "Start from a stroke script (.json) or a scene file (.pvox)");
-    app.add_option("--voxels", o.voxels, "On exit, write every filled voxel as CSV (layer,i,j,k,r,g,b,a)");
+    app.add_option("--voxels", o.voxels, "On exit, write every filled voxel as CSV (layer,i,j,k,r,g,b,a)")
+        ->check(kFileName);
     app.add_flag("--recover", o.recover, "Start from the autosaved painting (~/PolyVox/recovery.pvox)");
     app.add_option("--eye-width", o.eye_width, "XR: cap each eye's swapchain width in pixels")
         ->check(CLI::NonNegativeNumber);
@@ -69,6 +104,9 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
     }
     if (!use_xr && !has_display()) {
         if (o.mode == SessionMode::kAuto && fallback != nullptr) {
+            // The demo paints its own picture: it must not stand in for what was asked of a session.
+            if (const std::string needs = needs_a_session(o, why_not_xr); !needs.empty())
+                throw std::runtime_error(needs);
             say("polyvox: OpenXR not used (" + why_not_xr + ") and no display for the desktop simulator");
             const int rc = fallback();
             return stop_requested() ? signal_exit_status(stop_signal()) : rc;
@@ -78,12 +116,16 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
             why_not_xr);
     }
     if (!use_xr) say("polyvox: OpenXR not used (" + why_not_xr + "); using the desktop simulator");
+    // Before the window: a mistake in an output's name costs nothing yet.
+    check_outputs({{"--voxels", o.voxels},
+                   {"--input-log", o.input_log},
+                   {"--eye-shots", o.eye_shots.empty() ? "" : o.eye_shots + "-left.png"}});
 
     gl::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720,
                         use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
     const std::unique_ptr<interchange::PaintingSession> world =
-        make_session(o.scene, o.cl_device, o.recover, o.documents);
-    Autosave autosave(*world, o.autosave_s);
+        make_session(o.scene, o.cl_device, o.recover, o.documents, o.autosave_s);
+    Autosave autosave(*world);
     int rc = 0;
     try {
         if (!use_xr) {
@@ -102,8 +144,11 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
         throw;
     }
     // A signal after the mode's last frame: the mode did not see it, so the file is written here.
-    if (stop_requested() && world->dirty()) autosave.save_now();
-    write_voxels(*world, o.voxels);
+    bool recovery_written = true;
+    if (stop_requested() && world->dirty()) recovery_written = autosave.save_now();
+    const bool voxels_failed =
+        !o.voxels.empty() && !write_output("--voxels", [&] { write_voxels(*world, o.voxels); });
+    if (!stop_requested()) recovery_written = autosave.save_at_end("");
     if (stop_requested()) {
         rc = signal_exit_status(stop_signal());
         say("polyvox: stopped by " + signal_name(stop_signal()) + "; exit status " + std::to_string(rc));
@@ -111,6 +156,10 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
         say("polyvox: the OpenXR runtime was lost and did not come back; the outputs asked for are written; "
             "exit status " +
             std::to_string(rc));
+    } else if (rc == 0 && (voxels_failed || !recovery_written)) {
+        rc = 1;
+        std::cerr << "polyvox: " << (voxels_failed ? "--voxels" : "the recovery file")
+                  << " could not be written (see above); exit status 1" << std::endl;
     }
     return rc;
 }

@@ -190,7 +190,7 @@ public:
         if (submitted) window_.swap_buffers();
         log_.write(f.input, end_ == XrEnd::kLost ? "LOST" : xr::state_name(xr_.state().state()));
         ++run_.frames_done;  // the frame was ticked: the painting holds it, lost or not
-        autosave_.after_frame(f.dt_s, static_cast<uint64_t>(run_.frames_done));
+        autosave_.after_frame(report, static_cast<uint64_t>(run_.frames_done));
         if (end_ == XrEnd::kLost) return;
         if (o_.frames > 0 && run_.frames_done >= o_.frames && !run_.quit) {
             run_.quit = true;

@@ -1,10 +1,14 @@
 #include "polyvox/input/input_script.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "polyvox/core/files.h"
+#include "polyvox/core/json_input.h"
 
 namespace pv::input {
 namespace {
@@ -95,55 +99,116 @@ Pose mix(const Pose& a, const Pose& b, float s) {
     return {glm::mix(a.position, b.position, s), glm::slerp(a.orientation, b.orientation, s)};
 }
 
+// Saturating, so that no time (a caller's t beyond the end, a NaN) is an overflowing conversion.
+int64_t seconds_to_ns(double t) {
+    constexpr double kMaxSeconds = 9e9;  // 285 years: within int64 nanoseconds
+    if (!(t > -kMaxSeconds)) return t != t ? 0 : static_cast<int64_t>(-kMaxSeconds * 1e9);
+    return static_cast<int64_t>(std::min(t, kMaxSeconds) * 1e9);
+}
+
+// The ranges docs/xr.md states: a pose within 10 km of the origin; an OpenXR quaternion
+// [x, y, z, w] within kMaxQuaternionError of unit length (then normalised).
+constexpr NumberRange kPosition{-1e4, 1e4};
+constexpr NumberRange kQuaternionComponent{-1e6, 1e6};
+constexpr float kMaxQuaternionError = 0.1f;
+
+// A timeline's keys: every field known, every value checked, errors with the JSON pointer.
+struct TimelineReader {
+    JsonChecker check;
+
+    void pose(const json& j, Pose& p, const std::string& at) const {
+        check.object(j, at, {"p", "q"});
+        if (const json* v = check.find(j, "p")) p.position = check.vec<3>(*v, at + "/p", kPosition);
+        if (const json* v = check.find(j, "q")) {
+            const glm::vec4 x = check.vec<4>(*v, at + "/q", kQuaternionComponent);
+            const glm::quat q(x[3], x[0], x[1], x[2]);
+            const float length = glm::length(q);
+            if (!(std::abs(length - 1.0f) <= kMaxQuaternionError))
+                check.fail(at + "/q", "is not a unit quaternion (length " + format_number(length) +
+                                          "); [x, y, z, w] must have a length from 0.9 to 1.1");
+            p.orientation = glm::normalize(q);
+        }
+    }
+
+    void hand(const json& j, HandInput& h, const std::string& at) const {
+        check.object(j, at,
+                     {"grip", "aim", "valid", "grip_valid", "aim_valid", "trigger", "trackpad",
+                      "trackpad_click", "trackpad_touch", "grip_click", "menu_click", "active"});
+        if (const json* v = check.find(j, "grip")) pose(*v, h.grip, at + "/grip");
+        if (const json* v = check.find(j, "aim"))
+            pose(*v, h.aim, at + "/aim");
+        else if (check.find(j, "grip"))
+            h.aim = h.grip;
+        if (const json* v = check.find(j, "valid"))
+            h.grip_valid = h.aim_valid = check.boolean(*v, at + "/valid");
+        if (const json* v = check.find(j, "grip_valid")) h.grip_valid = check.boolean(*v, at + "/grip_valid");
+        if (const json* v = check.find(j, "aim_valid")) h.aim_valid = check.boolean(*v, at + "/aim_valid");
+        if (const json* v = check.find(j, "trigger"))
+            h.trigger = static_cast<float>(check.number(*v, at + "/trigger", {0.0, 1.0}));
+        if (const json* v = check.find(j, "trackpad"))
+            h.trackpad = check.vec<2>(*v, at + "/trackpad", {-1.0, 1.0});
+        if (const json* v = check.find(j, "trackpad_click"))
+            h.trackpad_click = check.boolean(*v, at + "/trackpad_click");
+        if (const json* v = check.find(j, "trackpad_touch"))
+            h.trackpad_touch = check.boolean(*v, at + "/trackpad_touch");
+        if (const json* v = check.find(j, "grip_click")) h.grip_click = check.boolean(*v, at + "/grip_click");
+        if (const json* v = check.find(j, "menu_click")) h.menu_click = check.boolean(*v, at + "/menu_click");
+        if (const json* v = check.find(j, "active")) h.active = check.boolean(*v, at + "/active");
+    }
+};
+
 }  // namespace
 
 InputTimeline InputTimeline::parse(const std::string& text, const std::string& origin) {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::exception& e) {
-        throw std::invalid_argument(origin + ": not JSON: " + e.what());
-    }
+    const json j = parse_json(text, origin);  // JsonInputError is a std::invalid_argument
+    const TimelineReader r{JsonChecker(origin)};
+    const JsonChecker& check = r.check;
     InputTimeline out;
-    try {
-        if (!j.is_object() || !j.contains("keys") || !j.at("keys").is_array() || j.at("keys").empty())
-            throw std::invalid_argument("needs a non-empty \"keys\" array");
-        const std::string interpolation = j.value("interpolation", std::string("linear"));
+    if (!j.is_object() || !j.contains("keys"))
+        check.fail("", "needs a non-empty \"keys\" array (an input timeline, docs/xr.md)");
+    check.object(j, "", {"comment", "about", "interpolation", "keys"});
+    for (const char* text_field : {"comment", "about"})
+        if (const json* v = check.find(j, text_field))
+            check.string(*v, pointer_to("", text_field), kMaxTimelineBytes, false);
+    if (const json* v = check.find(j, "interpolation")) {
+        const std::string interpolation = check.string(*v, "/interpolation", 16);
         if (interpolation != "linear" && interpolation != "step")
-            throw std::invalid_argument("\"interpolation\" must be \"linear\" or \"step\", not \"" +
-                                        interpolation + "\"");
+            check.fail("/interpolation", "must be \"linear\" or \"step\", not \"" + interpolation + "\"");
         out.step_ = interpolation == "step";
-        InputFrame state = initial_state();
-        double last_t = -1.0;
-        int index = 0;
-        for (const json& key : j.at("keys")) {
-            const std::string where = "keys[" + std::to_string(index++) + "]";
-            if (!key.is_object() || !key.contains("t"))
-                throw std::invalid_argument(where + " needs \"t\" (seconds)");
-            const double t = key.at("t").get<double>();
-            if (!(t > last_t)) throw std::invalid_argument(where + ".t must be greater than the key before");
-            last_t = t;
-            if (key.contains("head")) read_pose(key.at("head"), state.head, where + ".head");
-            maybe(key, "head_valid", state.head_valid);
-            if (key.contains("left")) read_hand(key.at("left"), state.hands[0], where + ".left");
-            if (key.contains("right")) read_hand(key.at("right"), state.hands[1], where + ".right");
-            state.time_ns = static_cast<int64_t>(t * 1e9);
-            out.keys_.push_back({t, state});
-        }
-    } catch (const json::exception& e) {
-        throw std::invalid_argument(origin + ": " + e.what());
-    } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(origin + ": " + e.what());
+    }
+    const json& keys = j.at("keys");
+    if (keys.is_array() && keys.empty())
+        check.fail("/keys", "needs a non-empty \"keys\" array (at least one key)");
+    check.array(keys, "/keys", 1, kMaxTimelineKeys);
+    out.keys_.reserve(keys.size());
+    InputFrame state = initial_state();
+    for (size_t i = 0; i < keys.size(); ++i) {
+        const std::string at = pointer_to("/keys", i);
+        const json& key = keys[i];
+        check.object(key, at, {"t", "head", "head_valid", "left", "right"});
+        const double t = check.number(check.required(key, at, "t"), at + "/t", {0.0, kMaxTimelineSeconds});
+        if (!out.keys_.empty() && !(t > out.keys_.back().t))
+            check.fail(at + "/t", "must be greater than the key before's (" +
+                                      format_number(out.keys_.back().t) + "), not " + format_number(t));
+        if (const json* v = check.find(key, "head")) r.pose(*v, state.head, at + "/head");
+        if (const json* v = check.find(key, "head_valid"))
+            state.head_valid = check.boolean(*v, at + "/head_valid");
+        if (const json* v = check.find(key, "left")) r.hand(*v, state.hands[0], at + "/left");
+        if (const json* v = check.find(key, "right")) r.hand(*v, state.hands[1], at + "/right");
+        state.time_ns = seconds_to_ns(t);
+        out.keys_.push_back({t, state});
     }
     return out;
 }
 
 InputTimeline InputTimeline::load(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::invalid_argument("cannot read input timeline " + path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), path);
+    std::string text;
+    try {
+        text = read_input_file(path, "the input timeline", kMaxTimelineBytes);
+    } catch (const std::runtime_error& e) {  // not a regular file, too large, unreadable
+        throw std::invalid_argument(e.what());
+    }
+    return parse(text, path);
 }
 
 InputFrame InputTimeline::sample(double t) const {
@@ -153,7 +218,7 @@ InputFrame InputTimeline::sample(double t) const {
     if (after == keys_.begin()) return keys_.front().state;
     const TimelineKey& a = *(after - 1);
     InputFrame out = a.state;
-    out.time_ns = static_cast<int64_t>(t * 1e9);
+    out.time_ns = seconds_to_ns(t);
     if (step_ || after == keys_.end()) return out;
     const TimelineKey& b = *after;
     const float s = static_cast<float>((t - a.t) / (b.t - a.t));

@@ -8,7 +8,8 @@ target_link_libraries(polyvox_interchange PUBLIC polyvox_tool_executer polyvox_i
 
 # Scene files (.pvox, docs/scene-format.md) and mesh export/import (docs/export.md). The format
 # code (scene_file*.cpp) is host-only; scene_io.cpp opens scenes into the Engine.
-add_library(polyvox_scene STATIC scene_file.cpp scene_file_disk.cpp scene_io.cpp mesh_export.cpp mesh_import.cpp)
+add_library(polyvox_scene STATIC scene_file.cpp scene_file_disk.cpp scene_io.cpp mesh_export.cpp mesh_import.cpp
+  mesh_import_precheck.cpp mesh_import_voxeliser.cpp)
 target_link_libraries(polyvox_scene PUBLIC polyvox_interchange polyvox_voxel_state
   PRIVATE PkgConfig::XXHASH PkgConfig::ZSTD assimp::assimp polyvox_warnings)
 

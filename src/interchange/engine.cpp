@@ -1,12 +1,14 @@
 #include "polyvox/interchange/engine.h"
 
 #include "polyvox/interchange/layer_stroke.h"
+#include "polyvox/interchange/scene_rules.h"
 
 #include "polyvox/core/finite.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "polyvox/core/overloaded.h"
 #include "polyvox/voxel_state/free_lists.h"
@@ -36,7 +38,11 @@ std::optional<std::string> Engine::finish_stroke() {
     const bool changed = history_.end_stroke(state_.read_nodes(history_.touched()));
     const std::optional<LayerId> layer = stroke_layer_;
     stroke_layer_.reset();
-    if (changed || !layer) return std::nullopt;
+    // A cull during the stroke cleared its journal with the history: what it changed is unknown,
+    // and it did paint (the cull made room for it).
+    const bool culled = stroke_culled_;
+    stroke_culled_ = false;
+    if (changed || culled || !layer) return std::nullopt;
     const Layer* l = find(*layer);
     return "the stroke changed no voxel of layer " + (l ? "\"" + l->name + "\"" : to_string(*layer)) +
            " (was it outside the layer, or a tool that had nothing to act on?)";
@@ -48,9 +54,11 @@ std::optional<std::string> Engine::grow_if_low() {
     const GrowResult grown = memory_.grow(policy_);
     if (grown.grown) {
         const MemoryReport after = memory_.report();
-        return "memory was " + std::string(to_string(before.level)) + ": the painting's buffer grew from " +
-               std::to_string(before.capacity_bytes >> 20) + " to " +
-               std::to_string(after.capacity_bytes >> 20) + " MiB";
+        char line[160];
+        std::snprintf(line, sizeof line, "memory was %s: the painting's buffer grew from %.1f to %.1f MiB",
+                      to_string(before.level), double(before.capacity_bytes) / (1 << 20),
+                      double(after.capacity_bytes) / (1 << 20));
+        return std::string(line);
     }
     return "memory is " + std::string(to_string(before.level)) + " and the buffer cannot grow (" +
            grown.reason +
@@ -205,6 +213,7 @@ CommandResult Engine::paint(const PaintSegment& segment) {
             // Culled nodes are not in any journal: the records before this point no longer match.
             history_.clear();
             history_.begin_stroke();
+            stroke_culled_ = true;
             result.warnings.push_back("the undo history was cleared: memory ran out and detail was culled");
         }
     }
@@ -256,10 +265,13 @@ CommandResult Engine::run_checked(const Command& command) {
         Overloaded{
             [&](const PaintSegment& c) { return paint(c); },
             [&](const CreateLayer& c) {
-                if (!(c.voxel_size > 0.0f) || !std::isfinite(c.voxel_size))
-                    return failed("new layer: the voxel size must be a positive number of metres");
-                if (!finite(c.position) || !finite(c.orientation))
-                    return failed("new layer: a NaN position or orientation");
+                // The scene file's rules (scene_rules.h): what the Engine holds can always be saved.
+                if (std::string why = rules::check_layer_name(c.name); !why.empty())
+                    return failed("new layer: " + why);
+                if (std::string why =
+                        rules::check_placement(c.position, c.orientation, c.voxel_size, c.depth);
+                    !why.empty())
+                    return failed("new layer: " + why);
                 Layer l;
                 try {
                     l.svo = state_.create_svo(c.depth);
@@ -307,9 +319,10 @@ CommandResult Engine::run_checked(const Command& command) {
             [&](const TransformLayer& c) {
                 Layer* l = find(c.layer);
                 if (!l) return failed("move layer: there is no layer " + to_string(c.layer));
-                if (!finite(c.position) || !finite(c.orientation) || !(c.voxel_size > 0.0f) ||
-                    !std::isfinite(c.voxel_size))
-                    return failed("move layer: a NaN or non-positive transform");
+                if (std::string why =
+                        rules::check_placement(c.position, c.orientation, c.voxel_size, state_.depth(l->svo));
+                    !why.empty())
+                    return failed("move layer: " + why);
                 const Layer before = *l;
                 l->position = c.position;
                 l->orientation = glm::normalize(c.orientation);
@@ -330,6 +343,8 @@ CommandResult Engine::run_checked(const Command& command) {
             [&](const SetMirror& c) {
                 Layer* l = find(c.layer);
                 if (!l) return failed("mirror: there is no layer " + to_string(c.layer));
+                if (c.plane && (!finite(c.plane->point) || !finite(c.plane->normal)))
+                    return failed("mirror: the plane is not finite");
                 if (c.plane && glm::length(c.plane->normal) < 1e-6f)
                     return failed("mirror: the plane's normal is zero");
                 const Layer before = *l;
@@ -338,8 +353,14 @@ CommandResult Engine::run_checked(const Command& command) {
                 return CommandResult{};
             },
             [&](const SetBrush& c) {
-                if (!(c.brush.extent.x > 0.0f && c.brush.extent.y > 0.0f && c.brush.extent.z > 0.0f))
-                    return failed("brush: every extent must be positive");
+                if (std::string why = rules::check_tool_name(c.brush.tool); !why.empty())
+                    return failed("brush: " + why);
+                if (std::string why = rules::check_brush_extent(c.brush.extent); !why.empty())
+                    return failed("brush: " + why);
+                if (c.brush.shape != PV_TIP_ELLIPSOID && c.brush.shape != PV_TIP_BOX)
+                    return failed("brush: the tip shape " + std::to_string(c.brush.shape) + " is unknown");
+                if (!finite(c.brush.colour) || !finite(c.brush.params))
+                    return failed("brush: the colour or the tool's parameters are not finite");
                 brush_ = c.brush;
                 return CommandResult{};
             },

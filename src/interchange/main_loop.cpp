@@ -48,7 +48,10 @@ ControlStep MainLoop::step_controls(const input::InputFrame& input, const Contro
 std::optional<input::Pose> MainLoop::tip(input::Hand hand) const {
     const input::HandInput& h = last_input_.hand(hand);
     if (!h.aim_valid && !h.grip_valid) return std::nullopt;
-    return tip_pose(h, settings_.tip_offset);
+    // The preview is drawn where a stroke would paint: not at a pose the controls refuse.
+    const input::Pose tip = tip_pose(h, settings_.tip_offset);
+    if (!usable_pose(tip)) return std::nullopt;
+    return tip;
 }
 
 }  // namespace pv::interchange

@@ -6,16 +6,23 @@
 //   3. Assimp writers
 #include "polyvox/interchange/mesh_export.h"
 
+#include <assimp/cexport.h>
+#include <assimp/config.h>
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string_view>
 #include <unordered_map>
 
+#include "polyvox/core/files.h"
 #include "polyvox/gpu/surface.h"
+#include "polyvox/voxel_state/surface_voxels.h"
 
 namespace pv::interchange {
 namespace {
@@ -33,12 +40,20 @@ struct Plane {
 
 // ---- 1. Surface nets ----------------------------------------------------------------------------
 
-Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
-    std::unordered_map<uint64_t, uint32_t> filled;
-    filled.reserve(voxels.size() * 2);
+namespace {
+
+// Surface nets over `voxels` (the candidates for faces), asking `lookup` about any voxel not among
+// them: filled (with its colour and surface bytes) or empty. A voxel not among the candidates has
+// no exposed face by the caller's promise, so only its colour and surface plane count at a corner.
+Mesh surface_nets(const std::vector<LeafVoxel>& voxels,
+                  const std::function<std::optional<LeafVoxel>(int64_t, int64_t, int64_t)>& lookup) {
+    std::unordered_map<uint64_t, uint32_t> listed;
+    listed.reserve(voxels.size() * 2);
     for (uint32_t v = 0; v < voxels.size(); ++v)
-        filled.emplace(key(voxels[v].i, voxels[v].j, voxels[v].k), v);
-    const auto is_filled = [&](int64_t i, int64_t j, int64_t k) { return filled.count(key(i, j, k)) != 0; };
+        listed.emplace(key(voxels[v].i, voxels[v].j, voxels[v].k), v);
+    const auto is_filled = [&](int64_t i, int64_t j, int64_t k) {
+        return listed.count(key(i, j, k)) != 0 || (lookup && lookup(i, j, k).has_value());
+    };
 
     // Exposed faces: bit 2a is the -a face, bit 2a + 1 the +a face.
     std::vector<uint8_t> exposed(voxels.size(), 0);
@@ -74,6 +89,20 @@ Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
             }
         }
     }
+    // The voxel at p with its exposed faces: listed, or looked up (no exposed face), or none.
+    const auto around_voxel = [&](glm::ivec3 p, LeafVoxel& out, uint8_t& faces) {
+        if (const auto it = listed.find(key(p.x, p.y, p.z)); it != listed.end()) {
+            out = voxels[it->second];
+            faces = exposed[it->second];
+            return true;
+        }
+        if (!lookup) return false;
+        const auto found = lookup(p.x, p.y, p.z);
+        if (!found) return false;
+        out = *found;
+        faces = 0;
+        return true;
+    };
 
     Mesh mesh;
     mesh.positions.resize(corners.size());
@@ -86,9 +115,9 @@ Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
         int planes = 0, around = 0;
         for (int d = 0; d < 8; ++d) {
             const glm::ivec3 p = corners[c] - glm::ivec3(1 - (d & 1), 1 - ((d >> 1) & 1), 1 - ((d >> 2) & 1));
-            const auto it = filled.find(key(p.x, p.y, p.z));
-            if (it == filled.end()) continue;
-            const LeafVoxel& vox = voxels[it->second];
+            LeafVoxel vox;
+            uint8_t faces = 0;
+            if (!around_voxel(p, vox, faces)) continue;
             for (int k = 0; k < 4; ++k) colour[k] += pv_rgba8_channel(vox.rgba, k);
             ++around;
             const auto project = [&](const Plane& pl) {
@@ -99,7 +128,7 @@ Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
             for (int a = 0; a < 3; ++a) {
                 // The voxel's faces that touch this corner: -a when the corner is on its low side.
                 const int side = corners[c][a] == p[a] ? 0 : 1;
-                if (exposed[it->second] & (1u << (2 * a + side))) {
+                if (faces & (1u << (2 * a + side))) {
                     glm::vec3 n(0.0f);
                     n[a] = side ? 1.0f : -1.0f;
                     face_normals += n;
@@ -112,7 +141,7 @@ Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
             } else {
                 for (int a = 0; a < 3; ++a) {
                     const int side = corners[c][a] == p[a] ? 0 : 1;
-                    if (!(exposed[it->second] & (1u << (2 * a + side)))) continue;
+                    if (!(faces & (1u << (2 * a + side)))) continue;
                     glm::vec3 normal(0.0f);
                     normal[a] = side ? 1.0f : -1.0f;
                     project({glm::vec3(p) + 0.5f + 0.5f * normal, normal});
@@ -139,12 +168,31 @@ Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
             mesh.indices.insert(mesh.indices.end(), {q[0], q[1], q[3], q[1], q[2], q[3]});
     }
 
-    if (layer) {
-        for (glm::vec3& p : mesh.positions) p = world_from_layer(*layer, p);
-        const glm::quat q = glm::normalize(layer->orientation);
-        for (glm::vec3& n : mesh.normals) n = q * n;
-        mesh.name = layer->name;
-    }
+    return mesh;
+}
+
+// Leaf-voxel coordinates of a level `scale` times coarser than the leaves to world metres.
+void place_in_world(Mesh& mesh, const Layer& layer, float scale) {
+    for (glm::vec3& p : mesh.positions) p = world_from_layer(layer, p * scale);
+    const glm::quat q = glm::normalize(layer.orientation);
+    for (glm::vec3& n : mesh.normals) n = q * n;
+    mesh.name = layer.name;
+}
+
+}  // namespace
+
+Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer) {
+    Mesh mesh = surface_nets(voxels, {});
+    if (layer) place_in_world(mesh, *layer, 1.0f);
+    return mesh;
+}
+
+Mesh extract_surface(const SurfaceVoxels& surface, uint32_t depth, const Layer& layer) {
+    Mesh mesh = surface_nets(surface.exposed_voxels(),
+                             [&](int64_t i, int64_t j, int64_t k) { return surface.at(i, j, k); });
+    place_in_world(mesh, layer, std::ldexp(1.0f, int(depth) - int(surface.level())));
+    mesh.depth = depth;
+    mesh.exported_depth = surface.level();
     return mesh;
 }
 
@@ -158,7 +206,16 @@ std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden,
         if (sl.layer.visible || include_hidden) {
             VoxelStateSnapshot s;
             s.nodes = sl.nodes;
-            Mesh m = extract_surface(leaf_voxels(s, 0, sl.depth), &sl.layer);
+            // The level that holds all the detail (a block of SOLID nodes needs no finer one), or
+            // the finest coarser one whose surface fits kMaxExportFaces: full detail for any
+            // painting made by hand; only a huge surface (a giant import) is contoured coarser.
+            const uint32_t detail = detail_level(s, 0, sl.depth);
+            uint32_t level = detail;
+            while (level > 1 &&
+                   SurfaceVoxels(s, 0, sl.depth, level).exposed_faces(kMaxExportFaces) > kMaxExportFaces)
+                --level;
+            Mesh m = extract_surface(SurfaceVoxels(s, 0, sl.depth, level), sl.depth, sl.layer);
+            m.coarsened = level < detail;
             if (m.name.empty()) m.name = "layer " + to_string(sl.layer.id);
             if (!m.indices.empty()) out.push_back(std::move(m));
         }
@@ -222,9 +279,32 @@ void write_meshes(const std::string& path, const std::vector<Mesh>& meshes) {
                 new unsigned[3]{src.indices[3 * f], src.indices[3 * f + 1], src.indices[3 * f + 2]};
         }
     }
+    // Assimp writes into memory, one blob a file (an .obj's .mtl is a second one), named after the
+    // target so the .obj names its .mtl as before; then each file is written atomically.
+    const std::filesystem::path target(path);
+    Assimp::ExportProperties properties;
+    properties.SetPropertyString(AI_CONFIG_EXPORT_BLOB_NAME, target.filename().string());
     Assimp::Exporter exporter;
-    if (exporter.Export(scene.get(), format, path) != aiReturn_SUCCESS)
+    const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), format, 0u, &properties);
+    if (blob == nullptr)
         throw MeshExportError(path + ": Assimp could not write it: " + exporter.GetErrorString());
+    const auto bytes = [](const aiExportDataBlob& b) {
+        return std::string_view(static_cast<const char*>(b.data), b.size);
+    };
+    try {
+        // The main file first: it is the large one, so a full disk fails before anything changed.
+        write_file_atomically(target, bytes(*blob));
+        for (const aiExportDataBlob* b = blob->next; b != nullptr; b = b->next) {
+            const std::string name(b->name.C_Str());
+            if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+                throw MeshExportError(path + ": Assimp made a companion file named \"" + name + "\"");
+            write_file_atomically(target.parent_path() / name, bytes(*b));
+        }
+    } catch (const MeshExportError&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        throw MeshExportError(e.what());
+    }
 }
 
 }  // namespace pv::interchange

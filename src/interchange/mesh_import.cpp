@@ -1,272 +1,310 @@
+// mesh_import.cpp — reading a mesh file safely with Assimp, then voxelising it
+// (mesh_import_voxeliser.cpp).
+//   1. Files     — the mesh from memory, the files it names read through the same limits
+//   2. Assimp    — only the format's own reader, validated, no other post-processing
+//   3. Triangles — every mesh instance of the node tree, polygons as fans, counted first
+//   4. Entry points
 #include "polyvox/interchange/mesh_import.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <functional>
-#include <unordered_map>
+#include <memory>
+#include <new>
+#include <optional>
 
+#include <assimp/BaseImporter.h>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 
-#include "polyvox/gpu/surface.h"
+#include "mesh_import_precheck.h"
+#include "mesh_import_voxeliser.h"
+#include "polyvox/core/files.h"
 
 namespace pv::interchange {
 namespace {
 
-uint64_t key(uint32_t i, uint32_t j, uint32_t k) {
-    return uint64_t(i) | uint64_t(j) << 21 | uint64_t(k) << 42;
-}
+// ---- 1. Files -----------------------------------------------------------------------------
 
-struct Hit {
-    float z;
-    glm::vec4 colour;
-};
-
-// Builds the octree of `voxels` (leaf key -> RGBA8) bottom-up into a node pool, root first.
-class OctreeBuilder {
+// Assimp's file access: the mesh itself is served from the bytes already read (and checked); any
+// file it names (an OBJ's .mtl, a glTF's .bin) is read whole through read_input_file, so a FIFO
+// or a huge file there is refused too, and the first such refusal is kept for the message.
+// Nothing is ever opened for writing.
+class MeshFiles : public Assimp::IOSystem {
 public:
-    OctreeBuilder(const std::unordered_map<uint64_t, uint32_t>& voxels,
-                  const std::unordered_map<uint64_t, glm::vec3>& normals, uint32_t depth)
-        : voxels_(voxels), normals_(normals), depth_(depth) {}
+    MeshFiles(std::string main, std::string_view bytes, bool side_files)
+        : main_(std::move(main)), bytes_(bytes), side_files_(side_files) {}
 
-    std::vector<pv_node> build() {
-        nodes_.clear();
-        nodes_.push_back(empty());
-        const pv_node root = subtree(0, 0, 0, 0);
-        nodes_[0] = root;
-        return nodes_;
+    bool Exists(const char* file) const override {
+        if (file == main_) return true;
+        std::error_code ec;
+        return side_files_ && std::filesystem::exists(file, ec);
     }
+    char getOsSeparator() const override { return '/'; }
+
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (std::string_view(mode).find_first_of("wa+") != std::string_view::npos) return nullptr;
+        if (file == main_)
+            return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(bytes_.data()), bytes_.size());
+        if (!side_files_) return nullptr;
+        try {
+            const uint64_t left = kMaxMeshFileBytes - std::min(kMaxMeshFileBytes, side_bytes_);
+            side_.push_back(
+                std::make_unique<std::string>(read_input_file(file, "a file the mesh refers to", left)));
+            side_bytes_ += side_.back()->size();
+            return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(side_.back()->data()),
+                                              side_.back()->size());
+        } catch (const std::exception& e) {
+            if (!refused) refused = e.what();
+            return nullptr;
+        }
+    }
+    void Close(Assimp::IOStream* stream) override { delete stream; }
+
+    std::optional<std::string> refused;
 
 private:
-    static pv_node empty() {
-        pv_node n{};
-        n.meta = PV_META_EMPTY;
-        for (uint32_t& c : n.child) c = PV_NONE;
-        return n;
-    }
-
-    // The node for the cube at `level` with origin (x, y, z); its children are appended to the pool.
-    pv_node subtree(uint32_t level, uint32_t x, uint32_t y, uint32_t z) {
-        if (level == depth_) {
-            pv_node n = empty();
-            const auto v = voxels_.find(key(x, y, z));
-            if (v == voxels_.end()) return n;
-            n.meta = PV_META_SOLID;
-            n.attr[PV_ATTR_COLOUR] = v->second;
-            n.attr[PV_ATTR_COVERAGE] = PV_COVERAGE_FULL;
-            if (const auto normal = normals_.find(key(x, y, z)); normal != normals_.end()) {
-                const float nn[3] = {normal->second.x, normal->second.y, normal->second.z};
-                pv_surface_encode(nn, 0.0f, n.surface);
-            }
-            return n;
-        }
-        const uint32_t half = 1u << (depth_ - level - 1);
-        pv_node children[8];
-        bool any = false;
-        for (uint32_t c = 0; c < 8; ++c) {
-            children[c] =
-                subtree(level + 1, x + (c & 1 ? half : 0), y + (c & 2 ? half : 0), z + (c & 4 ? half : 0));
-            any |= children[c].meta != PV_META_EMPTY || has_children(children[c]);
-        }
-        pv_node n = empty();
-        if (!any) return n;
-        bool uniform = true;
-        for (uint32_t c = 0; c < 8 && uniform; ++c)
-            uniform = children[c].meta == PV_META_SOLID && !has_children(children[c]) &&
-                      !pv_surface_present(children[c].surface) &&
-                      children[c].attr[PV_ATTR_COLOUR] == children[0].attr[PV_ATTR_COLOUR];
-        if (uniform) return children[0];  // eight identical solid leaves collapse into one
-        // A summary as pv_default_aggregate makes it: coverage-weighted colour, mean coverage.
-        double coverage = 0.0, colour[4] = {0, 0, 0, 0};
-        glm::vec3 normal(0.0f);
-        for (uint32_t c = 0; c < 8; ++c) {
-            if (children[c].meta == PV_META_EMPTY && !has_children(children[c])) continue;
-            const double w = double(children[c].attr[PV_ATTR_COVERAGE]) / PV_COVERAGE_FULL;
-            coverage += w;
-            for (int k = 0; k < 4; ++k)
-                colour[k] += w * pv_rgba8_channel(children[c].attr[PV_ATTR_COLOUR], k);
-            float nn[3], offset;
-            if (pv_surface_decode(children[c].surface, nn, &offset))
-                normal += float(w) * glm::vec3(nn[0], nn[1], nn[2]);
-            const uint32_t index = static_cast<uint32_t>(nodes_.size());
-            nodes_.push_back(children[c]);
-            n.child[c] = index;
-        }
-        n.meta = PV_META_MIXED;
-        n.attr[PV_ATTR_COVERAGE] = static_cast<uint32_t>(coverage / 8.0 * PV_COVERAGE_FULL + 0.5);
-        float rgba[4];
-        for (int k = 0; k < 4; ++k) rgba[k] = coverage > 0 ? float(colour[k] / coverage) : 0.0f;
-        n.attr[PV_ATTR_COLOUR] = pv_pack_rgba8(rgba);
-        if (glm::length(normal) > 1e-3f) {
-            const glm::vec3 u = glm::normalize(normal);
-            const float nn[3] = {u.x, u.y, u.z};
-            pv_surface_encode(nn, 0.0f, n.surface);
-        }
-        return n;
-    }
-
-    static bool has_children(const pv_node& n) {
-        return std::any_of(std::begin(n.child), std::end(n.child), [](uint32_t c) { return c != PV_NONE; });
-    }
-
-    const std::unordered_map<uint64_t, uint32_t>& voxels_;
-    const std::unordered_map<uint64_t, glm::vec3>& normals_;
-    uint32_t depth_;
-    std::vector<pv_node> nodes_;
+    std::string main_;
+    std::string_view bytes_;
+    bool side_files_;
+    std::vector<std::unique_ptr<std::string>> side_;
+    uint64_t side_bytes_ = 0;
 };
 
-}  // namespace
+// ---- 2. Assimp ----------------------------------------------------------------------------
 
-ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions,
-                                 const std::vector<glm::vec4>& colours, const ImportOptions& options) {
-    if (options.depth < PV_MIN_DEPTH || options.depth > 12)
-        throw MeshImportError("import: depth " + std::to_string(options.depth) + " is outside " +
-                              std::to_string(PV_MIN_DEPTH) +
-                              "..12 (a voxelised mesh is kept whole in memory)");
-    if (positions.empty() || positions.size() % 3 != 0 || colours.size() != positions.size())
-        throw MeshImportError("import: the mesh has no triangles");
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const glm::vec3& p : positions) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            throw MeshImportError("import: the mesh has a NaN or infinite vertex");
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    const float longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    if (!(longest > 0.0f)) throw MeshImportError("import: the mesh is flat or a point");
-    const uint32_t side = 1u << options.depth;
-    const float voxel = longest / float(side - 2);
-    const glm::vec3 corner = lo - glm::vec3(voxel);
-    const auto grid = [&](glm::vec3 p) { return (p - corner) / voxel; };
-
-    // Each column (i, j) along z: where triangles cross its centre line, with their colour.
-    std::unordered_map<uint64_t, std::vector<Hit>> columns;
-    // Edge function of a -> b at p (positive on the left), and the top-left rule, so a column
-    // through an edge or a vertex shared by two triangles crosses exactly one of them.
-    const auto edge = [](glm::vec2 a, glm::vec2 b, glm::vec2 p) {
-        return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-    };
-    const auto top_left = [](glm::vec2 a, glm::vec2 b) { return b.y < a.y || (b.y == a.y && b.x < a.x); };
-    for (size_t t = 0; t < positions.size(); t += 3) {
-        glm::vec3 a = grid(positions[t]), b = grid(positions[t + 1]), c = grid(positions[t + 2]);
-        glm::vec4 ca = colours[t], cb = colours[t + 1], cc = colours[t + 2];
-        float area = edge(a, b, c);
-        if (std::abs(area) < 1e-12f) continue;  // edge-on seen along z
-        if (area < 0.0f) {                      // counter-clockwise in the xy projection
-            std::swap(b, c);
-            std::swap(cb, cc);
-            area = -area;
-        }
-        const int i0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}) - 0.5f))),
-                  i1 = std::min(int(side) - 1, int(std::ceil(std::max({a.x, b.x, c.x}) - 0.5f)));
-        const int j0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}) - 0.5f))),
-                  j1 = std::min(int(side) - 1, int(std::ceil(std::max({a.y, b.y, c.y}) - 0.5f)));
-        for (int i = i0; i <= i1; ++i)
-            for (int j = j0; j <= j1; ++j) {
-                const glm::vec2 q(float(i) + 0.5f, float(j) + 0.5f);
-                const float wa = edge(b, c, q), wb = edge(c, a, q), wc = edge(a, b, q);
-                const auto inside = [&](float w, glm::vec3 from, glm::vec3 to) {
-                    return w > 0.0f || (w == 0.0f && top_left(from, to));
-                };
-                if (!inside(wa, b, c) || !inside(wb, c, a) || !inside(wc, a, b)) continue;
-                const float la = wa / area, lb = wb / area, lc = wc / area;
-                columns[key(uint32_t(i), uint32_t(j), 0)].push_back(
-                    {la * a.z + lb * b.z + lc * c.z, la * ca + lb * cb + lc * cc});
-            }
-    }
-    std::unordered_map<uint64_t, uint32_t> voxels;
-    for (auto& [column, hits] : columns) {
-        std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.z < y.z; });
-        const uint32_t i = uint32_t(column & 0x1FFFFF), j = uint32_t((column >> 21) & 0x1FFFFF);
-        for (size_t h = 0; h + 1 < hits.size(); h += 2) {  // even-odd: inside between pairs
-            const int k0 = std::max(0, int(std::ceil(hits[h].z - 0.5f)));
-            const int k1 = std::min(int(side) - 1, int(std::floor(hits[h + 1].z - 0.5f)));
-            for (int k = k0; k <= k1; ++k) {
-                // Colour from the nearer crossing, so both faces keep their own colours.
-                const bool nearer_entry = float(k) + 0.5f - hits[h].z <= hits[h + 1].z - float(k) - 0.5f;
-                const glm::vec4 c =
-                    glm::clamp(nearer_entry ? hits[h].colour : hits[h + 1].colour, 0.0f, 1.0f);
-                const float rgba[4] = {c.r, c.g, c.b, c.a};
-                voxels[key(i, j, uint32_t(k))] = pv_pack_rgba8(rgba);
-            }
-        }
-    }
-    if (voxels.empty()) throw MeshImportError("import: the mesh encloses no voxel (is it closed?)");
-
-    // Surface voxels (a face-neighbour empty) get the occupancy gradient as their normal.
-    std::unordered_map<uint64_t, glm::vec3> normals;
-    const auto filled = [&](int i, int j, int k) {
-        return i >= 0 && j >= 0 && k >= 0 && i < int(side) && j < int(side) && k < int(side) &&
-               voxels.count(key(uint32_t(i), uint32_t(j), uint32_t(k)));
-    };
-    for (const auto& [v, rgba] : voxels) {
-        const int i = int(v & 0x1FFFFF), j = int((v >> 21) & 0x1FFFFF), k = int(v >> 42);
-        if (filled(i - 1, j, k) && filled(i + 1, j, k) && filled(i, j - 1, k) && filled(i, j + 1, k) &&
-            filled(i, j, k - 1) && filled(i, j, k + 1))
-            continue;
-        glm::vec3 g(0.0f);
-        for (int dk = -1; dk <= 1; ++dk)
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di)
-                    if (!filled(i + di, j + dj, k + dk)) g += glm::vec3(di, dj, dk);
-        if (glm::length(g) > 1e-3f) normals[v] = glm::normalize(g);
-    }
-
-    ImportedLayer out;
-    out.triangles = positions.size() / 3;
-    out.voxels = voxels.size();
-    out.layer.depth = options.depth;
-    out.layer.layer.name = options.name.empty() ? "Import" : options.name;
-    out.layer.layer.position = corner;
-    out.layer.layer.voxel_size = voxel;
-    // Renumber breadth-first through the scene code's own compaction, as a saved scene is.
-    VoxelStateSnapshot pool;
-    pool.nodes = OctreeBuilder(voxels, normals, options.depth).build();
-    out.layer.nodes = compact_svo(pool, 0, options.depth, "import");
-    return out;
+std::string lower_extension(const std::string& name) {
+    std::string ext = std::filesystem::path(name).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
 }
 
-ImportedLayer voxelise_mesh_file(const std::string& path, const ImportOptions& options) {
-    Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
-    if (!scene || !scene->mRootNode)
-        throw MeshImportError(path + ": Assimp cannot read it: " + importer.GetErrorString());
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec4> colours;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* mesh = scene->mMeshes[m];
-        glm::vec4 material_colour = options.colour;
-        if (mesh->mMaterialIndex < scene->mNumMaterials) {
-            aiColor4D diffuse;
-            if (scene->mMaterials[mesh->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS)
-                material_colour = {diffuse.r, diffuse.g, diffuse.b, 1.0f};
+// Removes every reader but the ones for `extension`, so a file is never handed to another
+// format's reader by Assimp's guessing from its contents.
+void keep_only_readers_for(Assimp::Importer& importer, const std::string& extension) {
+    for (size_t i = importer.GetImporterCount(); i-- > 0;) {
+        Assimp::BaseImporter* reader = importer.GetImporter(i);
+        std::set<std::string> extensions;
+        reader->GetExtensionList(extensions);
+        if (extensions.count(extension.substr(1))) continue;
+        importer.UnregisterLoader(reader);
+        delete reader;  // UnregisterLoader hands it back
+    }
+}
+
+// Assimp's error text, without library words that would mean nothing to the artist.
+std::string assimp_reason(const Assimp::Importer& importer) {
+    std::string reason = importer.GetErrorString();
+    if (reason.find("bad_alloc") != std::string::npos) return "it needs more memory than there is";
+    if (reason.empty()) return "no reason given";
+    if (reason.size() > 300) reason = reason.substr(0, 300) + "...";
+    return reason;
+}
+
+const aiScene* read_scene(Assimp::Importer& importer, MeshFiles* files, const std::string& name,
+                          const std::string& extension) {
+    importer.SetIOHandler(files);  // the importer owns it from here
+    keep_only_readers_for(importer, extension);
+    // Validation first (Assimp runs it before any other step): out-of-range indices and the like
+    // stop here. No other post-processing: triangulation is ours (a fan, linear in a polygon's
+    // size), transforms are applied as the triangles are visited, and nothing else is needed.
+    const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);
+    if (files->refused) throw MeshImportError(*files->refused);
+    if (!scene) throw MeshImportError("Assimp cannot read it: " + assimp_reason(importer));
+    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
+        throw MeshImportError("Assimp read it only in part (no complete mesh)");
+    if (!scene->mRootNode || scene->mNumMeshes == 0) throw MeshImportError("the file holds no mesh");
+    return scene;
+}
+
+// ---- 3. Triangles -------------------------------------------------------------------------
+
+constexpr uint64_t kMaxNodeInstances = 1u << 20;
+
+struct Instance {
+    const aiMesh* mesh;
+    aiMatrix4x4 transform;
+    glm::vec4 colour;  // the material's, or the default
+};
+
+uint64_t fan_triangles(const aiMesh* mesh) {
+    uint64_t n = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+        if (mesh->mFaces[f].mNumIndices >= 3) n += mesh->mFaces[f].mNumIndices - 2;
+    return n;
+}
+
+glm::vec4 finite_colour(const aiColor4D& c, const glm::vec4& fallback) {
+    const glm::vec4 v(c.r, c.g, c.b, 1.0f);
+    return std::isfinite(v.r) && std::isfinite(v.g) && std::isfinite(v.b) ? v : fallback;
+}
+
+class AssimpTriangles : public detail::TriangleSource {
+public:
+    AssimpTriangles(const aiScene* scene, const glm::vec4& default_colour) {
+        std::vector<uint64_t> per_mesh(scene->mNumMeshes);
+        for (unsigned m = 0; m < scene->mNumMeshes; ++m) per_mesh[m] = fan_triangles(scene->mMeshes[m]);
+        // Every node with its accumulated transform, iteratively (no recursion on the file's depth).
+        std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{
+            {scene->mRootNode, scene->mRootNode->mTransformation}};
+        uint64_t visits = 0;
+        while (!stack.empty()) {
+            const auto [node, transform] = stack.back();
+            stack.pop_back();
+            if (++visits > kMaxNodeInstances)
+                throw MeshImportError("the node tree has more than " + std::to_string(kMaxNodeInstances) +
+                                      " nodes with their instances");
+            for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+                const unsigned m = node->mMeshes[k];
+                if (m >= scene->mNumMeshes)
+                    throw MeshImportError("a node names mesh " + std::to_string(m) +
+                                          ", which does not exist");
+                triangles_ += per_mesh[m];
+                if (triangles_ > kMaxImportTriangles)
+                    throw MeshImportError("the mesh has more than " + std::to_string(kMaxImportTriangles) +
+                                          " triangles (polygons split into fans, instances counted)");
+                glm::vec4 colour = default_colour;
+                const aiMesh* mesh = scene->mMeshes[m];
+                if (mesh->mMaterialIndex < scene->mNumMaterials) {
+                    aiColor4D diffuse;
+                    if (scene->mMaterials[mesh->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) ==
+                        AI_SUCCESS)
+                        colour = finite_colour(diffuse, default_colour);
+                }
+                instances_.push_back({mesh, transform, colour});
+            }
+            for (unsigned c = node->mNumChildren; c-- > 0;)
+                stack.push_back({node->mChildren[c], transform * node->mChildren[c]->mTransformation});
         }
-        for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-            const aiFace& face = mesh->mFaces[f];
-            if (face.mNumIndices != 3) continue;
-            for (unsigned v = 0; v < 3; ++v) {
-                const unsigned index = face.mIndices[v];
-                const aiVector3D& p = mesh->mVertices[index];
-                positions.push_back({p.x, p.y, p.z});
-                if (mesh->HasVertexColors(0)) {
-                    const aiColor4D& c = mesh->mColors[0][index];
-                    colours.push_back({c.r, c.g, c.b, 1.0f});
-                } else {
-                    colours.push_back(material_colour);
+    }
+
+    void visit(const std::function<void(const detail::Triangle&)>& emit) const override {
+        detail::Triangle t;
+        for (const Instance& in : instances_) {
+            const aiMesh* mesh = in.mesh;
+            const bool coloured = mesh->HasVertexColors(0);
+            const auto corner = [&](unsigned index, int slot) {
+                if (index >= mesh->mNumVertices)  // validation catches this; never read past the array
+                    throw MeshImportError("a face uses vertex " + std::to_string(index) + " of a mesh with " +
+                                          std::to_string(mesh->mNumVertices));
+                const aiVector3D p = in.transform * mesh->mVertices[index];
+                t.p[slot] = {p.x, p.y, p.z};
+                t.c[slot] = coloured ? finite_colour(mesh->mColors[0][index], in.colour) : in.colour;
+            };
+            for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+                const aiFace& face = mesh->mFaces[f];
+                if (face.mNumIndices < 3) continue;  // points and lines enclose nothing
+                // A fan: for even-odd filling its parity is the polygon's, convex or not.
+                corner(face.mIndices[0], 0);
+                for (unsigned v = 1; v + 1 < face.mNumIndices; ++v) {
+                    corner(face.mIndices[v], 1);
+                    corner(face.mIndices[v + 1], 2);
+                    emit(t);
                 }
             }
         }
     }
-    ImportOptions named = options;
-    if (named.name.empty()) named.name = std::filesystem::path(path).stem().string();
-    try {
-        return voxelise_triangles(positions, colours, named);
-    } catch (const MeshImportError& e) {
-        throw MeshImportError(path + ": " + e.what());
+
+    uint64_t triangles() const { return triangles_; }
+
+private:
+    std::vector<Instance> instances_;
+    uint64_t triangles_ = 0;
+};
+
+class VectorTriangles : public detail::TriangleSource {
+public:
+    VectorTriangles(const std::vector<glm::vec3>& p, const std::vector<glm::vec4>& c) : p_(p), c_(c) {}
+    void visit(const std::function<void(const detail::Triangle&)>& emit) const override {
+        detail::Triangle t;
+        for (size_t i = 0; i + 2 < p_.size(); i += 3) {
+            for (int k = 0; k < 3; ++k) {
+                t.p[k] = p_[i + size_t(k)];
+                t.c[k] = c_[i + size_t(k)];
+            }
+            emit(t);
+        }
     }
+
+private:
+    const std::vector<glm::vec3>& p_;
+    const std::vector<glm::vec4>& c_;
+};
+
+// ---- 4. Entry points ----------------------------------------------------------------------
+
+void check_extension(const std::string& extension) {
+    const auto& known = mesh_import_extensions();
+    if (std::find(known.begin(), known.end(), extension) != known.end()) return;
+    std::string list;
+    for (const std::string& e : known) list += (list.empty() ? "" : ", ") + e;
+    throw MeshImportError((extension.empty() ? std::string("a file without an extension") : extension) +
+                          " is not a mesh format import reads (" + list + ")");
+}
+
+ImportedLayer import_bytes(std::string_view bytes, const std::string& name, bool side_files,
+                           const ImportOptions& options) {
+    const std::string extension = lower_extension(name);
+    check_extension(extension);
+    detail::precheck_mesh_bytes(bytes, extension);
+    if (options.progress) options.progress("reading", 0.0);
+    auto importer = std::make_unique<Assimp::Importer>();
+    auto* files = new MeshFiles(name, bytes, side_files);
+    const aiScene* scene = read_scene(*importer, files, name, extension);
+    const AssimpTriangles triangles(scene, options.colour);
+    ImportOptions named = options;
+    if (named.name.empty()) named.name = std::filesystem::path(name).stem().string();
+    return detail::voxelise(triangles, named, [&] { importer.reset(); });
+}
+
+// Every failure as one line naming the file.
+template <typename Import>
+ImportedLayer naming(const std::string& name, uint32_t depth, const Import& import) {
+    try {
+        return import();
+    } catch (const std::bad_alloc&) {
+        throw MeshImportError(name + ": out of memory while importing it at depth " + std::to_string(depth) +
+                              " (a lower --depth needs less)");
+    } catch (const std::exception& e) {
+        const std::string what = e.what();
+        // read_input_file's messages already start with the path.
+        throw MeshImportError(what.rfind(name + ":", 0) == 0 ? what : name + ": " + what);
+    }
+}
+
+}  // namespace
+
+const std::vector<std::string>& mesh_import_extensions() {
+    static const std::vector<std::string> known = {".obj", ".ply", ".stl", ".glb", ".gltf"};
+    return known;
+}
+
+ImportedLayer voxelise_triangles(const std::vector<glm::vec3>& positions,
+                                 const std::vector<glm::vec4>& colours, const ImportOptions& options) {
+    if (positions.empty() || positions.size() % 3 != 0 || colours.size() != positions.size())
+        throw MeshImportError("import: the mesh has no triangles");
+    try {
+        return detail::voxelise(VectorTriangles(positions, colours), options);
+    } catch (const MeshImportError& e) {
+        throw MeshImportError(std::string("import: ") + e.what());
+    }
+}
+
+ImportedLayer voxelise_mesh_file(const std::string& path, const ImportOptions& options) {
+    return naming(path, options.depth, [&] {
+        require_regular_file(path, "the mesh");  // a FIFO or a device is no mesh, whatever its name
+        check_extension(lower_extension(path));
+        const std::string bytes = read_input_file(path, "the mesh", kMaxMeshFileBytes);
+        return import_bytes(bytes, path, true, options);
+    });
+}
+
+ImportedLayer voxelise_mesh_bytes(std::string_view bytes, const std::string& name,
+                                  const ImportOptions& options) {
+    return naming(name, options.depth, [&] { return import_bytes(bytes, name, false, options); });
 }
 
 }  // namespace pv::interchange

@@ -1,82 +1,167 @@
+// replay.cpp — stroke scripts: the reader (every key, type and number checked, each error naming
+// the file and the JSON pointer) and the runner (one report per script command, however many
+// segments a stroke became).
 #include "polyvox/interchange/replay.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
-#include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "polyvox/core/json_input.h"
+#include "polyvox/core/overloaded.h"
 #include "polyvox/interchange/controls.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
+#include "polyvox/voxel_state/surface_voxels.h"
 
 namespace pv::interchange {
 namespace {
 
 using json = nlohmann::json;
 
-struct Reader {
-    const std::string& name;
+// The ranges docs/replay.md states. World positions: 10 km either way is beyond any painting and
+// well inside float precision; a mirror's point is in voxels of a layer up to 2^20 a side.
+constexpr NumberRange kWorldPosition{-1e4, 1e4};
+constexpr NumberRange kMirrorPoint{-1e7, 1e7};
+constexpr NumberRange kDirection{-1e6, 1e6};
+constexpr NumberRange kQuaternionComponent{-1e6, 1e6};
+constexpr NumberRange kTipExtent{1e-4, 10.0};  // metres: 0.1 mm to 10 m
+constexpr NumberRange kVoxelSize{1e-6, 100.0};
+constexpr NumberRange kUnit{0.0, 1.0};  // colours, weights
+constexpr NumberRange kToolParameter{-1e6, 1e6};
+constexpr int64_t kMaxLayerNumber = 65535;          // a scene file holds at most 65536 layers
+constexpr int64_t kMaxCapacityNodes = PV_NONE - 1;  // a Data Buffer holds fewer than PV_NONE nodes
+constexpr size_t kMaxNameBytes = 4096;              // the scene writer's limit
+constexpr size_t kMaxToolBytes = 64;
 
-    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw ReplayError(name + ": " + (where.empty() ? "" : "at " + where + ": ") + what);
+struct Reader {
+    JsonChecker check;
+
+    glm::vec3 position(const json& j, const std::string& at) const {
+        return check.vec<3>(j, at, kWorldPosition);
     }
-    float number(const json& j, const std::string& where) const {
-        if (!j.is_number()) fail(where, "expected a number, found " + std::string(j.type_name()));
-        const double v = j.get<double>();
-        if (!std::isfinite(v)) fail(where, "the number is not finite");
-        return static_cast<float>(v);
-    }
-    template <int N>
-    glm::vec<N, float> vec(const json& j, const std::string& where) const {
-        if (!j.is_array() || j.size() != N)
-            fail(where, "expected an array of " + std::to_string(N) + " numbers");
-        glm::vec<N, float> v;
-        for (int i = 0; i < N; ++i) v[i] = number(j[size_t(i)], where + "/" + std::to_string(i));
-        return v;
-    }
-    glm::quat quat(const json& j, const std::string& where) const {
-        const glm::vec4 v = vec<4>(j, where);  // w, x, y, z
+    // [w, x, y, z], within kMaxQuaternionNormError of unit length (as the Engine asks), normalised.
+    glm::quat quat(const json& j, const std::string& at) const {
+        const glm::vec4 v = check.vec<4>(j, at, kQuaternionComponent);
         const glm::quat q(v[0], v[1], v[2], v[3]);
-        if (glm::length(q) < 1e-6f) fail(where, "the quaternion is zero");
+        const float length = glm::length(q);
+        if (!(std::abs(length - 1.0f) <= kMaxQuaternionNormError))
+            check.fail(at, "is not a unit quaternion (length " + format_number(length) +
+                               "); [w, x, y, z] must have a length from 0.9 to 1.1");
         return glm::normalize(q);
     }
-    LayerId layer_id(const json& j, const std::string& where) const {
-        if (!j.is_number_unsigned()) fail(where, "expected a layer number (0, 1, ...)");
-        return LayerId{j.get<uint32_t>()};
+    LayerId layer(const json& j, const std::string& at) const {
+        return LayerId{static_cast<uint32_t>(check.integer(j, at, 0, kMaxLayerNumber))};
     }
-    const json& field(const json& obj, const char* key, const std::string& where) const {
-        if (!obj.is_object() || !obj.contains(key)) fail(where, std::string("missing \"") + key + "\"");
-        return obj.at(key);
+    float voxel_size(const json& j, const std::string& at) const {
+        return static_cast<float>(check.number(j, at, kVoxelSize));
+    }
+    std::string tool(const json& j, const std::string& at) const {
+        const std::string t = check.string(j, at, kMaxToolBytes);
+        if (t.empty() || !std::all_of(t.begin(), t.end(), [](char c) {
+                return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+            }))
+            check.fail(at, "must be a tool name (a file of kernels/tools: letters, digits, _ and -), not \"" +
+                               printable(t, 40) + "\"");
+        return t;
     }
 
-    Brush brush(const json& j, Brush b, const std::string& where) const {
-        if (!j.is_object()) fail(where, "expected an object");
-        if (j.contains("tool")) {
-            if (!j["tool"].is_string()) fail(where + "/tool", "expected a tool name");
-            b.tool = j["tool"].get<std::string>();
-        }
-        if (j.contains("size")) b.extent = glm::vec3(number(j["size"], where + "/size"));
-        if (j.contains("extent")) b.extent = vec<3>(j["extent"], where + "/extent");
-        if (j.contains("colour")) b.colour = vec<4>(j["colour"], where + "/colour");
-        if (j.contains("params")) b.params = vec<4>(j["params"], where + "/params");
-        if (j.contains("shape")) {
-            const std::string shape = j["shape"].is_string() ? j["shape"].get<std::string>() : "";
+    Brush brush(const json& j, Brush b, const std::string& at) const {
+        check.object(j, at, {"tool", "size", "extent", "shape", "colour", "params"});
+        if (const json* v = check.find(j, "tool")) b.tool = tool(*v, pointer_to(at, "tool"));
+        const json* size = check.find(j, "size");
+        const json* extent = check.find(j, "extent");
+        if (size && extent) check.fail(pointer_to(at, "extent"), "give \"size\" or \"extent\", not both");
+        if (size)
+            b.extent = glm::vec3(static_cast<float>(check.number(*size, pointer_to(at, "size"), kTipExtent)));
+        if (extent) b.extent = check.vec<3>(*extent, pointer_to(at, "extent"), kTipExtent);
+        if (const json* v = check.find(j, "colour"))
+            b.colour = check.vec<4>(*v, pointer_to(at, "colour"), kUnit);
+        if (const json* v = check.find(j, "params"))
+            b.params = check.vec<4>(*v, pointer_to(at, "params"), kToolParameter);
+        if (const json* v = check.find(j, "shape")) {
+            const std::string where = pointer_to(at, "shape");
+            const std::string shape = v->is_string() ? v->get<std::string>() : "";
             if (shape == "ellipsoid")
                 b.shape = PV_TIP_ELLIPSOID;
             else if (shape == "box")
                 b.shape = PV_TIP_BOX;
             else
-                fail(where + "/shape", "expected \"ellipsoid\" or \"box\"");
+                check.fail(where, "must be \"ellipsoid\" or \"box\", not " + value_text(*v));
         }
-        if (!(b.extent.x > 0 && b.extent.y > 0 && b.extent.z > 0))
-            fail(where, "the brush's extent must be positive");
         return b;
+    }
+
+    CreateLayer new_layer(const json& v, const std::string& at) const {
+        check.object(v, at, {"name", "position", "orientation", "voxel_size", "depth"});
+        CreateLayer l;
+        if (const json* j = check.find(v, "name"))
+            l.name = check.string(*j, pointer_to(at, "name"), kMaxNameBytes);
+        if (const json* j = check.find(v, "position")) l.position = position(*j, pointer_to(at, "position"));
+        if (const json* j = check.find(v, "orientation"))
+            l.orientation = quat(*j, pointer_to(at, "orientation"));
+        if (const json* j = check.find(v, "voxel_size"))
+            l.voxel_size = voxel_size(*j, pointer_to(at, "voxel_size"));
+        if (const json* j = check.find(v, "depth"))
+            l.depth =
+                static_cast<uint32_t>(check.integer(*j, pointer_to(at, "depth"), PV_MIN_DEPTH, PV_MAX_DEPTH));
+        return l;
+    }
+
+    SetMirror mirror(const json& v, const std::string& at) const {
+        check.object(v, at, {"layer", "point", "normal"});
+        SetMirror m{layer(check.required(v, at, "layer"), pointer_to(at, "layer")), std::nullopt};
+        const json* point = check.find(v, "point");
+        const json* normal = check.find(v, "normal");
+        if (point && !normal)
+            check.fail(pointer_to(at, "point"),
+                       "a mirror's point needs a \"normal\" (without one the mirror is off)");
+        if (normal) {
+            MirrorPlane plane{
+                point ? check.vec<3>(*point, pointer_to(at, "point"), kMirrorPoint) : glm::vec3(0.0f),
+                check.vec<3>(*normal, pointer_to(at, "normal"), kDirection)};
+            if (!(glm::length(plane.normal) >= 1e-6f))
+                check.fail(pointer_to(at, "normal"), "the mirror's normal must not be zero");
+            m.plane = plane;
+        }
+        return m;
+    }
+
+    TransformLayer move(const json& v, const std::string& at) const {
+        check.object(v, at, {"layer", "position", "orientation", "voxel_size"});
+        TransformLayer t{layer(check.required(v, at, "layer"), pointer_to(at, "layer"))};
+        t.position = position(check.required(v, at, "position"), pointer_to(at, "position"));
+        const json* orientation = check.find(v, "orientation");
+        t.orientation =
+            orientation ? quat(*orientation, pointer_to(at, "orientation")) : glm::quat(1, 0, 0, 0);
+        t.voxel_size = voxel_size(check.required(v, at, "voxel_size"), pointer_to(at, "voxel_size"));
+        return t;
     }
 };
 
+// The script command a runner's command came from, by its key.
+const char* script_op(const Command& command) {
+    return std::visit(Overloaded{
+                          [](const PaintSegment&) { return "stroke"; },
+                          [](const CreateLayer&) { return "new_layer"; },
+                          [](const DeleteLayer&) { return "delete"; },
+                          [](const SelectLayer&) { return "select"; },
+                          [](const TransformLayer&) { return "move"; },
+                          [](const SetLayerVisible& c) { return c.visible ? "show" : "hide"; },
+                          [](const SetMirror&) { return "mirror"; },
+                          [](const SetBrush&) { return "brush"; },
+                          [](const Undo&) { return "undo"; },
+                          [](const Redo&) { return "redo"; },
+                      },
+                      command);
+}
+
 }  // namespace
 
-std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points,
-                                          const PaintSegment& prototype) {
+std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points, const PaintSegment& prototype,
+                                          size_t max_segments) {
     std::vector<PaintSegment> out;
     if (points.empty()) return out;
     const float smallest =
@@ -93,141 +178,211 @@ std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points,
         s.phase = i + 1 == points.size() ? PV_PHASE_END : PV_PHASE_MIDDLE;
         // A script's points are the artist's own, not a runtime's jump: a long straight line is
         // fine, up to a bound that keeps a typo (a point 10 km away) from taking minutes.
-        constexpr int kMaxScriptPieces = 1 << 16;
         const std::vector<PaintSegment> pieces =
-            split_segment(s, prototype.orientation, max_length, kMaxScriptPieces);
+            split_segment(s, prototype.orientation, max_length, static_cast<int>(kMaxStepPieces));
         if (pieces.empty())
             throw std::invalid_argument("the stroke's points " + std::to_string(i - 1) + " and " +
                                         std::to_string(i) + " are too far apart for its tip (more than " +
-                                        std::to_string(kMaxScriptPieces) + " pieces)");
+                                        std::to_string(kMaxStepPieces) + " pieces)");
+        if (pieces.size() > max_segments - out.size())
+            throw std::invalid_argument("more than " + std::to_string(max_segments) +
+                                        " segments (pieces at most half the tip's smallest extent long, " +
+                                        format_number(max_length) + " m); use a larger tip or fewer points");
         out.insert(out.end(), pieces.begin(), pieces.end());
     }
     return out;
 }
 
 ReplayScript parse_replay(const json& script, const std::string& name) {
-    const Reader r{name};
-    ReplayScript out;
-    out.name = name;
-    if (!script.is_object() || !script.contains("polyvox_replay"))
-        r.fail("", "not a PolyVox stroke script (no \"polyvox_replay\" version field)");
-    if (script["polyvox_replay"] != 1) r.fail("/polyvox_replay", "this PolyVox reads version 1 only");
-    if (script.contains("memory")) {
-        const json& m = script["memory"];
-        if (m.contains("capacity_nodes"))
-            out.engine.voxel_state.capacity_nodes =
-                uint32_t(r.number(m["capacity_nodes"], "/memory/capacity_nodes"));
-        if (m.contains("max_capacity_nodes"))
-            out.engine.memory.max_capacity_nodes =
-                uint64_t(r.number(m["max_capacity_nodes"], "/memory/max_capacity_nodes"));
-    }
-    for (const auto& [key, value] : script.items())
-        if (key != "polyvox_replay" && key != "memory" && key != "commands" && key != "about")
-            r.fail("/" + key, "unknown field (polyvox_replay, about, memory, commands)");
-    const json& commands = r.field(script, "commands", "");
-    if (!commands.is_array()) r.fail("/commands", "expected an array");
-    Brush brush;
-    // Layers are numbered in the order the script creates them (a script runs on a new Engine), and
-    // new_layer selects the layer it creates, as the Engine does.
-    LayerId selected{0};
-    uint32_t next_layer = 0;
-    for (size_t i = 0; i < commands.size(); ++i) {
-        const std::string at = "/commands/" + std::to_string(i);
-        const json& c = commands[i];
-        if (!c.is_object() || c.size() != 1) r.fail(at, "expected an object with one key (the command)");
-        const std::string op = c.begin().key();
-        const json& v = c.begin().value();
-        const std::string where = at + "/" + op;
-        if (op == "new_layer") {
-            CreateLayer l;
-            if (v.contains("name")) l.name = v["name"].get<std::string>();
-            if (v.contains("position")) l.position = r.vec<3>(v["position"], where + "/position");
-            if (v.contains("orientation")) l.orientation = r.quat(v["orientation"], where + "/orientation");
-            if (v.contains("voxel_size")) l.voxel_size = r.number(v["voxel_size"], where + "/voxel_size");
-            if (v.contains("depth")) l.depth = uint32_t(r.number(v["depth"], where + "/depth"));
-            out.commands.push_back(l);
-            selected = LayerId{next_layer++};
-        } else if (op == "brush") {
-            brush = r.brush(v, brush, where);
-            out.commands.push_back(SetBrush{brush});
-        } else if (op == "select") {
-            selected = r.layer_id(v, where);
-            out.commands.push_back(SelectLayer{selected});
-        } else if (op == "stroke") {
-            PaintSegment prototype;
-            prototype.layer = v.contains("layer") ? r.layer_id(v["layer"], where + "/layer") : selected;
-            prototype.brush = v.contains("brush") ? r.brush(v["brush"], brush, where + "/brush") : brush;
-            if (v.contains("weight")) prototype.weight = r.number(v["weight"], where + "/weight");
-            if (v.contains("orientation"))
-                prototype.orientation = r.quat(v["orientation"], where + "/orientation");
-            const json& points = r.field(v, "points", where);
-            if (!points.is_array() || points.empty())
-                r.fail(where + "/points", "expected an array of [x, y, z] points");
-            std::vector<glm::vec3> path;
-            for (size_t p = 0; p < points.size(); ++p)
-                path.push_back(r.vec<3>(points[p], where + "/points/" + std::to_string(p)));
-            try {
-                for (const PaintSegment& s : stroke_segments(path, prototype)) out.commands.push_back(s);
-            } catch (const std::invalid_argument& e) {
-                r.fail(where + "/points", e.what());
-            }
-            ++out.strokes;
-        } else if (op == "mirror") {
-            SetMirror m{r.layer_id(r.field(v, "layer", where), where + "/layer"), std::nullopt};
-            if (v.contains("normal"))
-                m.plane = MirrorPlane{
-                    v.contains("point") ? r.vec<3>(v["point"], where + "/point") : glm::vec3(0.0f),
-                    r.vec<3>(v["normal"], where + "/normal")};
-            out.commands.push_back(m);
-        } else if (op == "move") {
-            TransformLayer t{r.layer_id(r.field(v, "layer", where), where + "/layer")};
-            t.position = r.vec<3>(r.field(v, "position", where), where + "/position");
-            t.orientation = v.contains("orientation") ? r.quat(v["orientation"], where + "/orientation")
-                                                      : glm::quat(1, 0, 0, 0);
-            t.voxel_size = r.number(r.field(v, "voxel_size", where), where + "/voxel_size");
-            out.commands.push_back(t);
-        } else if (op == "show" || op == "hide") {
-            out.commands.push_back(SetLayerVisible{r.layer_id(v, where), op == "show"});
-        } else if (op == "delete") {
-            out.commands.push_back(DeleteLayer{r.layer_id(v, where)});
-        } else {
-            r.fail(at, "unknown command \"" + op +
-                           "\" (new_layer, brush, select, stroke, mirror, move, show, hide, delete)");
+    try {
+        const Reader r{JsonChecker(name)};
+        const JsonChecker& check = r.check;
+        ReplayScript out;
+        out.name = name;
+        if (!script.is_object() || !script.contains("polyvox_replay")) {
+            if (script.is_object() && script.contains("keys"))
+                check.fail("", "is an input timeline (docs/xr.md), not a PolyVox stroke script");
+            check.fail("",
+                       "not a PolyVox stroke script: no \"polyvox_replay\" version field (docs/replay.md)");
         }
+        check.object(script, "", {"polyvox_replay", "about", "memory", "commands"});
+        const json& version = script.at("polyvox_replay");
+        if (!version.is_number() || version != 1)
+            check.fail("/polyvox_replay",
+                       "must be 1 (the only version this PolyVox reads), not " + value_text(version));
+        if (const json* about = check.find(script, "about"))
+            check.string(*about, "/about", kMaxScriptBytes, false);
+        if (const json* m = check.find(script, "memory")) {
+            check.object(*m, "/memory", {"capacity_nodes", "max_capacity_nodes"});
+            if (const json* v = check.find(*m, "capacity_nodes"))
+                out.engine.voxel_state.capacity_nodes =
+                    static_cast<uint32_t>(check.integer(*v, "/memory/capacity_nodes", 0, kMaxCapacityNodes));
+            if (const json* v = check.find(*m, "max_capacity_nodes"))
+                out.engine.memory.max_capacity_nodes = static_cast<uint64_t>(
+                    check.integer(*v, "/memory/max_capacity_nodes", 0, kMaxCapacityNodes));
+        }
+        const json& commands = check.required(script, "", "commands");
+        check.array(commands, "/commands", 0, kMaxScriptCommands);
+        Brush brush;
+        // Layers are numbered in the order the script creates them (a script runs on a new Engine),
+        // and new_layer selects the layer it creates, as the Engine does.
+        LayerId selected{0};
+        uint32_t next_layer = 0;
+        size_t segments = 0;
+        for (size_t i = 0; i < commands.size(); ++i) {
+            const std::string at = pointer_to("/commands", i);
+            const json& c = commands[i];
+            if (!c.is_object() || c.size() != 1)
+                check.fail(at, "must be an object with one key (the command), not " +
+                                   (c.is_object() ? std::to_string(c.size()) + " keys" : json_kind(c)));
+            const std::string& op = c.begin().key();
+            const json& v = c.begin().value();
+            const std::string where = pointer_to(at, op);
+            const size_t before = out.commands.size();
+            if (op == "new_layer") {
+                out.commands.push_back(r.new_layer(v, where));
+                selected = LayerId{next_layer++};
+            } else if (op == "brush") {
+                brush = r.brush(v, brush, where);
+                out.commands.push_back(SetBrush{brush});
+            } else if (op == "select") {
+                selected = r.layer(v, where);
+                out.commands.push_back(SelectLayer{selected});
+            } else if (op == "stroke") {
+                check.object(v, where, {"points", "layer", "brush", "weight", "orientation"});
+                PaintSegment prototype;
+                const json* layer = check.find(v, "layer");
+                prototype.layer = layer ? r.layer(*layer, pointer_to(where, "layer")) : selected;
+                const json* own_brush = check.find(v, "brush");
+                prototype.brush = own_brush ? r.brush(*own_brush, brush, pointer_to(where, "brush")) : brush;
+                if (const json* w = check.find(v, "weight"))
+                    prototype.weight =
+                        static_cast<float>(check.number(*w, pointer_to(where, "weight"), kUnit));
+                if (const json* q = check.find(v, "orientation"))
+                    prototype.orientation = r.quat(*q, pointer_to(where, "orientation"));
+                const std::string at_points = pointer_to(where, "points");
+                const json& points = check.required(v, where, "points");
+                check.array(points, at_points, 1, kMaxStrokePoints);
+                std::vector<glm::vec3> path;
+                path.reserve(points.size());
+                for (size_t p = 0; p < points.size(); ++p)
+                    path.push_back(r.position(points[p], pointer_to(at_points, p)));
+                try {
+                    for (const PaintSegment& s :
+                         stroke_segments(path, prototype, kMaxScriptSegments - segments))
+                        out.commands.push_back(s);
+                } catch (const std::invalid_argument& e) {
+                    check.fail(at_points, std::string("with this stroke the script makes ") + e.what());
+                }
+                segments += out.commands.size() - before;
+                ++out.strokes;
+            } else if (op == "mirror") {
+                out.commands.push_back(r.mirror(v, where));
+            } else if (op == "move") {
+                out.commands.push_back(r.move(v, where));
+            } else if (op == "show" || op == "hide") {
+                out.commands.push_back(SetLayerVisible{r.layer(v, where), op == "show"});
+            } else if (op == "delete") {
+                out.commands.push_back(DeleteLayer{r.layer(v, where)});
+            } else {
+                check.fail(where,
+                           "unknown command \"" + printable(op, 40) +
+                               "\" (new_layer, brush, select, stroke, mirror, move, show, hide, delete)");
+            }
+            out.sources.resize(out.commands.size(), static_cast<uint32_t>(i));
+        }
+        return out;
+    } catch (const JsonInputError& e) {
+        throw ReplayError(e.what());
     }
-    return out;
 }
 
 ReplayScript load_replay(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw ReplayError(path + ": cannot be opened");
     json script;
     try {
-        script = json::parse(in);
-    } catch (const json::exception& e) {
-        throw ReplayError(path + ": not valid JSON: " + e.what());
+        script = read_json_file(path, "the stroke script", kMaxScriptBytes);
+    } catch (const std::exception& e) {  // not JSON, not a regular file, too large, unreadable
+        throw ReplayError(e.what());
     }
-    try {
-        return parse_replay(script, path);
-    } catch (const json::exception& e) {
-        throw ReplayError(path + ": " + e.what());
-    }
+    return parse_replay(script, path);
 }
+
+ReplayFileKind replay_file_kind(const std::string& path) {
+    json j;
+    try {
+        j = read_json_file(path, "the file to replay", kMaxScriptBytes);
+    } catch (const std::exception& e) {
+        throw ReplayError(e.what());
+    }
+    if (j.is_object() && j.contains("polyvox_replay")) return ReplayFileKind::kStrokeScript;
+    if (j.is_object() && j.contains("keys")) return ReplayFileKind::kInputTimeline;
+    if (j.is_object() && j.contains("commands"))
+        throw ReplayError(path +
+                          ": not a PolyVox stroke script: it has \"commands\" but no \"polyvox_replay\" "
+                          "version field (docs/replay.md)");
+    throw ReplayError(path +
+                      ": neither a stroke script (no \"polyvox_replay\" version field, docs/replay.md) "
+                      "nor an input timeline (no \"keys\" array, docs/xr.md)" +
+                      (j.is_object() ? std::string() : "; it is " + json_kind(j) + ", not an object"));
+}
+
+namespace {
+
+// What the commands of one script command (a stroke's segments, or one other command) reported:
+// printed once they are all run, so a stroke outside its layer is one line, not one per segment.
+struct CommandReport {
+    size_t source = std::numeric_limits<size_t>::max();
+    const char* op = "";
+    uint64_t commands = 0;
+    uint64_t failed = 0;
+    std::string first_error;
+    std::vector<std::pair<std::string, uint64_t>> warnings;  // in order, each with its count
+
+    void warn(const std::string& w) {
+        for (auto& [text, count] : warnings)
+            if (text == w) {
+                ++count;
+                return;
+            }
+        warnings.emplace_back(w, 1);
+    }
+    void print(const std::string& name, std::ostream& log) const {
+        if (commands == 0) return;
+        for (const auto& [text, count] : warnings)
+            log << "warning: " << text << (count > 1 ? " (" + std::to_string(count) + " times)" : "") << '\n';
+        if (failed == 0) return;
+        log << "error: " << name << ": /commands/" << source << " (" << op << "): ";
+        if (commands > 1) log << failed << " of " << commands << " segments refused, the first: ";
+        log << first_error << '\n';
+    }
+};
+
+}  // namespace
 
 ReplaySummary replay(Engine& engine, const ReplayScript& script, std::ostream& log, bool progress) {
     ReplaySummary summary;
     summary.strokes = script.strokes;
     const auto start = std::chrono::steady_clock::now();
     size_t next_report = script.commands.size() / 10;
+    CommandReport report;
     for (size_t i = 0; i < script.commands.size(); ++i) {
         const Command& command = script.commands[i];
+        // A script built by hand may have no sources: then each command is its own.
+        const size_t source = script.sources.size() == script.commands.size() ? script.sources[i] : i;
+        if (source != report.source) {
+            report.print(script.name, log);
+            report = CommandReport{};
+            report.source = source;
+            report.op = script_op(command);
+        }
         const CommandResult r = engine.run(command);
         ++summary.commands;
+        ++report.commands;
         summary.segments += r.segments_applied;
-        for (const std::string& w : r.warnings) log << "warning: " << w << '\n';
+        for (const std::string& w : r.warnings) report.warn(w);
         if (!r.ok) {
             ++summary.failed;
-            log << "error: " << describe(command) << ": " << r.error << '\n';
+            if (report.failed++ == 0) report.first_error = r.error;
         }
         if (progress && i + 1 >= next_report && script.commands.size() > 20) {
             log << "replay: " << (100 * (i + 1) / script.commands.size()) << " % (" << i + 1 << " of "
@@ -235,6 +390,7 @@ ReplaySummary replay(Engine& engine, const ReplayScript& script, std::ostream& l
             next_report += script.commands.size() / 10;
         }
     }
+    report.print(script.name, log);
     // The script's last stroke has no command after it to close it.
     if (const auto w = engine.end_stroke()) log << "warning: " << *w << '\n';
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -243,8 +399,18 @@ ReplaySummary replay(Engine& engine, const ReplayScript& script, std::ostream& l
 }
 
 void write_voxels_csv(Engine& engine, std::ostream& out) {
-    out << "layer,i,j,k,r,g,b,a\n";
     const VoxelStateSnapshot snapshot = engine.state().snapshot();
+    // One line a voxel is the point of this file, so its size follows the volume: refuse, before
+    // writing a byte, a painting whose voxels would not fit (a SOLID block high in a deep tree).
+    uint64_t voxels = 0;
+    for (const Layer& layer : engine.layers())
+        voxels +=
+            count_filled_voxels(snapshot, engine.state().root(layer.svo), engine.state().depth(layer.svo));
+    if (voxels > kMaxCsvVoxels)
+        throw std::runtime_error("the painting fills " + std::to_string(voxels) +
+                                 " voxels; a voxel CSV holds at most " + std::to_string(kMaxCsvVoxels) +
+                                 " (export a mesh instead)");
+    out << "layer,i,j,k,r,g,b,a\n";
     for (const Layer& layer : engine.layers())
         for (const LeafVoxel& v :
              leaf_voxels(snapshot, engine.state().root(layer.svo), engine.state().depth(layer.svo)))

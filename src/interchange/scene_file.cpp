@@ -8,6 +8,7 @@
 #include "polyvox/interchange/scene_file.h"
 
 #include "polyvox/core/finite.h"
+#include "polyvox/interchange/scene_rules.h"
 
 #include <xxhash.h>
 #include <zstd.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <memory>
 
 #include "polyvox/gpu/stroke.h"
 
@@ -232,13 +234,9 @@ namespace detail {
 
 std::string check_scene(const SceneData& scene) {
     const Brush& b = scene.brush;
-    if (b.tool.empty() || b.tool.size() > kMaxToolBytes ||
-        !std::all_of(b.tool.begin(), b.tool.end(),
-                     [](char c) { return std::isalnum(uint8_t(c)) || c == '_' || c == '-'; }))
-        return "the brush's tool \"" + b.tool.substr(0, 80) +
-               "\" is not a tool name (letters, digits, _ and -)";
-    if (!finite(b.extent) || b.extent.x <= 0.0f || b.extent.y <= 0.0f || b.extent.z <= 0.0f)
-        return "the brush's extent is not three positive numbers";
+    if (std::string why = rules::check_tool_name(b.tool); !why.empty()) return "the brush: " + why;
+    if (!finite(b.extent)) return "the brush's extent is not three finite numbers";
+    if (std::string why = rules::check_brush_extent(b.extent); !why.empty()) return "the brush: " + why;
     if (b.shape != PV_TIP_ELLIPSOID && b.shape != PV_TIP_BOX)
         return "the brush's shape " + std::to_string(b.shape) + " is unknown";
     if (!finite(b.colour) || !finite(b.params)) return "the brush's colour or parameters are not finite";
@@ -251,17 +249,17 @@ std::string check_scene(const SceneData& scene) {
     for (size_t i = 0; i < scene.layers.size(); ++i) {
         const SceneLayer& sl = scene.layers[i];
         const Layer& l = sl.layer;
-        const std::string which = "layer " + std::to_string(i) + " (\"" + l.name.substr(0, 80) + "\")";
+        // The name in messages only when it is printable text (a terminal escape stays out).
+        const std::string which =
+            "layer " + std::to_string(i) +
+            (rules::check_layer_name(l.name).empty() && l.name.size() <= 80 ? " (\"" + l.name + "\")" : "");
         for (size_t j = 0; j < i; ++j)
             if (scene.layers[j].layer.id == l.id)
                 return which + " has the id " + to_string(l.id) + " of an earlier layer";
-        if (l.name.size() > kMaxNameBytes)
-            return which + ": the name is longer than " + std::to_string(kMaxNameBytes) + " bytes";
-        if (!finite(l.position) || !finite(l.orientation)) return which + ": the transform is not finite";
-        if (glm::dot(l.orientation, l.orientation) < 1e-12f)
-            return which + ": the orientation is a zero quaternion";
-        if (!std::isfinite(l.voxel_size) || l.voxel_size <= 0.0f)
-            return which + ": the voxel size is not a positive number";
+        if (std::string why = rules::check_layer_name(l.name); !why.empty()) return which + ": " + why;
+        if (std::string why = rules::check_placement(l.position, l.orientation, l.voxel_size, sl.depth);
+            !why.empty())
+            return which + ": " + why;
         if (l.mirror && (!finite(l.mirror->point) || !finite(l.mirror->normal) ||
                          glm::dot(l.mirror->normal, l.mirror->normal) <= 0.0f))
             return which + ": the mirror plane is not finite or has a zero normal";
@@ -345,11 +343,33 @@ std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint6
     if (content != raw_size)
         throw Fail(what + ": the zstd frame does not hold the declared " + std::to_string(raw_size) +
                    " bytes");
-    raw.resize(size_t(raw_size));
-    const size_t n = ZSTD_decompress(raw.data(), raw.size(), stored, size_t(stored_size));
-    if (ZSTD_isError(n) || n != raw_size)
-        throw Fail(what + ": zstd cannot decompress it (" +
-                   (ZSTD_isError(n) ? ZSTD_getErrorName(n) : "short") + ")");
+    // Streamed into a buffer that grows only as bytes come out: the declared size is a claim
+    // (a 255-byte file can declare 3 GB), the output is what the frame really holds.
+    std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)> dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
+    if (!dctx) throw std::bad_alloc();
+    ZSTD_inBuffer input{stored, size_t(stored_size), 0};
+    raw.resize(size_t(std::min<uint64_t>(raw_size, std::max<uint64_t>(stored_size * 8, 1u << 20))));
+    size_t produced = 0;
+    for (;;) {
+        ZSTD_outBuffer output{raw.data(), raw.size(), produced};
+        const size_t r = ZSTD_decompressStream(dctx.get(), &output, &input);
+        produced = output.pos;
+        if (ZSTD_isError(r)) throw Fail(what + ": zstd cannot decompress it (" + ZSTD_getErrorName(r) + ")");
+        if (r == 0) break;  // the frame is complete
+        if (produced == raw.size()) {
+            if (raw.size() == raw_size)
+                throw Fail(what + ": the zstd frame holds more than the declared " +
+                           std::to_string(raw_size) + " bytes");
+            raw.resize(size_t(std::min<uint64_t>(raw_size, uint64_t(raw.size()) * 2)));
+        } else if (input.pos == input.size) {
+            throw Fail(what + ": the zstd frame ends after " + std::to_string(produced) +
+                       " of the declared " + std::to_string(raw_size) + " bytes (truncated or forged)");
+        }
+    }
+    if (produced != raw_size || input.pos != input.size)
+        throw Fail(what + ": the zstd frame holds " + std::to_string(produced) + " bytes, not the declared " +
+                   std::to_string(raw_size));
+    raw.resize(produced);
     return raw;
 }
 

@@ -80,7 +80,8 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
       renderer_(engine_->state()),
       settings_path_(desc.settings_path.empty() ? ui::default_settings_path() : desc.settings_path),
       documents_(desc.documents.empty() ? default_documents() : desc.documents),
-      autosave_s_(desc.autosave_s) {
+      autosave_s_(desc.autosave_s),
+      recovery_(desc.recovery) {
     // The starting scene (an empty canvas, a script's painting, an opened file) is where undo stops.
     engine_->start_history_here();
     std::error_code ec;
@@ -104,7 +105,7 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
             save_recovery();
             std::filesystem::remove(newest, ec);
         }
-    } else if (std::filesystem::exists(recovery_path(), ec)) {
+    } else if (recovery_ && std::filesystem::exists(recovery_path(), ec)) {
         // Never overwrite an earlier session's work: move it aside, under a name of its own, and
         // offer it (restore / keep for later / discard).
         const auto written = std::filesystem::last_write_time(recovery_path(), ec);
@@ -163,7 +164,7 @@ void PaintingSession::save_to(const std::filesystem::path& path, const char* wha
 
 bool PaintingSession::save_recovery() {
     since_autosave_s_ = 0.0;
-    if (!dirty_) return false;
+    if (!dirty_ || !recovery_) return false;
     save_to(recovery_path(), "recovery");
     dirty_ = false;
     return true;
@@ -418,7 +419,7 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
         }
     }
     watch_memory(!loop_.stroke_open());
-    autosave(dt_s);
+    autosave(dt_s, report);
     last_input_ = input;
     return report;
 }
@@ -434,7 +435,7 @@ FrameReport PaintingSession::frame_actions(const std::vector<ui::Action>& action
     return report;
 }
 
-void PaintingSession::autosave(float dt_s) {
+void PaintingSession::autosave(float dt_s, FrameReport& report) {
     since_autosave_s_ += dt_s;
     if (autosave_s_ <= 0.0 || !dirty_ || since_autosave_s_ < autosave_s_) return;
     // Between strokes; a stroke that lasts long past the interval is saved as it is so far.
@@ -442,8 +443,9 @@ void PaintingSession::autosave(float dt_s) {
     try {
         if (!loop_.stroke_open())
             if (const auto w = engine_->end_stroke()) menu_.toast(ui::Severity::kWarning, *w, 6.0f);
-        save_recovery();
+        report.autosaved = save_recovery();
     } catch (const std::exception& e) {
+        report.autosave_error = e.what();
         menu_.toast(ui::Severity::kWarning, std::string("autosave failed: ") + e.what());
         since_autosave_s_ = 0.0;
     }

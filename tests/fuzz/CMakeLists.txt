@@ -33,3 +33,47 @@ add_test(NAME scene_reader_fuzz
          COMMAND scene_reader_fuzz -max_total_time=${POLYVOX_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
                  ${corpus} ${PROJECT_SOURCE_DIR}/assets/scenes)
 set_tests_properties(scene_reader_fuzz PROPERTIES LABELS fuzz TIMEOUT 600)
+
+# The stroke-script and input-timeline readers, from memory, seeded from the committed scripts
+# and timelines: their sources (and the JSON checks they share) compiled with the fuzzing flags;
+# the rest of their libraries as built.
+set(json_input_sources ${PROJECT_SOURCE_DIR}/src/core/json_input.cpp ${PROJECT_SOURCE_DIR}/src/core/files.cpp)
+add_executable(stroke_script_fuzz stroke_script_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/interchange/replay.cpp
+               ${json_input_sources})
+target_link_libraries(stroke_script_fuzz PRIVATE polyvox_interchange)
+add_executable(input_timeline_fuzz input_timeline_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/input/input_script.cpp
+               ${json_input_sources})
+target_link_libraries(input_timeline_fuzz PRIVATE polyvox_input nlohmann_json::nlohmann_json)
+foreach(target stroke_script_fuzz input_timeline_fuzz)
+  target_compile_options(${target} PRIVATE ${POLYVOX_FUZZ_FLAGS})
+  target_link_options(${target} PRIVATE ${POLYVOX_FUZZ_FLAGS})
+endforeach()
+foreach(pair "stroke_script_fuzz;strokes" "input_timeline_fuzz;input")
+  list(GET pair 0 target)
+  list(GET pair 1 seeds)
+  set(corpus "${CMAKE_CURRENT_BINARY_DIR}/${target}_corpus")
+  file(MAKE_DIRECTORY ${corpus})
+  add_test(NAME ${target}
+           COMMAND ${target} -max_total_time=${POLYVOX_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
+                   ${corpus} ${PROJECT_SOURCE_DIR}/assets/${seeds})
+  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 600)
+endforeach()
+
+# The mesh importer from memory (Assimp as Debian builds it; the importer's own sources with the
+# fuzzing flags), seeded from tiny cubes in every format it reads (tests/fuzz/mesh_seeds).
+add_executable(mesh_import_fuzz mesh_import_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/interchange/mesh_import.cpp
+               ${PROJECT_SOURCE_DIR}/src/interchange/mesh_import_precheck.cpp
+               ${PROJECT_SOURCE_DIR}/src/interchange/mesh_import_voxeliser.cpp
+               ${PROJECT_SOURCE_DIR}/src/interchange/scene_file.cpp ${PROJECT_SOURCE_DIR}/src/core/files.cpp)
+target_compile_options(mesh_import_fuzz PRIVATE ${POLYVOX_FUZZ_FLAGS})
+target_link_options(mesh_import_fuzz PRIVATE ${POLYVOX_FUZZ_FLAGS})
+target_include_directories(mesh_import_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(mesh_import_fuzz PRIVATE assimp::assimp nlohmann_json::nlohmann_json PkgConfig::XXHASH
+                      PkgConfig::ZSTD glm::glm polyvox_opencl)
+set(corpus "${CMAKE_CURRENT_BINARY_DIR}/mesh_import_corpus")
+file(MAKE_DIRECTORY ${corpus})
+add_test(NAME mesh_import_fuzz
+         COMMAND mesh_import_fuzz -max_total_time=${POLYVOX_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
+                 ${corpus} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_seeds)
+set_tests_properties(mesh_import_fuzz PROPERTIES LABELS fuzz TIMEOUT 600 ENVIRONMENT
+                     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_assimp.supp")

@@ -22,5 +22,7 @@ polyvox_add_test(NAME tip_orientation_test LABEL kernels SOURCES tip_orientation
                  LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME tip_ties_test LABEL kernels SOURCES tip_ties_test.cpp
                  LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME command_rules_test LABEL kernels SOURCES command_rules_test.cpp
+                 LIBS polyvox_scene ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME script_engine_test LABEL kernels SOURCES script_engine_test.cpp
                  LIBS polyvox_interchange ${KERNEL_TEST_LIBS})

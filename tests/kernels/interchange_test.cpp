@@ -282,7 +282,8 @@ TEST(Interchange, ACorruptScriptNamesWhereItIsWrong) {
     EXPECT_NE(
         error_of(R"({"polyvox_replay": 1, "commands": [{"paint_it_black": {}}]})").find("unknown command"),
         std::string::npos);
-    EXPECT_NE(error_of(R"({"polyvox_replay": 1, "commands": [{"brush": {"size": -1}}]})").find("positive"),
+    EXPECT_NE(error_of(R"({"polyvox_replay": 1, "commands": [{"brush": {"size": -1}}]})")
+                  .find("must be a number >= 0.0001"),
               std::string::npos);
 }
 

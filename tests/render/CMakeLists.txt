@@ -4,7 +4,7 @@ polyvox_add_test(NAME render_gl_tests LABEL render
   LIBS polyvox_gl polyvox_imgui)
 
 polyvox_add_test(NAME render_png_tests LABEL render
-  SOURCES png_test.cpp
+  SOURCES png_test.cpp png_output_test.cpp
   LIBS polyvox_gl)
 
 polyvox_add_test(NAME render_link_tests LABEL render
@@ -45,7 +45,7 @@ set_tests_properties(polyvox_render_stroke_script PROPERTIES LABELS render
   PASS_REGULAR_EXPRESSION "Wrote .*polyvox_render_script.png \\(64x48, 1 SVOs")
 add_test(NAME polyvox_render_bad_size COMMAND polyvox render --size 64by48)
 set_tests_properties(polyvox_render_bad_size PROPERTIES LABELS render
-  PASS_REGULAR_EXPRESSION "--size must be WxH")
+  PASS_REGULAR_EXPRESSION "--size: must be WxH")
 
 # The world-space menu (issue 7): its ImGui texture, laser clicks, the desktop path, and the panel
 # quad's depth against painted SVOs (PoCL paints the scene, llvmpipe draws it).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/interchange/session.h"
@@ -235,6 +236,64 @@ TEST(PaintingSession, AutosavesWhileThePaintingChanges) {
     for (int f = 0; f < 4; ++f, t += 30'000'000)
         session.frame(input({0.03f * float(f), 1.0f, -0.6f}, f < 3 ? 1.0f : 0.0f, t), 0.03f);
     EXPECT_TRUE(fs::exists(session.recovery_path())) << "autosave after 50 ms of changes";
+}
+
+// 100 dabs of an 8 cm brush into a depth-7 layer of 1 cm voxels: 28,927 nodes, painted one small
+// stroke at a time so no stroke needs much more than it keeps. In a 40,000-node buffer that leaves
+// 28 % free: below docs/memory.md's "low" (35 %), above "critical" (10 %), with no growth or cull
+// on the way (the replay's retry loop never ran short).
+fs::path dots_script(const fs::path& dir, uint64_t capacity, uint64_t max_capacity) {
+    std::string commands =
+        R"({"new_layer": {"name": "Dots", "position": [-0.64, 0.36, -0.64], "voxel_size": 0.01, "depth": 7}},
+           {"brush": {"tool": "add", "size": 0.08, "colour": [0.9, 0.45, 0.2, 1]}})";
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j)
+            commands += R"(, {"stroke": {"points": [[)" + std::to_string(-0.5 + 0.1 * i) + ", 1.0, " +
+                        std::to_string(-0.5 + 0.1 * j) + "]]}}";
+    const fs::path path = dir / "dots.json";
+    fs::create_directories(dir);
+    std::ofstream(path) << R"({"polyvox_replay": 1, "memory": {"capacity_nodes": )" << capacity
+                        << R"(, "max_capacity_nodes": )" << max_capacity << R"(}, "commands": [)" << commands
+                        << "]}";
+    return path;
+}
+
+size_t toasts_with(PaintingSession& s, const std::string& text) {
+    size_t n = 0;
+    for (const ui::Toast& t : s.menu().toasts()) n += t.text.find(text) != std::string::npos;
+    return n;
+}
+
+TEST(PaintingSession, MemoryGrowsBetweenStrokesWhenItIsLowAndSaysSo) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSessionDesc d = desc(docs.dir, 0.0);
+    d.script = dots_script(docs.dir, 40000, 0).string();
+    PaintingSession session(d);
+    ASSERT_EQ(session.engine().state().capacity(), 40000u) << "the script itself needed no growth";
+    ASSERT_EQ(session.engine().memory().report().level, MemoryLevel::kLow);
+    // No stroke, no failed segment: the session's own watch must grow the buffer.
+    int64_t t = 0;
+    for (int f = 0; f < 50; ++f, t += 11'000'000) session.frame(input({0, 1.0f, -0.6f}, 0.0f, t), 0.011f);
+    EXPECT_GE(session.engine().state().capacity(), 80000u) << "grown by the growth factor (2)";
+    EXPECT_EQ(session.engine().memory().report().level, MemoryLevel::kOk);
+    EXPECT_EQ(toasts_with(session, "grew from"), 1u) << "the artist is told";
+}
+
+TEST(PaintingSession, MemoryThatCannotGrowIsAnnouncedOnceBeforeAnyCull) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSessionDesc d = desc(docs.dir, 0.0);
+    d.script = dots_script(docs.dir, 40000, 40000).string();
+    PaintingSession session(d);
+    ASSERT_EQ(session.engine().memory().report().level, MemoryLevel::kLow);
+    int64_t t = 0;
+    for (int f = 0; f < 200; ++f, t += 11'000'000) session.frame(input({0, 1.0f, -0.6f}, 0.0f, t), 0.011f);
+    EXPECT_EQ(session.engine().state().capacity(), 40000u) << "capped by max_capacity_nodes";
+    EXPECT_EQ(toasts_with(session, "cannot grow"), 1u)
+        << "a warning before a cull, not one every half second";
+    EXPECT_EQ(toasts_with(session, "save your work"), 1u);
+    EXPECT_EQ(session.engine().layers().front().voxel_size, 0.01f) << "nothing was culled by watching";
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ TEST(MeshImport, AClosedCubeBecomesASolidBlockOfItsColour) {
     std::vector<glm::vec3> p;
     std::vector<glm::vec4> c;
     cube(p, c, {1, 0, 0, 1});
-    const ImportedLayer imported = voxelise_triangles(p, c, {.depth = 5, .name = "cube", .colour = {}});
+    const ImportedLayer imported =
+        voxelise_triangles(p, c, {.depth = 5, .name = "cube", .colour = {}, .progress = {}});
     EXPECT_EQ(imported.triangles, 12u);
     // The longest side spans 2^5 - 2 = 30 voxels: a 30^3 block, one voxel in from the grid's edge.
     EXPECT_EQ(imported.voxels, 27000u);
@@ -69,7 +70,8 @@ TEST(MeshImport, AnExportedSphereComesBackAsTheSameBall) {
     const std::filesystem::path file =
         std::filesystem::temp_directory_path() / ("polyvox_import_" + std::to_string(::getpid()) + ".ply");
     write_meshes(file.string(), {mesh});
-    const ImportedLayer imported = voxelise_mesh_file(file.string(), {.depth = 5, .name = "", .colour = {}});
+    const ImportedLayer imported =
+        voxelise_mesh_file(file.string(), {.depth = 5, .name = "", .colour = {}, .progress = {}});
     std::filesystem::remove(file);
     EXPECT_EQ(imported.layer.layer.name, file.stem().string());
     const double expected =

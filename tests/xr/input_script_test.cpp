@@ -59,9 +59,9 @@ TEST(InputTimeline, BadFilesSayWhatIsWrong) {
     };
     EXPECT_NE(message("{").find("t.json: not JSON"), std::string::npos);
     EXPECT_NE(message(R"({"keys": []})").find("non-empty \"keys\""), std::string::npos);
-    EXPECT_NE(message(R"({"keys": [{"t": 1}, {"t": 0.5}]})").find("keys[1].t must be greater"),
+    EXPECT_NE(message(R"({"keys": [{"t": 1}, {"t": 0.5}]})").find("/keys/1/t: must be greater"),
               std::string::npos);
-    EXPECT_NE(message(R"({"keys": [{"t": 0, "head": {"p": [1, 2]}}]})").find("keys[0].head.p"),
+    EXPECT_NE(message(R"({"keys": [{"t": 0, "head": {"p": [1, 2]}}]})").find("/keys/0/head/p"),
               std::string::npos);
     EXPECT_NE(message(R"({"interpolation": "cubic", "keys": [{"t": 0}]})").find("\"cubic\""),
               std::string::npos);

@@ -7,7 +7,9 @@
 namespace pv::gl {
 
 // Writes tightly packed 8-bit RGBA (w * h * 4 bytes). flip_y turns a bottom-up GL readback into a
-// top-down image. Throws std::runtime_error naming the path and libpng's message.
+// top-down image. Encoded in memory, then written atomically (core/files.h: a full disk leaves
+// the old file, links are followed, the mode is kept). Throws std::runtime_error naming the path
+// and what failed (libpng's message, or the system's).
 void write_png_rgba8(const std::string& path, int w, int h, const std::vector<uint8_t>& rgba, bool flip_y);
 
 struct PngImage {

@@ -12,15 +12,25 @@
 //              "right": {...}}, ...]}
 // A key leaves out what does not change: missing fields keep the previous key's values (the
 // first key starts from a head at 1.6 m and hands 0.2 m either side, tracked, nothing pressed).
-// "aim" defaults to "grip". Quaternions are in OpenXR order (x, y, z, w).
+// "aim" defaults to "grip". Quaternions are in OpenXR order (x, y, z, w). An optional "comment"
+// (or "about") string is free text. Every other field is an error, and every value is checked:
+// times 0..kMaxTimelineSeconds and increasing, positions within ±10 km, quaternions within 0.1 of
+// unit length, trigger 0..1, trackpad -1..1; errors name the file and the JSON pointer.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "polyvox/input/input_frame.h"
 
 namespace pv::input {
+
+// What a timeline may hold (docs/xr.md).
+inline constexpr uint64_t kMaxTimelineBytes = 16u << 20;
+inline constexpr size_t kMaxTimelineKeys = 100'000;
+inline constexpr double kMaxTimelineSeconds = 3600.0;  // an hour
 
 struct TimelineKey {
     double t = 0.0;
@@ -29,7 +39,9 @@ struct TimelineKey {
 
 class InputTimeline {
 public:
-    // Throws std::invalid_argument naming the file and what was wrong.
+    // Throws std::invalid_argument naming the file and where (a JSON pointer, or the line and
+    // column of a syntax error) it is wrong; a file that is not regular or larger than
+    // kMaxTimelineBytes is refused unread.
     static InputTimeline load(const std::string& path);
     static InputTimeline parse(const std::string& json_text, const std::string& origin = "timeline");
 

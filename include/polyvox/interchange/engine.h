@@ -112,6 +112,7 @@ private:
     History history_;
     std::optional<LayerId> last_moved_;
     std::optional<LayerId> stroke_layer_;  // the layer the open stroke paints
+    bool stroke_culled_ = false;           // a cull cleared this stroke's journal (finish_stroke)
     std::string damage_;                   // consecutive moves of one layer (a grab) are one entry
 };
 

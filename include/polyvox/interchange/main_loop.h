@@ -19,6 +19,8 @@ struct FrameReport {
     std::vector<std::string> warnings;  // for the artist: toasts
     std::vector<std::string> errors;    // commands refused, with the reason
     bool damaged = false;               // a command left the painting possibly damaged (engine.h)
+    bool autosaved = false;             // the session wrote its recovery file after this frame
+    std::string autosave_error;         // or tried to and could not (why); also a toast
     double engine_ms = 0.0;
 };
 

@@ -14,6 +14,7 @@
 #include "polyvox/interchange/layer.h"
 #include "polyvox/interchange/scene_file.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
+#include "polyvox/voxel_state/surface_voxels.h"
 
 namespace pv::interchange {
 
@@ -24,6 +25,10 @@ struct Mesh {
     std::vector<glm::vec3> normals;    // unit, outward
     std::vector<glm::vec4> colours;    // linear RGBA, 0..1
     std::vector<uint32_t> indices;     // three per triangle
+    uint32_t depth = 0;                // the layer's depth
+    uint32_t exported_depth = 0;       // the level contoured: the finest with detail in it, or
+                                       // coarser when the surface was too large (lossy)
+    bool coarsened = false;            // true in the latter case
     size_t triangles() const { return indices.size() / 3; }
 };
 
@@ -39,6 +44,15 @@ public:
 // faces), clamped to the corner's dual cell; its colour is the mean of those voxels' colours.
 // Positions are in the layer's leaf-voxel coordinates when `layer` is null, else world metres.
 Mesh extract_surface(const std::vector<LeafVoxel>& voxels, const Layer* layer);
+// The same over an SVO read at `surface.level()` (surface_voxels.h): only the exposed voxels are
+// listed and every other voxel is looked up in the tree, so memory and time follow the surface,
+// not the volume. `depth` is the layer's depth (the mesh is scaled when the level is coarser).
+Mesh extract_surface(const SurfaceVoxels& surface, uint32_t depth, const Layer& layer);
+
+// The most voxel faces scene_meshes contours in one layer (about 8 M triangles, 1 GB while it
+// works). A layer whose surface is larger at full detail is contoured at the finest coarser level
+// that fits, and its mesh says so (exported_depth < depth).
+inline constexpr uint64_t kMaxExportFaces = uint64_t{1} << 22;
 
 // One mesh per layer (hidden layers too when `include_hidden`), empty layers left out.
 // `progress(done, total)` is called after each layer when set.
@@ -50,7 +64,9 @@ std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden = fal
 std::string mesh_format_for(const std::string& path);
 
 // Writes the meshes (one node each, a shared default material) to `path` in the format its
-// extension names. Throws MeshExportError with Assimp's message when writing fails.
+// extension names (.obj: and its .mtl beside it, written after it). Each file is written
+// atomically (core/files.h): a full disk or a kill leaves the old file, links are followed, the
+// mode is kept. Throws MeshExportError with Assimp's or the system's message when writing fails.
 void write_meshes(const std::string& path, const std::vector<Mesh>& meshes);
 
 }  // namespace pv::interchange

@@ -30,6 +30,9 @@ namespace pv::interchange {
 // The newest format version this build writes; it reads kSceneOldestVersion..kSceneFormatVersion.
 inline constexpr uint32_t kSceneFormatVersion = 1;
 inline constexpr uint32_t kSceneOldestVersion = 1;
+// The largest scene file load_scene reads: 16 GiB, 350 million nodes, more than any device's
+// Data Buffer holds today.
+inline constexpr uint64_t kMaxSceneFileBytes = uint64_t{16} << 30;
 inline constexpr char kSceneMagic[8] = {'P', 'V', 'O', 'X', '\r', '\n', '\x1a', '\n'};
 
 // ---- 1. SceneData -------------------------------------------------------------------------

@@ -24,7 +24,11 @@ struct PaintingSessionDesc {
                                           // empty: one empty canvas
     std::filesystem::path documents;      // where Save, Export and autosave write; empty: ~/PolyVox
     bool recover = false;                 // start from the autosaved recovery file
-    double autosave_s = 180.0;            // 0: never (on exit still)
+    bool recovery = true;                 // keep a recovery file in `documents` (move an earlier
+                                          // one aside, autosave, write on exit); false: none is
+                                          // read, moved or written (a replay without --documents)
+    double autosave_s = 180.0;            // seconds between autosaves, on the frames' dt (in replay:
+                                          // timeline time); 0: never (on exit still)
     std::filesystem::path settings_path;  // empty: ui::default_settings_path()
     bool menu = true;                     // the world-space menu (needs a GL context)
 };
@@ -45,6 +49,8 @@ public:
     // Writes the recovery file now (atomically) if the painting changed since the last save or
     // autosave; returns whether it wrote. Throws on a write error.
     bool save_recovery();
+    // Whether this session keeps a recovery file at all (PaintingSessionDesc::recovery).
+    bool keeps_recovery() const { return recovery_; }
     // Whether the painting has changes that no save or autosave holds.
     bool dirty() const { return dirty_; }
     // Whether it has changes since the last Save (or Open): what quitting would ask about.
@@ -86,7 +92,7 @@ private:
     void open_scene_now();
     bool save_scene_now();
     void restore_earlier_recovery();
-    void autosave(float dt_s);
+    void autosave(float dt_s, FrameReport& report);
     void watch_memory(bool between_strokes);
 
     std::unique_ptr<cl::Runtime> runtime_;
@@ -108,6 +114,7 @@ private:
     std::vector<std::string> tool_names_;
     std::filesystem::path documents_;
     double autosave_s_ = 0.0;
+    bool recovery_ = true;
     double since_autosave_s_ = 0.0;
     bool dirty_ = false;    // changed since the last save or autosave
     bool unsaved_ = false;  // changed since the last Save or Open
