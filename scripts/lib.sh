@@ -36,9 +36,12 @@ pv_as_root() {
     fi
 }
 
-# POLYVOX_BUILD_TARGET builds one target (e.g. polyvox_unit_tests) instead of everything.
+# POLYVOX_BUILD_TARGET builds only these targets (space-separated, e.g. "polyvox_unit_tests
+# polyvox") instead of everything; one build, so ninja keeps both cores busy across them.
 pv_build() {
-    cmake --build --preset "$PV_PRESET" -j"$PV_JOBS" ${POLYVOX_BUILD_TARGET:+--target "$POLYVOX_BUILD_TARGET"}
+    local targets=()
+    read -r -a targets <<<"${POLYVOX_BUILD_TARGET:-}"
+    cmake --build --preset "$PV_PRESET" -j"$PV_JOBS" ${targets[@]:+--target "${targets[@]}"}
 }
 
 # PoCL compiles kernels to native code on first use; a shared cache makes later runs fast.

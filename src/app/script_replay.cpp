@@ -3,9 +3,7 @@
 // output is written on its own (atomically), so one that fails loses none of the others.
 #include "script_replay.h"
 
-#include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
@@ -109,17 +107,6 @@ std::unique_ptr<interchange::Engine> load_painting(cl::Runtime& runtime, const s
     auto engine = std::make_unique<interchange::Engine>(runtime, script.engine);
     interchange::replay(*engine, script, std::cerr, false);
     return engine;
-}
-
-bool is_stroke_script(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return false;
-    try {
-        const nlohmann::json j = nlohmann::json::parse(in);
-        return j.is_object() && j.contains("polyvox_replay");
-    } catch (const nlohmann::json::exception&) {
-        return false;
-    }
 }
 
 int run_script_replay(const ScriptReplayOptions& o) {

@@ -22,9 +22,6 @@ struct ScriptReplayOptions {
     bool quiet = false;
 };
 
-// Whether a JSON file is a stroke script (it has "polyvox_replay") rather than an input timeline.
-bool is_stroke_script(const std::string& path);
-
 // A painting from a stroke script (.json, replayed) or a scene file (.pvox, opened) in a new
 // Engine; the script's refusals go to stderr. Throws naming the file for anything unreadable.
 std::unique_ptr<interchange::Engine> load_painting(cl::Runtime& runtime, const std::string& path);
