@@ -101,7 +101,14 @@ def limited(command, mem_mb, fsize_kb=None):
     return ["prlimit"] + limits + ["--"] + command
 
 
-def run_case(polyvox: str, case: Case, folder: Path, asan: bool) -> Optional[str]:
+def run_case(polyvox: str, case: Case, folder: Path, asan: bool):
+    """Runs one case; returns (the problems or None, seconds)."""
+    start = time.monotonic()
+    error = check_case(polyvox, case, folder, asan)
+    return error, time.monotonic() - start
+
+
+def check_case(polyvox: str, case: Case, folder: Path, asan: bool) -> Optional[str]:
     (folder / "home").mkdir(parents=True)
     if case.setup:
         case.setup(folder)
@@ -184,18 +191,25 @@ def main():
     if not os.access(a.polyvox, os.X_OK):
         print(f"hostile: {a.polyvox} is not an executable", file=sys.stderr)
         return 2
+    if a.asan:
+        os.environ["POLYVOX_HOSTILE_ASAN"] = "1"  # a case may size itself for the slower binary
     cases = [c for c in load_cases() if a.k in c.name]
     if not cases:
         print("hostile: no case matches", file=sys.stderr)
         return 2
     root = Path(tempfile.mkdtemp(prefix="polyvox_hostile_"))
     failed = []
-    for i, case in enumerate(cases):
-        folder = root / f"{i:03d}"
-        error = run_case(os.path.abspath(a.polyvox), case, folder, a.asan)  # cases run in their folders
-        print(f"{'FAIL' if error else 'ok  '} {case.name}" + (f": {error}" if error else ""), flush=True)
-        if error:
-            failed.append(case.name)
+    polyvox = os.path.abspath(a.polyvox)  # cases run in their own folders
+
+    def one(i):
+        return run_case(polyvox, cases[i], root / f"{i:03d}", a.asan)
+
+    with ThreadPoolExecutor(max_workers=max(1, a.j)) as pool:
+        for case, (error, seconds) in zip(cases, pool.map(one, range(len(cases)))):
+            print(f"{'FAIL' if error else 'ok  '} {seconds:6.2f} s  {case.name}" + (f": {error}" if error else ""),
+                  flush=True)
+            if error:
+                failed.append(case.name)
     if not a.keep:
         shutil.rmtree(root, ignore_errors=True)
     else:

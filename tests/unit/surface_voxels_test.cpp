@@ -33,13 +33,13 @@ VoxelStateSnapshot snapshot_of(std::vector<pv_node> nodes) {
 // A random tree of `depth`: each child slot empty, SOLID (a leaf or a collapsed block) or MIXED.
 uint32_t random_subtree(std::vector<pv_node>& nodes, std::mt19937& rng, uint32_t level, uint32_t depth) {
     const uint32_t index = uint32_t(nodes.size());
-    nodes.push_back(node(PV_META_MIXED, 0xFF000000u | rng()));
+    nodes.push_back(node(PV_META_MIXED, 0xFF000000u | uint32_t(rng())));
     for (uint32_t c = 0; c < 8; ++c) {
-        const uint32_t r = rng() % 8;
+        const uint32_t r = uint32_t(rng() % 8);
         if (r < 3) continue;  // empty
         if (r < 5 || level + 1 == depth) {
             const uint32_t leaf = uint32_t(nodes.size());
-            nodes.push_back(node(PV_META_SOLID, 0xFF000000u | rng()));
+            nodes.push_back(node(PV_META_SOLID, 0xFF000000u | uint32_t(rng())));
             nodes[index].child[c] = leaf;
         } else {
             const uint32_t child = random_subtree(nodes, rng, level + 1, depth);
