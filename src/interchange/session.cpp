@@ -150,7 +150,9 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
 
 PaintingSession::~PaintingSession() {
     try {
-        if (dirty_) save_recovery();
+        // Not again when the last try failed, was reported, and no frame has run since (the
+        // app's save at the end): the same write would fail the same way.
+        if (dirty_ && failed_recovery_frame_ != frames_) save_recovery();
     } catch (const std::exception& e) {
         std::cerr << "polyvox: the recovery file could not be written: " << e.what() << '\n';
     }
@@ -165,7 +167,13 @@ void PaintingSession::save_to(const std::filesystem::path& path, const char* wha
 bool PaintingSession::save_recovery() {
     since_autosave_s_ = 0.0;
     if (!dirty_ || !recovery_) return false;
-    save_to(recovery_path(), "recovery");
+    try {
+        save_to(recovery_path(), "recovery");
+    } catch (...) {
+        failed_recovery_frame_ = frames_;  // the caller reports it
+        throw;
+    }
+    failed_recovery_frame_.reset();
     dirty_ = false;
     return true;
 }

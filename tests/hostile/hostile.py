@@ -18,7 +18,7 @@ runner checks what a user would see:
     ~/PolyVox is too) is compared before and after; only `writes` may appear or change, and
     whatever `keeps` names must be byte-for-byte as the setup left it.
 
-Usage: hostile.py POLYVOX [--asan] [-k SUBSTRING] [--keep]
+Usage: hostile.py POLYVOX [--asan] [-k SUBSTRING] [-j JOBS] [--keep]
 """
 import argparse
 import hashlib

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,7 @@ private:
     bool dirty_ = false;    // changed since the last save or autosave
     bool unsaved_ = false;  // changed since the last Save or Open
     bool quit_confirmed_ = false;
+    std::optional<uint64_t> failed_recovery_frame_;  // when the last recovery write failed
     std::filesystem::path earlier_recovery_;
     MemoryLevel announced_level_ = MemoryLevel::kOk;
 };
