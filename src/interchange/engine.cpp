@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "polyvox/core/overloaded.h"
 #include "polyvox/voxel_state/free_lists.h"
@@ -29,13 +30,15 @@ CommandResult failed(std::string why) {
 Engine::Engine(cl::Runtime& runtime, const EngineDesc& desc)
     : state_(runtime, desc.voxel_state),
       executer_(state_),
+      node_images_(state_),
       memory_(state_),
       policy_(desc.memory),
       history_(desc.history_bytes) {}
 
 std::optional<std::string> Engine::finish_stroke() {
     if (!history_.stroke_open()) return std::nullopt;
-    const bool changed = history_.end_stroke(state_.read_nodes(history_.touched()));
+    const bool changed =
+        history_.end_stroke(state_.read_nodes(history_.touched()), read_heap(state_), state_.layout_epoch());
     const std::optional<LayerId> layer = stroke_layer_;
     stroke_layer_.reset();
     // A cull during the stroke cleared its journal with the history: what it changed is unknown,
@@ -77,10 +80,41 @@ void Engine::record_layer_change(const Layer& before, const Layer& after) {
     history_.push(LayerChangeRecord{before, after});
 }
 
+bool Engine::apply_stroke_exactly(const StrokeRecord& stroke, bool forwards) {
+    if (stroke.layout_epoch == kNoLayoutEpoch || stroke.layout_epoch != state_.layout_epoch()) return false;
+    const std::vector<NodeImage>& now = forwards ? stroke.before : stroke.after;
+    const std::vector<NodeImage>& wanted = forwards ? stroke.after : stroke.before;
+    const std::vector<pv_heap_set>& heap_now = forwards ? stroke.heap_before : stroke.heap_after;
+    // The state must be exactly the record's other end: the heap and every written node.
+    const std::vector<pv_heap_set> heap = read_heap(state_);
+    if (heap.size() != heap_now.size() ||
+        std::memcmp(heap.data(), heap_now.data(), sizeof(pv_heap_set) * heap.size()))
+        return false;
+    std::vector<uint32_t> indices;
+    indices.reserve(now.size());
+    for (const NodeImage& i : now) indices.push_back(i.index);
+    const std::vector<pv_node> current = state_.read_nodes(indices);
+    for (size_t i = 0; i < now.size(); ++i)
+        if (std::memcmp(&current[i], &now[i].node, sizeof(pv_node)) != 0) return false;
+    std::vector<pv_journal_entry> images(wanted.size());
+    for (size_t i = 0; i < wanted.size(); ++i) images[i] = {wanted[i].index, wanted[i].node};
+    node_images_.write(images, forwards ? stroke.heap_after : stroke.heap_before);
+    return true;
+}
+
 void Engine::apply_entry(const HistoryEntry& entry, bool forwards) {
+    if (const auto* stroke = std::get_if<StrokeRecord>(&entry)) {
+        if (apply_stroke_exactly(*stroke, forwards)) {
+            ++totals_.history_exact;
+            return;
+        }
+    }
+    if (!std::holds_alternative<LayerChangeRecord>(entry)) ++totals_.history_rebuilt;
     VoxelStateSnapshot s = state_.snapshot();
+    // Free nodes' images are left out: the rebuilt free lists rewrite every free node.
     const auto write = [&](const std::vector<NodeImage>& images) {
-        for (const NodeImage& i : images) s.nodes[i.index] = i.node;
+        for (const NodeImage& i : images)
+            if (i.node.meta != PV_META_FREE) s.nodes[i.index] = i.node;
     };
     if (const auto* stroke = std::get_if<StrokeRecord>(&entry)) {
         write(forwards ? stroke->after : stroke->before);
@@ -177,7 +211,7 @@ CommandResult Engine::paint(const PaintSegment& segment) {
     std::vector<pv_stroke> strokes = layer_strokes(*layer, segment);
     if (segment.phase == PV_PHASE_BEGIN || !history_.stroke_open() || stroke_layer_ != segment.layer) {
         if (const auto w = finish_stroke()) result.warnings.push_back(*w);
-        history_.begin_stroke();
+        history_.begin_stroke(state_.layout_epoch());
         stroke_layer_ = segment.layer;
     }
     for (pv_stroke& s : strokes) {
@@ -205,14 +239,16 @@ CommandResult Engine::paint(const PaintSegment& segment) {
             ++totals_.refused;
             return result;
         }
-        if (r.outcome == SegmentOutcome::kApplied) {
-            ++result.segments_applied;
+        if (r.outcome == SegmentOutcome::kApplied) ++result.segments_applied;
+        // A segment that changed no voxel may still have allocated and freed nodes on the way:
+        // its journal belongs to the stroke's record too, or an exact undo would miss those links.
+        if (r.outcome == SegmentOutcome::kApplied ||
+            (r.outcome == SegmentOutcome::kUnchanged && r.stats.journal_entries > 0))
             history_.add_segment(executer_.last_journal());
-        }
         if (!r.culls.empty()) {
             // Culled nodes are not in any journal: the records before this point no longer match.
             history_.clear();
-            history_.begin_stroke();
+            history_.begin_stroke(state_.layout_epoch());
             stroke_culled_ = true;
             result.warnings.push_back("the undo history was cleared: memory ran out and detail was culled");
         }

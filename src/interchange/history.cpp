@@ -6,39 +6,50 @@ namespace pv::interchange {
 
 size_t entry_bytes(const HistoryEntry& entry) {
     if (const auto* s = std::get_if<StrokeRecord>(&entry))
-        return sizeof(StrokeRecord) + sizeof(NodeImage) * (s->before.size() + s->after.size());
+        return sizeof(StrokeRecord) + sizeof(NodeImage) * (s->before.size() + s->after.size()) +
+               sizeof(pv_heap_set) * (s->heap_before.size() + s->heap_after.size());
     if (const auto* l = std::get_if<LayerRecord>(&entry))
         return sizeof(LayerRecord) + sizeof(NodeImage) * l->tree.size();
     return sizeof(LayerChangeRecord);
 }
 
-void History::begin_stroke() {
+void History::begin_stroke(uint64_t layout_epoch) {
     open_.emplace();
+    open_->layout_epoch = layout_epoch;
     redo_.clear();  // painting anew forgets what was undone
 }
 
 void History::add_segment(const JournalRecord& journal) {
     if (!open_) begin_stroke();
+    if (open_->order.empty() && open_->heap_before.empty()) open_->heap_before = journal.heap_before;
     for (const pv_journal_entry& e : journal.entries)
         if (open_->first.emplace(e.node, e.before).second) open_->order.push_back(e.node);
 }
 
 std::vector<uint32_t> History::touched() const { return open_ ? open_->order : std::vector<uint32_t>{}; }
 
-bool History::end_stroke(const std::vector<pv_node>& after_images) {
+bool History::end_stroke(const std::vector<pv_node>& after_images, std::vector<pv_heap_set> heap_after,
+                         uint64_t layout_epoch) {
     if (!open_) return false;
     StrokeRecord record;
     bool changed = false;
+    const bool complete = after_images.size() == open_->order.size();
     for (size_t i = 0; i < open_->order.size(); ++i) {
         const uint32_t n = open_->order[i];
         const pv_node& before = open_->first.at(n);
+        const pv_node after = i < after_images.size() ? after_images[i] : pv_node{};
         // Descent writes nodes that aggregation folds back: only a byte difference is a change.
-        if (i < after_images.size() && std::memcmp(&before, &after_images[i], sizeof(pv_node)) != 0)
-            changed = true;
-        if (before.meta != PV_META_FREE) record.before.push_back({n, before});
-        if (i < after_images.size() && after_images[i].meta != PV_META_FREE)
-            record.after.push_back({n, after_images[i]});
+        if (i < after_images.size() && std::memcmp(&before, &after, sizeof(pv_node)) != 0) changed = true;
+        record.before.push_back({n, before});
+        record.after.push_back({n, after});
     }
+    record.heap_before = std::move(open_->heap_before);
+    record.heap_after = std::move(heap_after);
+    // Exact only when nothing but this stroke's segments changed the layout, and every image and
+    // both heaps are known.
+    const bool exact = complete && layout_epoch != kNoLayoutEpoch && layout_epoch == open_->layout_epoch &&
+                       !record.heap_before.empty() && record.heap_before.size() == record.heap_after.size();
+    record.layout_epoch = exact ? layout_epoch : kNoLayoutEpoch;
     open_.reset();
     if (changed) push(std::move(record));
     return changed;

@@ -39,7 +39,7 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
 
     cl_program program = runtime.program_from_file("voxel_state.cl");
     init_nodes_ = runtime.kernel(program, "heap_init_nodes");
-    cl::Kernel init_sets = runtime.kernel(program, "heap_init_sets");
+    init_sets_ = runtime.kernel(program, "heap_init_sets");
     append_runs_ = runtime.kernel(program, "heap_append_runs");
     svo_create_ = runtime.kernel(program, "svo_create");
     svo_delete_ = runtime.kernel(program, "svo_delete");
@@ -50,8 +50,8 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
     const uint32_t first = 0;
     cl::set_args(init_nodes_.get(), data_, first, capacity_, heap_sets_);
     runtime.run(init_nodes_.get(), capacity_, "heap_init_nodes");
-    cl::set_args(init_sets.get(), heap_, first, capacity_, heap_sets_);
-    runtime.run(init_sets.get(), heap_sets_, "heap_init_sets");
+    cl::set_args(init_sets_.get(), heap_, first, capacity_, heap_sets_);
+    runtime.run(init_sets_.get(), heap_sets_, "heap_init_sets");
 
     head_mirror_.assign(max_svos_, PV_NONE);
     depths_.assign(max_svos_, PV_DEFAULT_DEPTH);
@@ -82,6 +82,7 @@ SvoId VoxelState::create_svo(uint32_t depth) {
     runtime_.read(heads_.get(), sizeof(uint32_t) * slot, sizeof(uint32_t), &head_mirror_[slot]);
     mark_changed({head_mirror_[slot], 1});
     depths_[slot] = depth;
+    ++layout_epoch_;
     return SvoId{slot};
 }
 
@@ -96,6 +97,7 @@ void VoxelState::delete_svo(SvoId svo) {
             "svo_delete: SVO slot " + std::to_string(svo.slot) +
             " is deeper than the deletion stack allows; the Voxel State needs validation");
     head_mirror_[svo.slot] = PV_NONE;
+    ++layout_epoch_;
 }
 
 uint32_t VoxelState::root(SvoId svo) const {
@@ -159,6 +161,52 @@ void VoxelState::restore(const VoxelStateSnapshot& s) {
     runtime_.write(heap_.get(), 0, sizeof(pv_heap_set) * s.heap.size(), s.heap.data());
     head_mirror_ = s.heads;
     mark_all_changed();
+    ++layout_epoch_;
+}
+
+void VoxelState::restore_packed(std::span<const std::span<const pv_node>> trees) {
+    uint64_t total = 0;
+    for (const std::span<const pv_node>& t : trees) total += t.size();
+    if (trees.size() > max_svos_ || total > capacity_)
+        throw std::invalid_argument("restore_packed: " + std::to_string(trees.size()) + " trees of " +
+                                    std::to_string(total) + " nodes do not fit " + std::to_string(max_svos_) +
+                                    " slots and " + std::to_string(capacity_) + " nodes");
+    std::vector<uint32_t> heads(max_svos_, PV_NONE);
+    // A tree at node 0 needs no shifting and goes straight from the caller's array; the others are
+    // shifted through a small staging block, so no second copy of the Data Buffer is ever made.
+    constexpr size_t kStagingNodes = size_t{1} << 15;  // 1.5 MiB
+    std::vector<pv_node> staging;
+    uint32_t base = 0;
+    for (size_t i = 0; i < trees.size(); ++i) {
+        const std::span<const pv_node> tree = trees[i];
+        heads[i] = tree.empty() ? PV_NONE : base;
+        if (base == 0) {
+            runtime_.write(data_.get(), 0, tree.size_bytes(), tree.data());
+        } else {
+            staging.resize(std::min(kStagingNodes, tree.size()));
+            for (size_t at = 0; at < tree.size(); at += staging.size()) {
+                const size_t count = std::min(staging.size(), tree.size() - at);
+                for (size_t k = 0; k < count; ++k) {
+                    pv_node n = tree[at + k];
+                    for (uint32_t& c : n.child)
+                        if (c != PV_NONE) c += base;
+                    staging[k] = n;
+                }
+                runtime_.write(data_.get(), (base + at) * sizeof(pv_node), count * sizeof(pv_node),
+                               staging.data());
+            }
+        }
+        base += static_cast<uint32_t>(tree.size());
+    }
+    const uint32_t free_count = capacity_ - base;
+    cl::set_args(init_nodes_.get(), data_, base, free_count, heap_sets_);
+    runtime_.run(init_nodes_.get(), free_count, "heap_init_nodes (restore)");
+    cl::set_args(init_sets_.get(), heap_, base, free_count, heap_sets_);
+    runtime_.run(init_sets_.get(), heap_sets_, "heap_init_sets (restore)");
+    runtime_.write(heads_.get(), 0, sizeof(uint32_t) * heads.size(), heads.data());
+    head_mirror_ = std::move(heads);
+    mark_all_changed();
+    ++layout_epoch_;
 }
 
 void VoxelState::mark_changed(NodeRange range) {
@@ -210,6 +258,7 @@ void VoxelState::grow(uint32_t new_capacity) {
     device_pages_marked_ = false;
     capacity_ = new_capacity;
     ++data_generation_;
+    ++layout_epoch_;
     changed_.clear();
     mark_all_changed();
 }

@@ -18,6 +18,9 @@ polyvox_add_bench(bench_renderer bench_renderer.cpp)
 target_link_libraries(bench_renderer PRIVATE polyvox_app_scenes)
 polyvox_add_bench(bench_interchange bench_interchange.cpp)
 target_link_libraries(bench_interchange PRIVATE polyvox_interchange polyvox_renderer)
+# Undo and redo of a stroke in a 2^22-node state: the exact device path beside the rebuild.
+polyvox_add_bench(bench_history bench_history.cpp)
+target_link_libraries(bench_history PRIVATE polyvox_interchange)
 
 # Scene files and export: save/open time and size per million nodes, export of the demo painting.
 polyvox_add_bench(bench_scene_file bench_scene_file.cpp)

@@ -1,6 +1,8 @@
 // Undo and redo through the Engine: strokes, layers, moves; across a memory growth and after a
 // cull; bounded by size. "Equal" is the logical content: every leaf voxel with its colour and
-// surface, per layer, and a clean validator.
+// surface, per layer, and a clean validator — and for the exact path, the whole Voxel State
+// byte for byte (a snapshot of all three buffers taken before the stroke).
+#include <cstring>
 #include <memory>
 #include <sstream>
 
@@ -33,6 +35,13 @@ void stroke(Engine& e, std::vector<glm::vec3> points, float size, glm::vec4 colo
         const CommandResult r = e.run(s);
         ASSERT_TRUE(r.ok) << r.error;
     }
+}
+
+// The whole Voxel State, byte for byte.
+bool same_bytes(const VoxelStateSnapshot& a, const VoxelStateSnapshot& b) {
+    return a.nodes.size() == b.nodes.size() && a.heap.size() == b.heap.size() && a.heads == b.heads &&
+           std::memcmp(a.nodes.data(), b.nodes.data(), sizeof(pv_node) * a.nodes.size()) == 0 &&
+           std::memcmp(a.heap.data(), b.heap.data(), sizeof(pv_heap_set) * a.heap.size()) == 0;
 }
 
 std::unique_ptr<Engine> make_engine(uint32_t capacity = 1u << 18) {
@@ -72,6 +81,58 @@ TEST(History, UndoTakesAStrokeBackAndRedoPutsItAgain) {
     PV_EXPECT_VALID(e.state());
 }
 
+TEST(History, UndoAndRedoOfStrokesGiveBackTheStateByteForByteOnTheDevice) {
+    auto engine = make_engine();
+    Engine& e = *engine;
+    stroke(e, {{0.3f, 0.3f, 0.3f}, {0.6f, 0.5f, 0.4f}}, 0.12f, {1, 0, 0, 1});
+    const VoxelStateSnapshot first = e.state().snapshot();
+    stroke(e, {{0.5f, 0.3f, 0.3f}, {0.5f, 0.7f, 0.6f}}, 0.1f, {0, 0, 1, 1});
+    const VoxelStateSnapshot second = e.state().snapshot();
+    stroke(e, {{0.45f, 0.45f, 0.35f}, {0.3f, 0.6f, 0.5f}}, 0.06f, {0, 1, 0, 1}, "remove");
+    const VoxelStateSnapshot third = e.state().snapshot();
+    ASSERT_FALSE(same_bytes(second, third));
+    const uint64_t rebuilt = e.totals().history_rebuilt;
+
+    ASSERT_TRUE(e.run(Undo{}).ok);
+    EXPECT_TRUE(same_bytes(e.state().snapshot(), second));
+    ASSERT_TRUE(e.run(Undo{}).ok);
+    EXPECT_TRUE(same_bytes(e.state().snapshot(), first));
+    ASSERT_TRUE(e.run(Redo{}).ok);
+    EXPECT_TRUE(same_bytes(e.state().snapshot(), second));
+    ASSERT_TRUE(e.run(Redo{}).ok);
+    EXPECT_TRUE(same_bytes(e.state().snapshot(), third));
+    EXPECT_EQ(e.totals().history_exact, 4u);
+    EXPECT_EQ(e.totals().history_rebuilt, rebuilt);
+    // Undone and painted over: the new stroke's undo is exact too.
+    ASSERT_TRUE(e.run(Undo{}).ok);
+    stroke(e, {{0.2f, 0.6f, 0.6f}}, 0.08f, {1, 1, 0, 1}, "add");
+    ASSERT_TRUE(e.run(Undo{}).ok);
+    EXPECT_TRUE(same_bytes(e.state().snapshot(), second));
+    EXPECT_EQ(e.totals().history_exact, 6u);
+    PV_EXPECT_VALID(e.state());
+}
+
+TEST(History, AStateThatIsNotTheStrokesEndIsRebuiltNotOverwritten) {
+    auto engine = make_engine();
+    Engine& e = *engine;
+    stroke(e, {{0.3f, 0.3f, 0.3f}, {0.6f, 0.5f, 0.4f}}, 0.12f, {1, 0, 0, 1});
+    const Painting before = painting(e);
+    stroke(e, {{0.5f, 0.3f, 0.3f}, {0.5f, 0.7f, 0.6f}}, 0.1f, {0, 0, 1, 1});
+    // Behind the Engine's back, one free node's link changes (no layout epoch change): the
+    // state is no longer exactly the stroke's end, so undo must not write the record back.
+    VoxelStateSnapshot s = e.state().snapshot();
+    const uint32_t head = s.heap[3].head;
+    ASSERT_NE(head, PV_NONE);
+    pv_node changed = s.nodes[head];
+    changed.attr[0] ^= 1u;
+    e.state().runtime().write(e.state().data_buffer(), sizeof(pv_node) * head, sizeof changed, &changed);
+    const uint64_t exact = e.totals().history_exact;
+    ASSERT_TRUE(e.run(Undo{}).ok);
+    EXPECT_EQ(e.totals().history_exact, exact);
+    EXPECT_EQ(painting(e), before);
+    PV_EXPECT_VALID(e.state());
+}
+
 TEST(History, UndoWorksAcrossAGrowthOfTheDataBuffer) {
     auto engine = make_engine(3000);
     Engine& e = *engine;
@@ -81,7 +142,10 @@ TEST(History, UndoWorksAcrossAGrowthOfTheDataBuffer) {
     stroke(e, {{0.3f, 0.3f, 0.3f}, {0.9f, 0.8f, 0.7f}}, 0.2f, {0, 1, 0, 1});
     ASSERT_GT(e.state().capacity(), capacity) << "the stroke should have needed a growth";
     const Painting after = painting(e);
+    const uint64_t rebuilt = e.totals().history_rebuilt;
     ASSERT_TRUE(e.run(Undo{}).ok);
+    EXPECT_EQ(e.totals().history_rebuilt, rebuilt + 1)
+        << "a growth during the stroke: only the rebuild is safe";
     EXPECT_EQ(painting(e), before);
     PV_EXPECT_VALID(e.state());
     ASSERT_TRUE(e.run(Redo{}).ok);
@@ -148,10 +212,10 @@ TEST(History, LayersComeAndGoAndMovesAreOneEntryPerGrab) {
 TEST(History, IsBoundedBySizeDroppingTheOldest) {
     Engine e(test::runtime(), {.voxel_state = {.capacity_nodes = 1u << 18, .heap_sets = 16},
                                .memory = {},
-                               .history_bytes = 64 * 1024});
+                               .history_bytes = 256 * 1024});
     ASSERT_TRUE(e.run(CreateLayer{"canvas", {0, 0, 0}, {1, 0, 0, 0}, 0.01f, 7}).ok);
     for (int i = 0; i < 12; ++i) stroke(e, {{0.1f + 0.08f * float(i), 0.3f, 0.3f}}, 0.1f, {1, 0, 0, 1});
-    EXPECT_LE(e.history().bytes(), 64u * 1024u);
+    EXPECT_LE(e.history().bytes(), 256u * 1024u);
     EXPECT_GT(e.history().dropped(), 0u);
     EXPECT_GE(e.history().undo_count(), 1u);
     while (e.run(Undo{}).ok) {

@@ -12,6 +12,7 @@
 #include "polyvox/interchange/commands.h"
 #include "polyvox/interchange/history.h"
 #include "polyvox/interchange/paint_segment.h"
+#include "polyvox/voxel_state/node_images.h"
 #include "polyvox/voxel_state/voxel_state.h"
 #include "polyvox/yggdrasil/memory_manager.h"
 #include "polyvox/yggdrasil/tool_executer.h"
@@ -47,6 +48,8 @@ struct EngineTotals {
     uint64_t segments = 0;
     uint64_t refused = 0;
     double segment_seconds = 0.0;
+    uint64_t history_exact = 0;    // undos and redos written back on the device (node_images.h)
+    uint64_t history_rebuilt = 0;  // undos and redos that rebuilt the free lists on a snapshot
 };
 
 class Engine {
@@ -96,12 +99,16 @@ private:
     // Applies one history entry backwards (undo) or forwards (redo) on a host snapshot, rebuilds
     // the free lists, and puts the result on the device.
     void apply_entry(const HistoryEntry& entry, bool forwards);
+    // The fast path: a stroke's other end written back on the device when the state is exactly
+    // the record's current end. False (nothing written) when it is not.
+    bool apply_stroke_exactly(const StrokeRecord& stroke, bool forwards);
     std::optional<std::string> finish_stroke();
     void record_layer_change(const Layer& before, const Layer& after);
     Layer* find(LayerId id);
 
     VoxelState state_;
     ToolExecuter executer_;
+    NodeImageWriter node_images_;
     MemoryManager memory_;
     MemoryPolicy policy_;
     std::vector<Layer> layers_;

@@ -1,10 +1,14 @@
 // history.h — undo and redo for the Interchange's Engine (docs/history.md).
 //
 // A stroke (begin to end) is recorded from its segments' journals: the first before-image of
-// every node the stroke wrote that was part of a tree when the stroke began, and at the end the
-// after-image of every written node that is part of a tree then. Undo writes the before-images
-// back and rebuilds the free lists from the trees (free_lists.h); redo writes the after-images.
-// Nodes the stroke allocated need no record: they fall out of the trees and become free again.
+// every node the stroke wrote (tree nodes and free-list links alike) and the Heap Buffer when it
+// began, and at the end the after-image of the same nodes and the Heap Buffer then. When the
+// state is exactly the stroke's other end — same layout epoch, same heap, same images of the
+// written nodes, which undo checks first — undo writes the before-images and heap back on the
+// device (node_images.h) and redo the after-images: byte for byte, in milliseconds. Otherwise
+// (a growth or a rebuild since) undo writes the before-images of the tree nodes on a snapshot and
+// rebuilds the free lists from the trees (free_lists.h); nodes the stroke allocated fall out of
+// the trees and become free again.
 // Layer creation and deletion keep the layer's whole tree; moves and settings keep the layer's
 // fields. Entries are undone last-first; a new entry drops the redo side. The total size is
 // bounded (default 256 MiB), the oldest entries dropped first.
@@ -27,9 +31,15 @@ struct NodeImage {
     pv_node node{};
 };
 
+// No layout epoch: the state's layout changed during the stroke (a growth), so only the
+// rebuilding path can undo it.
+inline constexpr uint64_t kNoLayoutEpoch = UINT64_MAX;
+
 struct StrokeRecord {
-    std::vector<NodeImage> before;  // tree nodes before the stroke, as they were
-    std::vector<NodeImage> after;   // tree nodes after the stroke, as they are
+    std::vector<NodeImage> before;  // every node the stroke wrote, as it was before the stroke
+    std::vector<NodeImage> after;   // the same nodes (same order), as they are after it
+    std::vector<pv_heap_set> heap_before, heap_after;
+    uint64_t layout_epoch = kNoLayoutEpoch;  // VoxelState::layout_epoch() for the whole stroke
 };
 
 // A layer made (undo removes it) or deleted (undo brings it back), with its tree.
@@ -55,15 +65,18 @@ class History {
 public:
     explicit History(size_t max_bytes = kDefaultHistoryBytes) : max_bytes_(max_bytes) {}
 
-    // Recording a stroke: begin, then each applied segment's journal, then end with the
-    // after-images of `touched()` read back.
-    void begin_stroke();
+    // Recording a stroke: begin with the state's layout epoch, then the journal of every
+    // segment that ran (applied or not: a segment that changed no voxel may still have moved
+    // free-list links), then end with the after-images of `touched()` and the Heap Buffer read
+    // back, and the layout epoch then.
+    void begin_stroke(uint64_t layout_epoch = kNoLayoutEpoch);
     bool stroke_open() const { return open_.has_value(); }
     void add_segment(const JournalRecord& journal);
     // The indices the open stroke wrote, for reading their after-images.
     std::vector<uint32_t> touched() const;
     // Returns whether the stroke changed any node (a stroke that changed nothing leaves no entry).
-    bool end_stroke(const std::vector<pv_node>& after_images);
+    bool end_stroke(const std::vector<pv_node>& after_images, std::vector<pv_heap_set> heap_after = {},
+                    uint64_t layout_epoch = kNoLayoutEpoch);
 
     void push(HistoryEntry entry);
     // When the newest entry is a change of `after`'s layer, makes `after` its new end state (one
@@ -76,6 +89,8 @@ public:
     void clear();
 
     size_t undo_count() const { return undo_.size(); }
+    // The entry the next undo takes, if any.
+    const HistoryEntry* newest() const { return undo_.empty() ? nullptr : &undo_.back(); }
     size_t redo_count() const { return redo_.size(); }
     size_t bytes() const { return bytes_; }
     size_t max_bytes() const { return max_bytes_; }
@@ -85,6 +100,8 @@ private:
     struct OpenStroke {
         std::unordered_map<uint32_t, pv_node> first;  // earliest before-image of each written node
         std::vector<uint32_t> order;
+        std::vector<pv_heap_set> heap_before;  // from the first segment's journal
+        uint64_t layout_epoch = kNoLayoutEpoch;
     };
     void trim();
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -80,6 +81,10 @@ public:
     // cases nothing changed.
     void grow(uint32_t new_capacity);
     uint32_t data_generation() const { return data_generation_; }
+    // Changes whenever the buffers change other than through journalled segments and exact
+    // node-image writes (node_images.h): a restore, a growth, an SVO made or deleted. Undo's fast
+    // path holds only within one epoch (docs/history.md).
+    uint64_t layout_epoch() const { return layout_epoch_; }
 
     // The Memory Manager's culling lowers an SVO's depth (its leaves become twice as large).
     void set_depth(SvoId svo, uint32_t depth);
@@ -101,6 +106,14 @@ public:
     VoxelStateSnapshot snapshot() const;
     // Overwrites all three buffers; the snapshot must have this state's sizes.
     void restore(const VoxelStateSnapshot& snapshot);
+    // Overwrites all three buffers with packed trees and nothing else: tree i (its nodes numbered
+    // from its root, 0) is written after the trees before it, from node 0, its child indices
+    // shifted by where it starts, and its root goes into slot i; every node after the last tree is
+    // threaded into balanced free lists on the device, as a new Voxel State's are. The trees are
+    // taken as sound (interchange's check_compacted); they must fit the capacity and the slots.
+    // The same bytes as restore() of the snapshot interchange::scene_snapshot builds, without
+    // building it on the host.
+    void restore_packed(std::span<const std::span<const pv_node>> trees);
 
 private:
     void check_slot(SvoId svo, const char* what) const;
@@ -115,6 +128,7 @@ private:
     cl::Buffer status_;
     cl::Buffer dirty_pages_;
     cl::Kernel init_nodes_;
+    cl::Kernel init_sets_;
     cl::Kernel append_runs_;
     cl::Kernel svo_create_;
     cl::Kernel svo_delete_;
@@ -124,6 +138,7 @@ private:
     std::vector<NodeRange> changed_;     // since the last take_changed_ranges
     bool device_pages_marked_ = false;
     uint32_t data_generation_ = 0;
+    uint64_t layout_epoch_ = 0;
 };
 
 }  // namespace pv
