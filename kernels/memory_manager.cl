@@ -10,6 +10,8 @@
  *               then parity 1. Within one launch each set is touched by exactly one work item:
  *               a parent's children are at the other parity and have no other parent.
  *   mm_reduce   per work group of PV_REDUCE_GROUP sets: minimum, maximum and total list length.
+ *   mm_shortest the shortest list into one counter: the Tool Executer queues it at the end of a
+ *               segment and reads it with the segment's other counters.
  *   mm_cull     frees the children of deepest-but-one nodes, keeping their summary (see below).
  *   mm_cull_aggregate  re-summarises the levels above a cull.
  */
@@ -120,6 +122,15 @@ kernel void mm_reduce(global const pv_heap_set* heap, uint sets, global pv_heap_
     }
 }
 
+/* counters[index] must hold 0xFFFFFFFF before the launch. */
+kernel void mm_shortest(global const pv_heap_set* heap, uint sets, volatile global uint* counters,
+                        uint index) {
+    const uint items = (uint)get_global_size(0);
+    uint shortest = 0xFFFFFFFFu;
+    for (uint s = (uint)get_global_id(0); s < sets; s += items) shortest = min(shortest, heap[s].length);
+    if (shortest != 0xFFFFFFFFu) atomic_min(counters + index, shortest);
+}
+
 /* Lists the children of every node in `in` (all levels of the SVO are visited this way, level
  * by level, from the host). */
 kernel void mm_expand(global const pv_node* nodes, global const uint* in, uint count, global uint* out,
@@ -162,6 +173,6 @@ kernel void mm_cull_aggregate(global pv_node* nodes, global pv_heap_set* heap, g
     pv_journal none = pv_no_journal();
     for (uint i = g; i < count; i += items) {
         pv_node node = nodes[list[i]];
-        if (pv_has_children(&node)) pv_aggregate_node(nodes, heap, g, list[i], &none);
+        if (pv_has_children(&node)) pv_aggregate_node(nodes, heap, g, list[i], 1, &none);
     }
 }

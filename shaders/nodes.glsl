@@ -1,34 +1,40 @@
-// nodes.glsl — reading the SSBO copy of the Data Buffer (layout: include/polyvox/gpu/node_layout.h).
-// The copy is bound as PV_DATA_CHUNKS ranges of u_chunk_nodes nodes each, because one SSBO block
-// may not be larger than GL_MAX_SHADER_STORAGE_BLOCK_SIZE. The host defines PV_DATA_CHUNKS.
+// nodes.glsl — reading the GL copy of the Data Buffer (layout: include/polyvox/gpu/node_layout.h).
 //
-// A node is located once (node_ref: its range and first word, found by comparisons, no integer
-// division: llvmpipe runs a vector udiv lane by lane) and its words are then read with
-// node_read(ref, word). With one range (PV_DATA_CHUNKS == 1) there is no range test at all.
+// The copy is read as buffer textures of RGBA32UI texels: a 48-byte node is three texels, texel 0
+// holding word 0 (meta, surface) and the three attributes, texels 1 and 2 the eight child
+// indices. One fetch brings a node's meta, colour and coverage, or four of its children. On
+// llvmpipe a texel fetch is an unrolled gather, where an SSBO read with a per-lane index was a
+// loop over the lanes with a bounds test in each (docs/renderer.md, "What the trace costs").
+//
+// The copy is bound as PV_DATA_CHUNKS ranges of u_chunk_nodes nodes each, because one buffer
+// texture may not hold more than GL_MAX_TEXTURE_BUFFER_SIZE texels. The host defines
+// PV_DATA_CHUNKS; with one range (the usual case) there is no range test at all.
 
-#define PV_NODE_WORDS uint(PV_NODE_SIZE / 4)
-#define PV_CHILD_WORD uint(PV_NODE_OFFSET_CHILD / 4)
-#define PV_COLOUR_WORD uint(PV_NODE_OFFSET_ATTR / 4 + PV_ATTR_COLOUR)
-#define PV_COVERAGE_WORD uint(PV_NODE_OFFSET_ATTR / 4 + PV_ATTR_COVERAGE)
+#define PV_NODE_TEXELS uint(PV_NODE_SIZE / 16)
+#define PV_CHILD_TEXEL uint(PV_NODE_OFFSET_CHILD / 16)  // children 0-3; 4-7 in the next texel
+// Words of texel 0 (word 0 is meta and surface).
+#define PV_COLOUR_WORD (PV_NODE_OFFSET_ATTR / 4 + PV_ATTR_COLOUR)
+#define PV_COVERAGE_WORD (PV_NODE_OFFSET_ATTR / 4 + PV_ATTR_COVERAGE)
 
-layout(std430, binding = PV_BINDING_NODES_0) readonly restrict buffer Nodes0 { uint nodes0[]; };
+layout(binding = PV_BINDING_NODES_0) uniform usamplerBuffer nodes0;
 #if PV_DATA_CHUNKS > 1
-layout(std430, binding = PV_BINDING_NODES_0 + 1) readonly restrict buffer Nodes1 { uint nodes1[]; };
+layout(binding = PV_BINDING_NODES_0 + 1) uniform usamplerBuffer nodes1;
 #endif
 #if PV_DATA_CHUNKS > 2
-layout(std430, binding = PV_BINDING_NODES_0 + 2) readonly restrict buffer Nodes2 { uint nodes2[]; };
+layout(binding = PV_BINDING_NODES_0 + 2) uniform usamplerBuffer nodes2;
 #endif
 #if PV_DATA_CHUNKS > 3
-layout(std430, binding = PV_BINDING_NODES_0 + 3) readonly restrict buffer Nodes3 { uint nodes3[]; };
+layout(binding = PV_BINDING_NODES_0 + 3) uniform usamplerBuffer nodes3;
 #endif
 layout(std430, binding = PV_BINDING_HEADS) readonly restrict buffer Heads { uint heads[]; };
 
 uniform uint u_chunk_nodes;
 
-// x: the node's first word inside its range; y: the range (0 .. PV_DATA_CHUNKS - 1).
-uvec2 node_ref(uint node) {
+// Texel `t` (0, 1 or 2) of node `node`. The range is found by comparisons, not by an integer
+// division (llvmpipe runs a vector udiv lane by lane).
+uvec4 node_texel(uint node, uint t) {
 #if PV_DATA_CHUNKS == 1
-    return uvec2(node * PV_NODE_WORDS, 0u);
+    return texelFetch(nodes0, int(node * PV_NODE_TEXELS + t));
 #else
     uint chunk = 0u;
     if (node >= u_chunk_nodes) chunk = 1u;
@@ -38,24 +44,21 @@ uvec2 node_ref(uint node) {
 #if PV_DATA_CHUNKS > 3
     if (node >= 3u * u_chunk_nodes) chunk = 3u;
 #endif
-    return uvec2((node - chunk * u_chunk_nodes) * PV_NODE_WORDS, chunk);
-#endif
-}
-
-uint node_read(uvec2 ref, uint word) {
-    uint i = ref.x + word;
-#if PV_DATA_CHUNKS == 1
-    return nodes0[i];
-#else
-    if (ref.y == 0u) return nodes0[i];
+    int i = int((node - chunk * u_chunk_nodes) * PV_NODE_TEXELS + t);
+    if (chunk == 0u) return texelFetch(nodes0, i);
 #if PV_DATA_CHUNKS > 2
-    if (ref.y == 2u) return nodes2[i];
+    if (chunk == 2u) return texelFetch(nodes2, i);
 #endif
 #if PV_DATA_CHUNKS > 3
-    if (ref.y == 3u) return nodes3[i];
+    if (chunk == 3u) return texelFetch(nodes3, i);
 #endif
-    return nodes1[i];
+    return texelFetch(nodes1, i);
 #endif
 }
 
-uint node_word(uint node, uint word) { return node_read(node_ref(node), word); }
+// Child `c` (0..7) of `node`: one fetch of the texel holding it.
+uint node_child(uint node, uint c) {
+    uvec4 four = node_texel(node, PV_CHILD_TEXEL + (c >> 2));
+    uint k = c & 3u;
+    return k == 0u ? four.x : (k == 1u ? four.y : (k == 2u ? four.z : four.w));
+}

@@ -4,6 +4,8 @@
 
 int tool_descend(const pv_node* node, const pv_cube* cube, const pv_stroke* s) {
     if (!pv_cube_may_touch(s, cube, 0.0f)) return PV_SKIP;
+    /* A leaf voxel is applied either way (tool_leaf tests its centre): spare the corner tests. */
+    if (cube->size == 1u) return PV_APPLY;
     /* A cube at least one voxel deep inside is uniform interior: fill it whole, no surface. */
     if (pv_cube_inside(s, cube, 1.0f)) return PV_APPLY;
     return PV_DESCEND;

@@ -8,6 +8,8 @@
 int tool_descend(const pv_node* node, const pv_cube* cube, const pv_stroke* s) {
     if (node->meta == PV_META_EMPTY && !pv_has_children(node)) return PV_SKIP;
     if (!pv_cube_may_touch(s, cube, REMOVE_SHELL)) return PV_SKIP;
+    /* A leaf voxel is applied either way (tool_leaf tests its centre): spare the corner tests. */
+    if (cube->size == 1u) return PV_APPLY;
     if (pv_cube_inside(s, cube, 0.0f)) return PV_APPLY;
     return PV_DESCEND;
 }

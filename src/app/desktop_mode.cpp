@@ -17,6 +17,8 @@
 #include "polyvox/gl/window_gl.h"
 #include "polyvox/input/desktop_simulator.h"
 #include "polyvox/interchange/frame_loop.h"
+#include "polyvox/render/resolution_scale.h"
+#include "start_clock.h"
 #include "stop_signals.h"
 
 namespace pv::app {
@@ -77,8 +79,10 @@ public:
     void end_frame(const interchange::FrameStart& f, const interchange::FrameReport& report) override {
         for (const std::string& e : report.errors) say("polyvox: " + e);
         window_.swap_buffers();
+        show_scale();
         log_.write(f.input, "desktop");
         ++frames_done_;
+        if (frames_done_ == 1) say(first_frame_line());
         autosave_.after_frame(report, static_cast<uint64_t>(frames_done_));
     }
 
@@ -91,12 +95,23 @@ public:
     }
 
 private:
+    // The trace's scale in the title bar, set when it changes.
+    void show_scale() {
+        const render::Renderer& r = world_.renderer();
+        std::string title =
+            "PolyVox (desktop) - " + render::describe_scale(r.resolution_scale(), r.resolution().adapting());
+        if (title == title_) return;
+        glfwSetWindowTitle(window_.handle(), title.c_str());
+        title_ = std::move(title);
+    }
+
     const SessionOptions& o_;
     gl::WindowGl& window_;
     interchange::PaintingSession& world_;
     Autosave& autosave_;
     InputLog log_;
     input::DesktopSimulator sim_;
+    std::string title_;
     Clock::time_point last_ = Clock::now();
     int width_ = 0, height_ = 0;
     int frames_done_ = 0;
@@ -113,6 +128,11 @@ int run_desktop(const SessionOptions& o, gl::WindowGl& window, interchange::Pain
     say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space "
         "trackpad, "
         "G grip, M menu, Esc quits");
+    // Adaptive resolution against the display's refresh rate (60 Hz when unknown), unless pinned.
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    const GLFWvidmode* mode = monitor != nullptr ? glfwGetVideoMode(monitor) : nullptr;
+    world.renderer().set_resolution_policy(render::parse_resolution_scale(
+        o.render_scale, render::frame_budget_ms(mode != nullptr ? mode->refreshRate : 0)));
     DesktopFrames frames(o, window, world, autosave);
     interchange::run_frames(frames, frames, world);
     if (frames.stopped()) autosave.save_now();

@@ -44,7 +44,8 @@ private:
 std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene,
                                                            const std::string& cl_device, bool recover,
                                                            const std::string& documents, double autosave_s,
-                                                           bool keep_recovery = true);
+                                                           bool keep_recovery = true,
+                                                           bool prebuild_tools = false);
 
 // What the modes say about the recovery file. The session owns the autosave timer (in replay it
 // runs on timeline time, so it is deterministic); after each frame that autosaved, one line says

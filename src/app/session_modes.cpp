@@ -12,6 +12,7 @@
 
 #include "frame_sources.h"
 #include "polyvox/gl/window_gl.h"
+#include "polyvox/render/resolution_scale.h"
 #include "polyvox/xr/runtime_probe.h"
 #include "polyvox/xr/xr_check.h"
 #include "stop_signals.h"
@@ -84,6 +85,18 @@ void add_session_options(CLI::App& app, SessionOptions& o) {
                    "Seconds between autosaves of the recovery file (0: never; a signal still saves)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--render-scale", o.render_scale,
+                   "The cone trace's resolution per axis: auto (lower it when frames miss the display's "
+                   "rate, docs/renderer.md) or a pinned scale from 0.35 to 1")
+        ->capture_default_str()
+        ->check([](const std::string& text) {
+            try {
+                render::parse_resolution_scale(text, 0.0);
+                return std::string();
+            } catch (const std::invalid_argument& e) {
+                return std::string(e.what());
+            }
+        });
 }
 
 bool session_options_given(const SessionOptions& o) {
@@ -124,7 +137,7 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
     gl::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720,
                         use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
     const std::unique_ptr<interchange::PaintingSession> world =
-        make_session(o.scene, o.cl_device, o.recover, o.documents, o.autosave_s);
+        make_session(o.scene, o.cl_device, o.recover, o.documents, o.autosave_s, true, true);
     Autosave autosave(*world);
     int rc = 0;
     try {

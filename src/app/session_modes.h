@@ -31,14 +31,15 @@ struct SessionOptions {
     std::string scene;                      // a stroke script or .pvox to start from; empty: a canvas
     int eye_width = 0;                      // XR: cap the swapchain width (0: runtime's recommendation)
     std::string cl_device;
-    std::string voxels;         // CSV of every filled voxel, written on exit
-    bool recover = false;       // start from the autosaved recovery file
-    std::string documents;      // where Save and the recovery file go; empty: ~/PolyVox
-    double autosave_s = 180.0;  // seconds between autosaves; 0: never (a signal still saves)
+    std::string voxels;                 // CSV of every filled voxel, written on exit
+    bool recover = false;               // start from the autosaved recovery file
+    std::string documents;              // where Save and the recovery file go; empty: ~/PolyVox
+    double autosave_s = 180.0;          // seconds between autosaves; 0: never (a signal still saves)
+    std::string render_scale = "auto";  // the trace's scale: auto (adaptive) or pinned, 0.35..1
 };
 
 // Adds --frames, --input-log, --desktop, --xr, --eye-shots, --scene, --voxels, --recover,
-// --eye-width, --documents, --autosave to `app`.
+// --eye-width, --documents, --autosave, --render-scale to `app`.
 void add_session_options(CLI::App& app, SessionOptions& options);
 bool session_options_given(const SessionOptions& options);
 

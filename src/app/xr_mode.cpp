@@ -23,8 +23,10 @@
 #include "polyvox/gl/png_writer.h"
 #include "polyvox/gl/window_gl.h"
 #include "polyvox/interchange/frame_loop.h"
+#include "polyvox/render/resolution_scale.h"
 #include "polyvox/xr/xr_check.h"
 #include "polyvox/xr/xr_session.h"
+#include "start_clock.h"
 #include "stop_signals.h"
 
 namespace pv::app {
@@ -188,6 +190,11 @@ public:
         bool submitted = false;
         if (end_ != XrEnd::kLost) guard([&] { submitted = xr_.end_frame(); });
         if (submitted) window_.swap_buffers();
+        show_scale();
+        if (submitted && !first_submitted_) {
+            first_submitted_ = true;
+            say(first_frame_line());
+        }
         log_.write(f.input, end_ == XrEnd::kLost ? "LOST" : xr::state_name(xr_.state().state()));
         ++run_.frames_done;  // the frame was ticked: the painting holds it, lost or not
         autosave_.after_frame(report, static_cast<uint64_t>(run_.frames_done));
@@ -201,6 +208,16 @@ public:
     }
 
 private:
+    // The trace's scale in the mirror window's title, set when it changes.
+    void show_scale() {
+        const render::Renderer& r = world_.renderer();
+        std::string title = "PolyVox (XR mirror) - " +
+                            render::describe_scale(r.resolution_scale(), r.resolution().adapting());
+        if (title == title_) return;
+        glfwSetWindowTitle(window_.handle(), title.c_str());
+        title_ = std::move(title);
+    }
+
     // Runs an OpenXR call; an XrError is the session's loss (returns false, and frames end).
     template <typename F>
     bool guard(F&& call) {
@@ -231,8 +248,10 @@ private:
     Clock::time_point last_frame_ = Clock::now();
     std::optional<Clock::time_point> t_quit_;
     XrEnd end_ = XrEnd::kDone;
+    bool first_submitted_ = false;  // "first frame after" is said once
     bool ran_a_frame_ = false;
     std::string why_lost_;
+    std::string title_;
 };
 
 // After a stop signal: asks the runtime to end the session and runs empty frames (no tick, no
@@ -273,6 +292,9 @@ bool wait_unless_stopped(gl::WindowGl& window, std::chrono::milliseconds wait) {
 int run_xr(const SessionOptions& o, gl::WindowGl& window, interchange::PaintingSession& world,
            Autosave& autosave) {
     glfwSwapInterval(0);  // the runtime paces frames; the mirror must not add a vsync wait
+    // Adaptive resolution against the headset's 90 Hz, unless pinned.
+    world.renderer().set_resolution_policy(
+        render::parse_resolution_scale(o.render_scale, render::frame_budget_ms(90)));
     const xr::GlxContext glx = xr::glx_context_from_glfw(window.handle(), 4, 5);
     InputLog log(o.input_log);
     XrRun run;

@@ -52,8 +52,32 @@ cl_program Runtime::program_from_file(const std::string& relative_path, const st
 cl_program Runtime::program_from_source(const std::string& name, const std::string& source,
                                         const std::string& options) {
     const std::string key = name + '\n' + options + '\n' + std::to_string(std::hash<std::string>{}(source));
-    if (auto found = programs_.find(key); found != programs_.end()) return found->second.get();
+    ProgramCache& cache = *programs_;
+    std::unique_lock lock(cache.mutex);
+    cache.built.wait(lock, [&] { return !cache.building.contains(key); });
+    if (auto found = cache.programs.find(key); found != cache.programs.end()) return found->second.get();
+    cache.building.insert(key);
+    ++cache.builds;
+    lock.unlock();
+    Program program;
+    try {
+        program = build(name, source, options);
+    } catch (...) {
+        lock.lock();
+        cache.building.erase(key);
+        cache.built.notify_all();
+        throw;
+    }
+    lock.lock();
+    cache.building.erase(key);
+    const cl_program raw = program.get();
+    cache.programs.emplace(key, std::move(program));
+    cache.built.notify_all();
+    return raw;
+}
 
+// Builds outside the cache's lock.
+Program Runtime::build(const std::string& name, const std::string& source, const std::string& options) const {
     const std::string root = data_root();
     // Unquoted on purpose: PoCL passes quotes through into the path. data_root() has no spaces
     // in any layout PolyVox installs; POLYVOX_DATA_DIR with spaces is refused there.
@@ -75,7 +99,7 @@ cl_program Runtime::program_from_source(const std::string& name, const std::stri
         throw BuildError(name, log,
                          "clBuildProgram failed with " + error_name(status) + " for " + name + "\n" + log);
     }
-    return programs_.emplace(key, std::move(program)).first->second.get();
+    return program;
 }
 
 Kernel Runtime::kernel(cl_program program, const char* name) const {

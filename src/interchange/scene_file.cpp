@@ -10,6 +10,7 @@
 #include "polyvox/core/finite.h"
 #include "polyvox/interchange/scene_rules.h"
 
+#include <sys/mman.h>
 #include <xxhash.h>
 #include <zstd.h>
 
@@ -40,6 +41,7 @@ constexpr uint32_t kMaxToolBytes = 64;
 constexpr uint32_t kMaxPalette = 4096;
 constexpr uint32_t kLayerVisible = 1u, kLayerMirror = 2u;
 constexpr int kZstdLevel = 3;
+constexpr uint64_t kFirstGuessRatio = 16;  // raw bytes per stored byte the reader first makes room for
 
 constexpr uint32_t fourcc(const char (&s)[5]) {
     return uint32_t(uint8_t(s[0])) | uint32_t(uint8_t(s[1])) << 8 | uint32_t(uint8_t(s[2])) << 16 |
@@ -195,15 +197,27 @@ std::string check_compacted(const std::vector<pv_node>& nodes, uint32_t depth) {
     if (nodes.empty()) return "has no nodes (not even a root)";
     if (nodes.size() >= PV_NONE) return "has too many nodes";
     const uint32_t n = uint32_t(nodes.size());
-    std::vector<uint32_t> parent(n, PV_NONE);
+    // One byte a node: 0 while no node before it refers to it, else its level + 1. A node's parent
+    // is looked for only to name it in a message, so the sound case touches 1 byte per node beside
+    // the nodes themselves (a 1 M-node scene: 1 MiB, not the 5 MiB of a parent array).
     std::vector<uint8_t> level(n, 0);
+    level[0] = 1;
+    const auto first_parent = [&](uint32_t c) {
+        for (uint32_t p = 0;; ++p)
+            for (uint32_t x : nodes[p].child)
+                if (x == c) return p;
+    };
     for (uint32_t i = 0; i < n; ++i) {
         const pv_node& node = nodes[i];
-        if (i > 0 && parent[i] == PV_NONE)
+        const uint8_t here = level[i];
+        if (here == 0)
             return "node " + std::to_string(i) +
                    " is not referenced by any node before it (a stray node, or out of order)";
         if (node.meta != PV_META_EMPTY && node.meta != PV_META_SOLID && node.meta != PV_META_MIXED)
             return "node " + std::to_string(i) + " has unknown meta value " + std::to_string(node.meta);
+        // Most nodes are leaves: one test for eight PV_NONE children.
+        const uint32_t* const c8 = node.child;
+        if ((c8[0] & c8[1] & c8[2] & c8[3] & c8[4] & c8[5] & c8[6] & c8[7]) == PV_NONE) continue;
         bool has_children = false;
         for (uint32_t c : node.child) {
             if (c == PV_NONE) continue;
@@ -214,16 +228,16 @@ std::string check_compacted(const std::vector<pv_node>& nodes, uint32_t depth) {
             if (c <= i)
                 return "node " + std::to_string(i) + " refers back to node " + std::to_string(c) +
                        " (a cycle, or a node shared or out of order)";
-            if (parent[c] != PV_NONE)
+            if (level[c] != 0)
                 return "node " + std::to_string(c) + " is referenced twice (by nodes " +
-                       std::to_string(parent[c]) + " and " + std::to_string(i) + ")";
-            parent[c] = i;
-            level[c] = uint8_t(level[i] + 1);
+                       std::to_string(first_parent(c)) + " and " + std::to_string(i) + ")";
+            // At most depth + 2 (a leaf-level node's child, refused below), so a byte holds it.
+            level[c] = uint8_t(here + 1);
         }
         if (has_children && node.meta != PV_META_MIXED)
             return "node " + std::to_string(i) + " is " + (node.meta == PV_META_SOLID ? "SOLID" : "EMPTY") +
                    " but has children";
-        if (has_children && level[i] >= depth)
+        if (has_children && uint32_t(here - 1) >= depth)
             return "node " + std::to_string(i) + " lies at the leaf level (" + std::to_string(depth) +
                    ") but has children";
     }
@@ -306,10 +320,25 @@ void put_section(Writer& out, uint32_t tag, const std::vector<uint8_t>& raw, boo
     out.raw(stored.data(), stored.size());
 }
 
-// Reads one framed section; checks its tag, bounds, checksum and sizes before decompressing.
-// `max_raw` bounds the declared raw size (it is checked against exactly `expect_raw` when set).
-std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint64_t max_raw,
-                                 std::optional<uint64_t> expect_raw) {
+// A large buffer about to be filled front to back (a layer's nodes): 2 MiB pages (Linux's
+// transparent huge pages, "madvise" mode on Debian) make the kernel's page faults and zeroing of
+// it about a tenth of what 4 KiB pages cost; for 51 MB, some 40 of the 50 ms the fill took.
+// Advice only: where it is refused the buffer works as before.
+void advise_huge_pages(void* start, size_t bytes) {
+    constexpr uintptr_t kPage = 4096;
+    if (bytes < (size_t{8} << 20)) return;
+    const uintptr_t first = (reinterpret_cast<uintptr_t>(start) + kPage - 1) & ~(kPage - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(start) + bytes) & ~(kPage - 1);
+    if (end > first) ::madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
+}
+
+// Reads one framed section; checks its tag, bounds, checksum and sizes before decompressing, then
+// decompresses it straight into `out` (resized to the raw size in units of T), so a NODE section
+// lands in the layer's node array with no second copy. `max_raw` bounds the declared raw size (it
+// is checked against exactly `expect_raw` when set).
+template <typename T>
+void get_section_into(Reader& in, uint32_t index, uint32_t tag, uint64_t max_raw,
+                      std::optional<uint64_t> expect_raw, std::vector<T>& out) {
     const std::string what = "section " + std::to_string(index) + " (" + tag_name(tag) + ")";
     if (in.left() == 0) throw Fail("the file ends before " + what + " (truncated)");
     const uint8_t* header = in.take(kSectionHeaderBytes, (what + "'s header").c_str());
@@ -333,34 +362,51 @@ std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint6
         throw Fail(what + ": its size " + std::to_string(raw_size) + " bytes is not the " +
                    (expect_raw ? std::to_string(*expect_raw) : "at most " + std::to_string(max_raw)) +
                    " expected");
-    std::vector<uint8_t> raw;
+    if (raw_size % sizeof(T) != 0)
+        throw Fail(what + ": its size " + std::to_string(raw_size) + " bytes is not a multiple of " +
+                   std::to_string(sizeof(T)));
+    const auto resize_bytes = [&](uint64_t bytes) {
+        const size_t n = size_t((bytes + sizeof(T) - 1) / sizeof(T));
+        if (n > out.capacity()) {
+            out.reserve(n);
+            advise_huge_pages(out.data() + out.size(), (out.capacity() - out.size()) * sizeof(T));
+        }
+        out.resize(n);
+    };
+    const auto into = [&] { return reinterpret_cast<uint8_t*>(out.data()); };
     if (!(flags & kSectionZstd)) {
         if (stored_size != raw_size) throw Fail(what + ": an uncompressed section whose sizes differ");
-        raw.assign(stored, stored + stored_size);
-        return raw;
+        resize_bytes(raw_size);
+        if (raw_size) std::memcpy(into(), stored, size_t(raw_size));
+        return;
     }
     const unsigned long long content = ZSTD_getFrameContentSize(stored, size_t(stored_size));
     if (content != raw_size)
         throw Fail(what + ": the zstd frame does not hold the declared " + std::to_string(raw_size) +
                    " bytes");
     // Streamed into a buffer that grows only as bytes come out: the declared size is a claim
-    // (a 255-byte file can declare 3 GB), the output is what the frame really holds.
+    // (a 255-byte file can declare 3 GB), the output is what the frame really holds. The first
+    // guess, 16 times the stored bytes, holds a painting's nodes whole (about 9 times), so the
+    // buffer is usually filled once, in place, and never copied.
     std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)> dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
     if (!dctx) throw std::bad_alloc();
     ZSTD_inBuffer input{stored, size_t(stored_size), 0};
-    raw.resize(size_t(std::min<uint64_t>(raw_size, std::max<uint64_t>(stored_size * 8, 1u << 20))));
+    uint64_t room =
+        std::min<uint64_t>(raw_size, std::max<uint64_t>(stored_size * kFirstGuessRatio, 1u << 20));
+    resize_bytes(room);
     size_t produced = 0;
     for (;;) {
-        ZSTD_outBuffer output{raw.data(), raw.size(), produced};
+        ZSTD_outBuffer output{into(), size_t(room), produced};
         const size_t r = ZSTD_decompressStream(dctx.get(), &output, &input);
         produced = output.pos;
         if (ZSTD_isError(r)) throw Fail(what + ": zstd cannot decompress it (" + ZSTD_getErrorName(r) + ")");
         if (r == 0) break;  // the frame is complete
-        if (produced == raw.size()) {
-            if (raw.size() == raw_size)
+        if (produced == room) {
+            if (room == raw_size)
                 throw Fail(what + ": the zstd frame holds more than the declared " +
                            std::to_string(raw_size) + " bytes");
-            raw.resize(size_t(std::min<uint64_t>(raw_size, uint64_t(raw.size()) * 2)));
+            room = std::min<uint64_t>(raw_size, room * 2);
+            resize_bytes(room);
         } else if (input.pos == input.size) {
             throw Fail(what + ": the zstd frame ends after " + std::to_string(produced) +
                        " of the declared " + std::to_string(raw_size) + " bytes (truncated or forged)");
@@ -369,7 +415,13 @@ std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint6
     if (produced != raw_size || input.pos != input.size)
         throw Fail(what + ": the zstd frame holds " + std::to_string(produced) + " bytes, not the declared " +
                    std::to_string(raw_size));
-    raw.resize(produced);
+    resize_bytes(produced);
+}
+
+std::vector<uint8_t> get_section(Reader& in, uint32_t index, uint32_t tag, uint64_t max_raw,
+                                 std::optional<uint64_t> expect_raw) {
+    std::vector<uint8_t> raw;
+    get_section_into(in, index, tag, max_raw, expect_raw, raw);
     return raw;
 }
 
@@ -526,10 +578,7 @@ SceneData decode_unchecked(std::span<const uint8_t> bytes) {
         throw Fail("the layers hold " + std::to_string(total) + " nodes, more than a Data Buffer can index");
     for (size_t i = 0; i < scene.layers.size(); ++i) {
         const uint64_t raw_bytes = node_counts[i] * sizeof(pv_node);
-        const std::vector<uint8_t> raw = get_section(in, uint32_t(2 + i), kTagNodes, raw_bytes, raw_bytes);
-        std::vector<pv_node>& nodes = scene.layers[i].nodes;
-        nodes.resize(size_t(node_counts[i]));
-        std::memcpy(nodes.data(), raw.data(), raw.size());
+        get_section_into(in, uint32_t(2 + i), kTagNodes, raw_bytes, raw_bytes, scene.layers[i].nodes);
     }
     get_section(in, uint32_t(2 + scene.layers.size()), kTagEnd, 0, 0);
     in.expect_end();

@@ -2,8 +2,7 @@
 #include "polyvox/interchange/scene_io.h"
 
 #include <algorithm>
-
-#include "polyvox/voxel_state/validator.h"
+#include <span>
 
 namespace pv::interchange {
 
@@ -76,9 +75,10 @@ VoxelStateSnapshot scene_snapshot(const SceneData& scene, uint32_t capacity, uin
     return s;
 }
 
-void open_scene_into(Engine& engine, const SceneData& scene) {
-    const std::string wrong = detail::check_scene(scene);
-    if (!wrong.empty()) throw SceneFileError("cannot open the scene: " + wrong);
+namespace {
+
+// open_scene_into after check_scene: sizes, growth, the upload, the layer table.
+void open_checked_scene(Engine& engine, const SceneData& scene) {
     VoxelState& state = engine.state();
     if (scene.layers.size() > state.max_svos())
         throw SceneFileError("cannot open the scene: it has " + std::to_string(scene.layers.size()) +
@@ -91,12 +91,6 @@ void open_scene_into(Engine& engine, const SceneData& scene) {
         capacity = std::min<uint64_t>(std::max<uint64_t>(wanted, capacity * 2), PV_NONE - 1);
     if (capacity < total)
         throw SceneFileError("cannot open the scene: it needs " + std::to_string(total) + " nodes");
-    const VoxelStateSnapshot snapshot =
-        scene_snapshot(scene, uint32_t(capacity), state.heap_sets(), state.max_svos());
-    const ValidationReport report = validate(snapshot);
-    if (!report.ok())
-        throw SceneFileError("cannot open the scene: the rebuilt Voxel State is invalid:\n" +
-                             report.to_string());
     if (capacity > state.capacity()) {
         try {
             state.grow(uint32_t(capacity));
@@ -106,7 +100,13 @@ void open_scene_into(Engine& engine, const SceneData& scene) {
                                  ": " + e.what());
         }
     }
-    state.restore(snapshot);
+    // No host copy of the new state and no validate() of it: check_compacted already proved each
+    // tree sound (every node in range, reached once, from a lower index, known meta), packing them
+    // one after another keeps them disjoint, and the free lists are the device's own heap
+    // initialisation over the rest. Tests compare the result with scene_snapshot byte for byte.
+    std::vector<std::span<const pv_node>> trees;
+    for (const SceneLayer& l : scene.layers) trees.emplace_back(l.nodes);
+    state.restore_packed(trees);
     std::vector<Layer> layers;
     for (size_t i = 0; i < scene.layers.size(); ++i) {
         Layer l = scene.layers[i].layer;
@@ -117,14 +117,22 @@ void open_scene_into(Engine& engine, const SceneData& scene) {
     engine.replace_layers(std::move(layers), scene.selected, scene.brush);
 }
 
+}  // namespace
+
+void open_scene_into(Engine& engine, const SceneData& scene) {
+    const std::string wrong = detail::check_scene(scene);
+    if (!wrong.empty()) throw SceneFileError("cannot open the scene: " + wrong);
+    open_checked_scene(engine, scene);
+}
+
 void save_engine_scene(Engine& engine, const std::string& path, std::vector<glm::vec4> palette) {
     save_scene(path, capture_scene(engine, std::move(palette)));
 }
 
 SceneData open_scene_file(Engine& engine, const std::string& path) {
-    SceneData scene = load_scene(path);
+    SceneData scene = load_scene(path);  // decode_scene ends with check_scene: not run twice
     try {
-        open_scene_into(engine, scene);
+        open_checked_scene(engine, scene);
     } catch (const SceneFileError& e) {
         throw SceneFileError(path + ": " + e.what());
     }

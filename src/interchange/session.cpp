@@ -75,6 +75,7 @@ WeightResponse weight_response(const ui::Brush& b) {
 
 PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
     : runtime_(std::make_unique<cl::Runtime>(cl::Runtime::create(desc.cl_device))),
+      prebuilder_(desc.prebuild_tools ? std::make_unique<ToolPrebuilder>(*runtime_) : nullptr),
       engine_(make_engine(*runtime_, desc.script)),
       loop_(*engine_),
       renderer_(engine_->state()),

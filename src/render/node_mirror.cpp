@@ -50,15 +50,16 @@ const char* to_string(DataPath path) {
                                            : "copy of changed node ranges";
 }
 
-NodeMirror::NodeMirror() {
+NodeMirror::NodeMirror(uint32_t max_chunk_nodes) {
     gl::require_gl45_core();
-    GLint64 max_block = 0;
-    GLint align = 1;
-    PV_CHECK_GL(glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block));
-    PV_CHECK_GL(glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &align));
+    GLint max_texels = 0, align = 1;
+    PV_CHECK_GL(glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels));
+    PV_CHECK_GL(glGetIntegerv(GL_TEXTURE_BUFFER_OFFSET_ALIGNMENT, &align));
     // Each range starts at a multiple of the offset alignment: chunk_nodes * 48 must be one.
-    uint64_t nodes = uint64_t(max_block) / sizeof(pv_node);
+    uint64_t nodes = uint64_t(max_texels) / (sizeof(pv_node) / 16);
+    if (max_chunk_nodes != 0) nodes = std::min<uint64_t>(nodes, max_chunk_nodes);
     nodes -= nodes % uint64_t(std::max(align, 1));
+    if (nodes == 0) throw gl::GlError("GL_MAX_TEXTURE_BUFFER_SIZE is too small for the Data Buffer's nodes");
     max_chunk_nodes_ = uint32_t(std::min<uint64_t>(nodes, 1u << 30));
 }
 
@@ -75,9 +76,10 @@ void NodeMirror::reallocate(uint32_t capacity) {
     if (capacity > limit)
         throw gl::GlError("the Data Buffer's " + std::to_string(capacity) + " nodes exceed the " +
                           std::to_string(limit) + " nodes that " + std::to_string(PV_DATA_MAX_CHUNKS) +
-                          " shader storage blocks of GL_MAX_SHADER_STORAGE_BLOCK_SIZE can hold");
+                          " buffer textures of GL_MAX_TEXTURE_BUFFER_SIZE texels can hold");
     chunks_ = int((uint64_t(capacity) + max_chunk_nodes_ - 1) / max_chunk_nodes_);
     chunk_nodes_ = chunks_ == 1 ? capacity : max_chunk_nodes_;
+    node_textures_.clear();
     nodes_.reset();
     GLuint name = 0;
     PV_CHECK_GL(glCreateBuffers(1, &name));
@@ -87,6 +89,16 @@ void NodeMirror::reallocate(uint32_t capacity) {
     PV_CHECK_GL(glNamedBufferStorage(name, GLsizeiptr(uint64_t(capacity) * sizeof(pv_node)), nullptr,
                                      GL_DYNAMIC_STORAGE_BIT));
     capacity_ = capacity;
+    // The trace reads the buffer through RGBA32UI buffer textures, one per range (nodes.glsl).
+    for (int k = 0; k < chunks_; ++k) {
+        const uint64_t first = uint64_t(k) * chunk_nodes_;
+        const uint64_t count = std::min<uint64_t>(chunk_nodes_, capacity_ - first);
+        GLuint texture = 0;
+        PV_CHECK_GL(glCreateTextures(GL_TEXTURE_BUFFER, 1, &texture));
+        node_textures_.emplace_back(texture);
+        PV_CHECK_GL(glTextureBufferRange(texture, GL_RGBA32UI, name, GLintptr(first * sizeof(pv_node)),
+                                         GLsizeiptr(count * sizeof(pv_node))));
+    }
 }
 
 void NodeMirror::copy(VoxelState& state, const std::vector<NodeRange>& ranges) {
@@ -135,8 +147,11 @@ UploadStats NodeMirror::sync(VoxelState& state) {
     }
     std::vector<NodeRange> ranges = merge_close(state.take_changed_ranges());
     if (!nodes_ || state.capacity() != capacity_) {
+        // A new GL buffer needs every node a tree can reach, and the Voxel State reports all of
+        // them as changed since it was made, grown or restored; nodes still as heap_init left
+        // them are free, no tree reaches them, and copying them (192 MiB by default) was most of
+        // the first frame's time.
         reallocate(state.capacity());
-        ranges = {{0, capacity_}};
         stats.reallocated = true;
     }
     for (const NodeRange& r : ranges) {
@@ -163,13 +178,8 @@ UploadStats NodeMirror::sync(VoxelState& state) {
 }
 
 void NodeMirror::bind() const {
-    for (int k = 0; k < chunks_; ++k) {
-        const uint64_t first = uint64_t(k) * chunk_nodes_;
-        const uint64_t count = std::min<uint64_t>(chunk_nodes_, capacity_ - first);
-        PV_CHECK_GL(glBindBufferRange(GL_SHADER_STORAGE_BUFFER, GLuint(PV_BINDING_NODES_0 + k), nodes_.get(),
-                                      GLintptr(first * sizeof(pv_node)),
-                                      GLsizeiptr(count * sizeof(pv_node))));
-    }
+    for (int k = 0; k < chunks_; ++k)
+        PV_CHECK_GL(glBindTextureUnit(GLuint(PV_BINDING_NODES_0 + k), node_textures_[size_t(k)].get()));
     PV_CHECK_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PV_BINDING_HEADS, heads_.get()));
 }
 

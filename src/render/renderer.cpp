@@ -2,12 +2,14 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "polyvox/gl/gl_check.h"
+#include "polyvox/gl/offscreen_target.h"
 #include "polyvox/gl/shader_program.h"
 #include "polyvox/render/trace_constants.h"
 
@@ -74,9 +76,14 @@ void set_vec3(GLuint program, const char* name, const glm::vec3& v) {
 
 }  // namespace
 
-Renderer::Renderer(VoxelState& state)
-    : state_(state), mirror_(), data_path_(choose_data_path(state.runtime().device(), false)) {
+Renderer::Renderer(VoxelState& state, const RendererOptions& options)
+    : state_(state),
+      mirror_(options.max_chunk_nodes),
+      data_path_(choose_data_path(state.runtime().device(), false)),
+      resolution_(options.resolution) {
     build_trace_program(1);
+    upscale_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("upscale.vert")},
+                                  {GL_FRAGMENT_SHADER, gl::load_shader("upscale.frag")}});
     overlay_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("overlay.vert")},
                                   {GL_FRAGMENT_SHADER, gl::load_shader("overlay.frag")}});
     grid_ = gl::build_program({{GL_VERTEX_SHADER, gl::load_shader("grid.vert")},
@@ -136,7 +143,14 @@ UploadStats Renderer::upload() {
     return stats;
 }
 
-void Renderer::end_frame() { mirror_.fence(); }
+void Renderer::end_frame() {
+    mirror_.fence();
+    for (const TimedFrame& t : timer_.end_frame(frame_scale_)) {
+        last_gpu_ms_ = t.gpu_ms;
+        resolution_.update(t.gpu_ms, t.scale);
+    }
+    frame_open_ = false;
+}
 
 void Renderer::reset_counters() {
     const uint32_t zero[PV_COUNTER_COUNT] = {};
@@ -153,15 +167,61 @@ TraceCounters Renderer::counters() const {
 
 void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     if (mirror_.capacity() == 0) upload();  // a first frame without an explicit upload
-    PV_CHECK_GL(glViewport(view.x, view.y, view.width, view.height));
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(view.x, view.y, view.width, view.height);
-    if (clear) {
-        const glm::vec4& bg = frame.background;
-        glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+    if (!frame_open_) {
+        frame_scale_ = resolution_.scale();
+        frame_open_ = true;
+    }
+    timer_.begin();
+    // The caller's target: the traced image comes back to it, and so does the caller.
+    GLint draw_fbo = 0, read_fbo = 0;
+    PV_CHECK_GL(glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fbo));
+    PV_CHECK_GL(glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fbo));
+    auto bind_callers = [&] {
+        PV_CHECK_GL(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw_fbo)));
+        PV_CHECK_GL(glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_fbo)));
+        PV_CHECK_GL(glViewport(view.x, view.y, view.width, view.height));
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(view.x, view.y, view.width, view.height);
+    };
+    auto clear_to = [](const glm::vec4& c) {
+        glClearColor(c.r * c.a, c.g * c.a, c.b * c.a, c.a);
         glClearDepth(1.0);
         glDepthMask(GL_TRUE);
         PV_CHECK_GL(glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT));
+    };
+
+    // The trace's own viewport: the eye's, or `scale` times it (per axis) in the smaller target.
+    const int traced_w = std::max(1, int(std::lround(float(view.width) * frame_scale_)));
+    const int traced_h = std::max(1, int(std::lround(float(view.height) * frame_scale_)));
+    const bool scaled = frame_scale_ < 1.0f && (traced_w < view.width || traced_h < view.height);
+    View traced = view;
+    if (scaled) {
+        if (!traced_ || traced_->width() < view.width || traced_->height() < view.height) {
+            const int w = std::max(view.width, traced_ ? traced_->width() : 0);
+            const int h = std::max(view.height, traced_ ? traced_->height() : 0);
+            traced_.reset();
+            traced_ = std::make_unique<gl::OffscreenTarget>(w, h);
+            PV_CHECK_GL(glTextureParameteri(traced_->colour_texture(), GL_TEXTURE_MIN_FILTER, GL_LINEAR));
+            PV_CHECK_GL(glTextureParameteri(traced_->colour_texture(), GL_TEXTURE_MAG_FILTER, GL_LINEAR));
+            for (GLuint t : {traced_->colour_texture(), traced_->depth_texture()}) {
+                PV_CHECK_GL(glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE));
+                PV_CHECK_GL(glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE));
+            }
+            PV_CHECK_GL(glTextureParameteri(traced_->depth_texture(), GL_TEXTURE_MIN_FILTER, GL_NEAREST));
+            PV_CHECK_GL(glTextureParameteri(traced_->depth_texture(), GL_TEXTURE_MAG_FILTER, GL_NEAREST));
+        }
+        traced.x = 0;
+        traced.y = 0;
+        traced.width = traced_w;
+        traced.height = traced_h;
+        PV_CHECK_GL(glBindFramebuffer(GL_FRAMEBUFFER, traced_->framebuffer()));
+        PV_CHECK_GL(glViewport(0, 0, traced_w, traced_h));
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, traced_w, traced_h);
+        clear_to(glm::vec4(0.0f));  // transparent: the upscale composites it over the eye
+    } else {
+        bind_callers();
+        if (clear) clear_to(frame.background);
     }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -170,47 +230,30 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // everything is premultiplied
 
-    // The SVOs: one draw per proxy, farthest first.
     std::vector<SvoDraw> draws;
-    draws.reserve(frame.svos.size());
-    for (const SvoInstance& s : frame.svos) draws.push_back(make_svo_draw(s, state_.depth(s.svo), view));
-    const std::vector<size_t> order = draw_order(draws);
-    std::vector<std::pair<GLint, GLsizei>> ranges(draws.size());
-    proxy_.clear();
-    for (size_t i : order) {
-        const GLint first = GLint(proxy_.size());
-        append_proxy(draws[i], proxy_);
-        ranges[i] = {first, GLsizei(GLint(proxy_.size()) - first)};
-    }
-    if (!proxy_.empty()) {
-        const size_t bytes = proxy_.size() * sizeof(ProxyVertex);
-        if (bytes > proxy_capacity_) {
-            proxy_capacity_ = std::max(bytes, size_t(4096));
-            PV_CHECK_GL(
-                glNamedBufferData(proxy_vbo_.get(), GLsizeiptr(proxy_capacity_), nullptr, GL_STREAM_DRAW));
+    const glm::vec4 ndc = draw_svos(traced, frame, draws);
+    if (scaled) {
+        bind_callers();
+        if (clear) clear_to(frame.background);
+        if (ndc.x < ndc.z && ndc.y < ndc.w) {
+            // Only where the proxies were drawn, and the filter's reach (a traced pixel) beyond.
+            const int margin = int(std::ceil(1.0f / frame_scale_)) + 1;
+            const int x0 = std::max(
+                view.x, view.x + int(std::floor((ndc.x * 0.5f + 0.5f) * float(view.width))) - margin);
+            const int y0 = std::max(
+                view.y, view.y + int(std::floor((ndc.y * 0.5f + 0.5f) * float(view.height))) - margin);
+            const int x1 =
+                std::min(view.x + view.width,
+                         view.x + int(std::ceil((ndc.z * 0.5f + 0.5f) * float(view.width))) + margin);
+            const int y1 =
+                std::min(view.y + view.height,
+                         view.y + int(std::ceil((ndc.w * 0.5f + 0.5f) * float(view.height))) + margin);
+            if (x0 < x1 && y0 < y1) {
+                glScissor(x0, y0, x1 - x0, y1 - y0);
+                upscale(view, traced_w, traced_h);
+                glScissor(view.x, view.y, view.width, view.height);
+            }
         }
-        PV_CHECK_GL(glNamedBufferSubData(proxy_vbo_.get(), 0, GLsizeiptr(bytes), proxy_.data()));
-        mirror_.bind();
-        PV_CHECK_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PV_BINDING_COUNTERS, counters_.get()));
-        const GLuint p = trace_.get();
-        glUseProgram(p);
-        glProgramUniform1ui(p, gl::uniform_location(p, "u_chunk_nodes"), mirror_.chunk_nodes());
-        glProgramUniform1i(p, gl::uniform_location(p, "u_output"), frame.output);
-        glProgramUniform1i(p, gl::uniform_location(p, "u_count"), counting_ ? 1 : 0);
-        glBindVertexArray(proxy_vao_.get());
-        for (size_t i : order) {
-            if (ranges[i].second == 0) continue;
-            const SvoDraw& d = draws[i];
-            set_mat4(p, "u_clip_from_svo", d.clip_from_svo);
-            set_vec3(p, "u_eye_svo", d.eye_svo);
-            glProgramUniform4fv(p, gl::uniform_location(p, "u_near_svo"), 1, glm::value_ptr(d.near_svo));
-            glProgramUniform1ui(p, gl::uniform_location(p, "u_depth"), d.depth);
-            glProgramUniform1f(p, gl::uniform_location(p, "u_pixel_angle"), d.pixel_angle);
-            set_vec3(p, "u_light_svo", d.light_svo);
-            set_vec3(p, "u_up_svo", d.up_svo);
-            glDrawArrays(GL_TRIANGLES, ranges[i].first, ranges[i].second);
-        }
-        gl::check_gl("Renderer::draw: SVO trace draws", __FILE__, __LINE__);
     }
 
     // Overlays test depth against the painting but do not write it: they are see-through.
@@ -224,6 +267,79 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
     gl::check_gl("Renderer::draw: overlays", __FILE__, __LINE__);
+    timer_.end();
+}
+
+glm::vec4 Renderer::draw_svos(const View& view, const FrameDesc& frame, std::vector<SvoDraw>& draws) {
+    // One draw per proxy, farthest first.
+    draws.reserve(frame.svos.size());
+    for (const SvoInstance& s : frame.svos) draws.push_back(make_svo_draw(s, state_.depth(s.svo), view));
+    const std::vector<size_t> order = draw_order(draws);
+    std::vector<std::pair<GLint, GLsizei>> ranges(draws.size());
+    proxy_.clear();
+    for (size_t i : order) {
+        const GLint first = GLint(proxy_.size());
+        append_proxy(draws[i], proxy_);
+        ranges[i] = {first, GLsizei(GLint(proxy_.size()) - first)};
+    }
+    // Where the proxies fall on screen (normalised device coordinates): the upscale needs no more.
+    // They lie beyond the cap plane, in front of the eye, so w > 0.
+    glm::vec4 ndc(1.0f, 1.0f, -1.0f, -1.0f);
+    for (size_t i : order)
+        for (GLsizei k = 0; k < ranges[i].second; ++k) {
+            const glm::vec4 c =
+                draws[i].clip_from_svo * glm::vec4(proxy_[size_t(ranges[i].first + k)].svo_position, 1.0f);
+            const glm::vec2 p =
+                glm::clamp(glm::vec2(c) / std::max(c.w, 1e-30f), glm::vec2(-1.0f), glm::vec2(1.0f));
+            ndc = glm::vec4(glm::min(glm::vec2(ndc), p), glm::max(glm::vec2(ndc.z, ndc.w), p));
+        }
+    if (proxy_.empty()) return ndc;
+    const size_t bytes = proxy_.size() * sizeof(ProxyVertex);
+    if (bytes > proxy_capacity_) {
+        proxy_capacity_ = std::max(bytes, size_t(4096));
+        PV_CHECK_GL(
+            glNamedBufferData(proxy_vbo_.get(), GLsizeiptr(proxy_capacity_), nullptr, GL_STREAM_DRAW));
+    }
+    PV_CHECK_GL(glNamedBufferSubData(proxy_vbo_.get(), 0, GLsizeiptr(bytes), proxy_.data()));
+    mirror_.bind();
+    PV_CHECK_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, PV_BINDING_COUNTERS, counters_.get()));
+    const GLuint p = trace_.get();
+    glUseProgram(p);
+    glProgramUniform1ui(p, gl::uniform_location(p, "u_chunk_nodes"), mirror_.chunk_nodes());
+    glProgramUniform1i(p, gl::uniform_location(p, "u_output"), frame.output);
+    glProgramUniform1i(p, gl::uniform_location(p, "u_count"), counting_ ? 1 : 0);
+    glBindVertexArray(proxy_vao_.get());
+    for (size_t i : order) {
+        if (ranges[i].second == 0) continue;
+        const SvoDraw& d = draws[i];
+        set_mat4(p, "u_clip_from_svo", d.clip_from_svo);
+        set_vec3(p, "u_eye_svo", d.eye_svo);
+        glProgramUniform4fv(p, gl::uniform_location(p, "u_near_svo"), 1, glm::value_ptr(d.near_svo));
+        glProgramUniform1ui(p, gl::uniform_location(p, "u_depth"), d.depth);
+        glProgramUniform1f(p, gl::uniform_location(p, "u_pixel_angle"), d.pixel_angle);
+        set_vec3(p, "u_light_svo", d.light_svo);
+        set_vec3(p, "u_up_svo", d.up_svo);
+        glDrawArrays(GL_TRIANGLES, ranges[i].first, ranges[i].second);
+    }
+    gl::check_gl("Renderer::draw: SVO trace draws", __FILE__, __LINE__);
+    return ndc;
+}
+
+void Renderer::upscale(const View& view, int traced_width, int traced_height) {
+    const GLuint p = upscale_.get();
+    glUseProgram(p);
+    glProgramUniform4f(p, gl::uniform_location(p, "u_dest"), float(view.x), float(view.y), float(view.width),
+                       float(view.height));
+    glProgramUniform2f(p, gl::uniform_location(p, "u_source"), float(traced_width), float(traced_height));
+    glProgramUniform2f(p, gl::uniform_location(p, "u_texture"), float(traced_->width()),
+                       float(traced_->height()));
+    glBindTextureUnit(0, traced_->colour_texture());
+    glBindTextureUnit(1, traced_->depth_texture());
+    glBindVertexArray(empty_vao_.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTextureUnit(0, 0);
+    glBindTextureUnit(1, 0);
+    gl::check_gl("Renderer::draw: upscale of the traced image", __FILE__, __LINE__);
 }
 
 void Renderer::draw_grid(const View& view, const glm::mat4& clip_from_world) {

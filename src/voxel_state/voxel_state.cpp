@@ -47,17 +47,20 @@ VoxelState::VoxelState(cl::Runtime& runtime, const VoxelStateDesc& desc)
     dirty_pages_ = runtime.buffer(dirty_page_count(capacity_), "dirty pages");
     runtime.zero(dirty_pages_.get(), 0, dirty_page_count(capacity_));
 
+    head_mirror_.assign(max_svos_, PV_NONE);
+    depths_.assign(max_svos_, PV_DEFAULT_DEPTH);
+    runtime.write(heads_.get(), 0, sizeof(uint32_t) * max_svos_, head_mirror_.data());
+
+    // No clFinish: the threading of the free lists (0.4 s for the default 2^22 nodes on PoCL, most
+    // of it first touches of the buffer) runs on the device while the host goes on building the
+    // other programs; the first read of the state waits for it, and reports any fault.
     const uint32_t first = 0;
     cl::set_args(init_nodes_.get(), data_, first, capacity_, heap_sets_);
     runtime.run(init_nodes_.get(), capacity_, "heap_init_nodes");
     cl::set_args(init_sets_.get(), heap_, first, capacity_, heap_sets_);
     runtime.run(init_sets_.get(), heap_sets_, "heap_init_sets");
-
-    head_mirror_.assign(max_svos_, PV_NONE);
-    depths_.assign(max_svos_, PV_DEFAULT_DEPTH);
-    runtime.write(heads_.get(), 0, sizeof(uint32_t) * max_svos_, head_mirror_.data());
-    runtime.finish();
-    mark_all_changed();
+    // Nothing to report: every node is free, and readers of the changed ranges (the renderer's
+    // copy) only need the nodes a tree reaches, each of which is reported when it is written.
 }
 
 void VoxelState::check_slot(SvoId svo, const char* what) const {
@@ -205,7 +208,9 @@ void VoxelState::restore_packed(std::span<const std::span<const pv_node>> trees)
     runtime_.run(init_sets_.get(), heap_sets_, "heap_init_sets (restore)");
     runtime_.write(heads_.get(), 0, sizeof(uint32_t) * heads.size(), heads.data());
     head_mirror_ = std::move(heads);
-    mark_all_changed();
+    // Only the trees' nodes: no tree reaches a free node, so readers of the changed ranges (the
+    // renderer's copy) never need them.
+    mark_changed({0, base});
     ++layout_epoch_;
 }
 

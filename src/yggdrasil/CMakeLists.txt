@@ -1,7 +1,10 @@
 # The Tool Executer (design 4.2.4): the template in kernels/tool_executer.cl plus kernels/tools/*.cl.
 # The Memory Manager (design 4.2.6) lives beside it: the executer balances before large strokes.
-add_library(polyvox_tool_executer STATIC tool_executer.cpp memory_manager.cpp memory_report.cpp)
-target_link_libraries(polyvox_tool_executer PUBLIC polyvox_voxel_state polyvox_stroke PRIVATE polyvox_warnings)
+add_library(polyvox_tool_executer STATIC tool_executer.cpp tool_program.cpp memory_manager.cpp memory_report.cpp)
+# The ToolPrebuilder (tool_program.h) builds the tools on a thread of its own.
+find_package(Threads REQUIRED)
+target_link_libraries(polyvox_tool_executer PUBLIC polyvox_voxel_state polyvox_stroke Threads::Threads
+                      PRIVATE polyvox_warnings)
 # pv::prepare_stroke and pv::make_stroke (tool_executer.h): shared by the Tool Executer and the CPU
 # reference. Host evaluation of the shared geometry headers must round once per operation, as the
 # kernels do (shared_c.h), so floating-point contraction is off wherever they are evaluated.

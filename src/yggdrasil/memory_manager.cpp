@@ -10,6 +10,7 @@ MemoryManager::MemoryManager(VoxelState& state) : state_(state) {
     cl_program program = rt.program_from_file("memory_manager.cl");
     balance_ = rt.kernel(program, "mm_balance");
     reduce_ = rt.kernel(program, "mm_reduce");
+    shortest_ = rt.kernel(program, "mm_shortest");
     expand_ = rt.kernel(program, "mm_expand");
     cull_ = rt.kernel(program, "mm_cull");
     cull_aggregate_ = rt.kernel(program, "mm_cull_aggregate");
@@ -58,6 +59,13 @@ HeapBalance MemoryManager::measure() {
         b.total += p.total;
     }
     return b;
+}
+
+void MemoryManager::queue_shortest_set(cl_mem counters, uint32_t index) {
+    const uint32_t sets = state_.heap_sets();
+    cl::set_args(shortest_.get(), state_.heap_buffer(), sets, counters, index);
+    // One set per work item up to a few work groups; beyond, each strides over several.
+    state_.runtime().run(shortest_.get(), std::min<uint32_t>(sets, 1024), "mm_shortest");
 }
 
 MemoryReport MemoryManager::report() {

@@ -18,9 +18,20 @@ polyvox_add_bench(bench_renderer bench_renderer.cpp)
 target_link_libraries(bench_renderer PRIVATE polyvox_app_scenes)
 polyvox_add_bench(bench_interchange bench_interchange.cpp)
 target_link_libraries(bench_interchange PRIVATE polyvox_interchange polyvox_renderer)
+# Start-up: the app's first frame (it runs the polyvox binary) and the first stroke of each tool.
+polyvox_add_bench(bench_startup bench_startup.cpp)
+target_compile_definitions(bench_startup PRIVATE POLYVOX_BINARY="$<TARGET_FILE:polyvox>")
+add_dependencies(bench_startup polyvox)
+
 # Undo and redo of a stroke in a 2^22-node state: the exact device path beside the rebuild.
 polyvox_add_bench(bench_history bench_history.cpp)
 target_link_libraries(bench_history PRIVATE polyvox_interchange)
+
+# A 60-second painting session (timeline written by painting_timeline.cpp) through PaintingSession:
+# frame-time percentiles and the worst frame, split into engine, upload and render.
+polyvox_add_bench(bench_painting_session bench_painting_session.cpp painting_timeline.cpp)
+target_link_libraries(bench_painting_session PRIVATE polyvox_session)
+target_compile_definitions(bench_painting_session PRIVATE POLYVOX_BENCH_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 # Scene files and export: save/open time and size per million nodes, export of the demo painting.
 polyvox_add_bench(bench_scene_file bench_scene_file.cpp)

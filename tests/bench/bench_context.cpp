@@ -6,14 +6,18 @@
 
 namespace pv::bench {
 
-cl::Runtime& runtime() {
+void name_device(const cl::Runtime& rt) {
     static bool named = false;
-    cl::Runtime& rt = test::runtime();
     if (!named) {
         benchmark::AddCustomContext("cl_platform", rt.device().platform_name);
         benchmark::AddCustomContext("cl_device", rt.device().device_name);
         named = true;
     }
+}
+
+cl::Runtime& runtime() {
+    cl::Runtime& rt = test::runtime();
+    name_device(rt);
     return rt;
 }
 

@@ -1,15 +1,18 @@
 // The Interchange's frame while painting, headless on PoCL + llvmpipe: input -> controls ->
 // commands -> kernels (engine), upload of the changed ranges, render of both eyes at 540 x 300.
 // Counters give each stage's mean milliseconds; edit-to-visible latency is 0 frames by design
-// (render_interchange_tests checks it).
+// (render_interchange_tests checks it). And the demo painting (assets/strokes/demo.json) replayed
+// through the Engine: milliseconds per segment, its large brushes included.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <sstream>
 
 #include "bench_context.h"
 #include "polyvox/gl/headless_gl.h"
 #include "polyvox/gl/offscreen_target.h"
 #include "polyvox/interchange/main_loop.h"
+#include "polyvox/interchange/replay.h"
 #include "polyvox/render/renderer.h"
 
 namespace pv {
@@ -80,6 +83,23 @@ BENCHMARK(BM_PaintingFrame)
     ->Iterations(120)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+void BM_DemoReplay(benchmark::State& st) {
+    const interchange::ReplayScript script =
+        interchange::load_replay(std::string(POLYVOX_SOURCE_DIR) + "/assets/strokes/demo.json");
+    interchange::ReplaySummary summary;
+    for (auto _ : st) {
+        st.PauseTiming();
+        interchange::Engine engine(bench::runtime());
+        std::ostringstream log;
+        st.ResumeTiming();
+        summary = interchange::replay(engine, script, log, false);
+        if (summary.failed > 0) st.SkipWithError(("the demo replay failed: " + log.str()).c_str());
+    }
+    st.counters["segments"] = double(summary.segments);
+    st.counters["ms_per_segment"] = summary.ms_per_segment();
+}
+BENCHMARK(BM_DemoReplay)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace pv

@@ -1,11 +1,14 @@
 // Renderer figures on the GL device (llvmpipe here): ms per stereo frame and rays per second for
-// the reference painted scene at Vive resolution (2 x 1080 x 1200) and at 2 x 540 x 300, nodes
-// visited per ray, and the cost of uploading a stroke's changed ranges to the GL copy.
+// the reference painted scene (the demo) at Vive resolution (2 x 1080 x 1200) and at 2 x 540 x
+// 300, nodes visited per ray, the process's CPU time per frame (llvmpipe's threads: steadier than
+// wall time on a shared machine), a 1280 x 800 desktop view with adaptive resolution and the
+// scale it settles at, and the cost of uploading a stroke's changed ranges to the GL copy.
 #include <benchmark/benchmark.h>
 
 #include <glad/gl.h>
 
 #include <cstring>
+#include <ctime>
 #include <memory>
 
 #include "bench_context.h"
@@ -37,6 +40,12 @@ World& world() {
     return w;
 }
 
+double process_cpu_s() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 std::vector<render::View> eyes(const render::Scene& s, int w, int h) {
     std::vector<render::View> views;
     for (int e = 0; e < 2; ++e) {
@@ -48,9 +57,13 @@ std::vector<render::View> eyes(const render::Scene& s, int w, int h) {
     return views;
 }
 
+// At full scale unless a third argument pins the trace's scale (percent).
 void BM_StereoFrame(benchmark::State& st) {
     World& wd = world();
     const int w = int(st.range(0)), h = int(st.range(1));
+    render::ResolutionPolicy pinned;
+    pinned.pinned = st.range(2) > 0 ? float(st.range(2)) / 100.0f : 1.0f;
+    wd.renderer.set_resolution_policy(pinned);
     gl::OffscreenTarget target(2 * w, h);
     target.bind();
     render::FrameDesc frame;
@@ -69,7 +82,10 @@ void BM_StereoFrame(benchmark::State& st) {
     draw_frame();
     const render::TraceCounters c = wd.renderer.counters();
     wd.renderer.set_counting(false);
+    const double cpu0 = process_cpu_s();
     for (auto _ : st) draw_frame();
+    st.counters["process_cpu_ms"] =
+        benchmark::Counter(1e3 * (process_cpu_s() - cpu0), benchmark::Counter::kAvgIterations);
     st.counters["rays_per_s"] =
         benchmark::Counter(double(c.rays), benchmark::Counter::kIsIterationInvariantRate);
     st.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
@@ -78,11 +94,49 @@ void BM_StereoFrame(benchmark::State& st) {
     st.counters["nodes_per_hit_ray"] = c.visits_per_hit_ray();
 }
 BENCHMARK(BM_StereoFrame)
-    ->ArgNames({"w", "h"})
-    ->Args({540, 300})
-    ->Args({1080, 1200})
+    ->ArgNames({"w", "h", "scale_pct"})
+    ->Args({540, 300, 100})
+    ->Args({540, 300, 50})
+    ->Args({1080, 1200, 100})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The desktop window's case: one 1280 x 800 view of the demo with adaptive resolution on a 60 Hz
+// budget (the usual display), as the desktop mode runs it. It first runs until the scale has not
+// changed for 45 frames (at most 300 frames), then times frames; `scale` is where it settled,
+// `gpu_ms` the renderer's last measured GPU time per frame.
+void BM_DesktopAdaptive(benchmark::State& st) {
+    World& wd = world();
+    const int w = 1280, h = 800;
+    gl::OffscreenTarget target(w, h);
+    target.bind();
+    render::FrameDesc frame;
+    frame.svos = wd.scene.svos;
+    const render::View view = render::look_at(wd.scene.eye, wd.scene.target, wd.scene.fovy, w, h);
+    wd.renderer.set_resolution_policy(render::parse_resolution_scale("auto", render::frame_budget_ms(60)));
+    auto draw_frame = [&] {
+        wd.renderer.upload();
+        wd.renderer.draw(view, frame);
+        wd.renderer.end_frame();
+        glFinish();
+    };
+    int steady = 0, warm = 0;
+    for (; warm < 300 && steady < 45; ++warm) {
+        const float before = wd.renderer.resolution_scale();
+        draw_frame();
+        steady = wd.renderer.resolution_scale() == before ? steady + 1 : 0;
+    }
+    const double cpu0 = process_cpu_s();
+    for (auto _ : st) draw_frame();
+    st.counters["process_cpu_ms"] =
+        benchmark::Counter(1e3 * (process_cpu_s() - cpu0), benchmark::Counter::kAvgIterations);
+    st.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+    st.counters["scale"] = double(wd.renderer.resolution_scale());
+    st.counters["gpu_ms"] = wd.renderer.last_gpu_ms();
+    st.counters["warm_frames"] = double(warm);
+    wd.renderer.set_resolution_policy({});
+}
+BENCHMARK(BM_DesktopAdaptive)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 // One paint stroke, then the upload of what the Voxel State reports as changed (the pages of 256
 // nodes the stroke's journal touched, VoxelState::take_changed_ranges).

@@ -49,6 +49,7 @@ void BM_Stroke(benchmark::State& st, const char* tool) {
     Scene scene;
     const bool needs_material = std::string(tool) != "add";
     if (needs_material) scene.fill_slab();
+    scene.executer.load(tool);  // its build is not a stroke's time
     int64_t n = 0;
     for (auto _ : st) {
         scene.executer.apply(scene.svo, tool, stroke_at(n++, radius, length));

@@ -12,7 +12,8 @@ void BM_HeapInit(benchmark::State& st) {
     cl::Runtime& rt = bench::runtime();
     const auto nodes = static_cast<uint32_t>(st.range(0));
     for (auto _ : st) {
-        VoxelState state(rt, {.capacity_nodes = nodes, .max_svos = 4});  // constructor waits for the device
+        VoxelState state(rt, {.capacity_nodes = nodes, .max_svos = 4});
+        rt.finish();  // the constructor only queues the threading of the free lists
         benchmark::DoNotOptimize(state.data_buffer());
     }
     st.counters["nodes"] = nodes;

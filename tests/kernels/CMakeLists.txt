@@ -4,7 +4,8 @@ polyvox_add_test(NAME heap_init_test LABEL kernels SOURCES heap_init_test.cpp LI
 polyvox_add_test(NAME heap_alloc_test LABEL kernels SOURCES heap_alloc_test.cpp LIBS ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME svo_lifecycle_test LABEL kernels SOURCES svo_lifecycle_test.cpp LIBS ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME validator_device_test LABEL kernels SOURCES validator_device_test.cpp LIBS ${KERNEL_TEST_LIBS})
-polyvox_add_test(NAME program_build_test LABEL kernels SOURCES program_build_test.cpp LIBS ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME program_build_test LABEL kernels SOURCES program_build_test.cpp
+                 LIBS polyvox_tool_executer ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME tool_executer_test LABEL kernels SOURCES tool_executer_test.cpp
                  LIBS polyvox_tool_executer ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME tool_property_test LABEL kernels SOURCES tool_property_test.cpp

@@ -133,8 +133,16 @@ TEST(SceneIo, SaveThenOpenGivesTheSamePaintingAndTheSameBytes) {
     save_engine_scene(engine, path, palette);
 
     Engine fresh(test::runtime(), small_engine(1u << 16));
+    fresh.state().take_changed_ranges();
     const SceneData opened = open_scene_file(fresh, path);
     EXPECT_EQ(opened.palette, palette);
+    // Without a growth, the renderer's copy is told about the trees' nodes only, not the free
+    // nodes after them.
+    ASSERT_EQ(fresh.state().capacity(), 1u << 16);
+    const std::vector<NodeRange> changed = fresh.state().take_changed_ranges();
+    ASSERT_EQ(changed.size(), 1u);
+    EXPECT_EQ(changed[0].first, 0u);
+    EXPECT_EQ(changed[0].count, capture_scene(fresh).total_nodes());
     expect_same(before, painting(fresh));
     PV_EXPECT_VALID(fresh.state());
 
@@ -174,6 +182,18 @@ TEST(SceneIo, OpeningGrowsASmallDataBufferAndReplacesAnExistingPainting) {
     PV_EXPECT_VALID(tiny.state());
     EXPECT_EQ(tiny.state().free_nodes(), tiny.state().capacity() - used)
         << "only the scene's nodes are in use";
+    // The device's packing and heap initialisation give exactly the host's snapshot (the second
+    // layer is shifted past the first, the free lists start after both).
+    const VoxelStateSnapshot expected =
+        scene_snapshot(scene, tiny.state().capacity(), tiny.state().heap_sets(), tiny.state().max_svos());
+    const VoxelStateSnapshot got = tiny.state().snapshot();
+    ASSERT_EQ(expected.nodes.size(), got.nodes.size());
+    EXPECT_EQ(0, std::memcmp(expected.nodes.data(), got.nodes.data(), got.nodes.size() * sizeof(pv_node)))
+        << "the Data Buffer differs from scene_snapshot's";
+    EXPECT_EQ(expected.heads, got.heads);
+    ASSERT_EQ(expected.heap.size(), got.heap.size());
+    EXPECT_EQ(0, std::memcmp(expected.heap.data(), got.heap.data(), got.heap.size() * sizeof(pv_heap_set)))
+        << "the Heap Buffer differs from scene_snapshot's";
 }
 
 TEST(SceneIo, CorruptFilesLeaveTheOpenPaintingUntouched) {

@@ -252,6 +252,41 @@ TEST(ToolExecuter, RunningOutOfNodesRollsTheSegmentBackByteForByte) {
     EXPECT_EQ(after.heads, before.heads);
 }
 
+// Work lists far too short for the segment: it overflows, is rolled back, the lists grow and it
+// runs again, and lands exactly what an executer with ample lists lands (for add, the voxels
+// within the sphere's radius, counted here). smooth, which descends everywhere, overflows the
+// grown lists once more and lands whole too.
+TEST(ToolExecuter, WorkListsTooShortGrowAndTheSegmentStillLandsWhole) {
+    Fixture ample(7);
+    VoxelState state(test::runtime(), {.capacity_nodes = 1u << 18, .heap_sets = 32, .max_svos = 2});
+    ToolExecuter tight(state, {.list_entries = 1});
+    const SvoId svo = state.create_svo(7);
+    const auto voxels = [&] { return leaf_voxels(state.snapshot(), state.root(svo), 7); };
+
+    const pv_stroke dab = make_stroke(60.3f, 58.6f, 61.2f, 60.3f, 58.6f, 61.2f, 30.0f);
+    const StrokeStats grown = tight.apply(svo, "add", dab);
+    ASSERT_EQ(grown.status, SegmentStatus::kApplied);
+    EXPECT_GT(grown.attempts, 1u);
+    PV_EXPECT_VALID(state);
+    ASSERT_EQ(ample.executer.apply(ample.svo, "add", dab).status, SegmentStatus::kApplied);
+    EXPECT_EQ(voxels().size(), count_sphere(7, 60.3f, 58.6f, 61.2f, 15.0f));
+    EXPECT_EQ(voxels(), ample.voxels());
+
+    // The lists keep their size: a dab like the first runs once.
+    const pv_stroke again = make_stroke(70.1f, 62.4f, 55.7f, 70.1f, 62.4f, 55.7f, 30.0f);
+    EXPECT_EQ(tight.apply(svo, "add", again).attempts, 1u);
+    ample.executer.apply(ample.svo, "add", again);
+
+    pv_stroke smooth = make_stroke(64, 60, 58, 66, 60, 58, 34);
+    smooth.weight = 0.5f;
+    const StrokeStats smoothed = tight.apply(svo, "smooth", smooth);
+    ASSERT_EQ(smoothed.status, SegmentStatus::kApplied);
+    EXPECT_GT(smoothed.attempts, 1u);
+    PV_EXPECT_VALID(state);
+    ASSERT_EQ(ample.executer.apply(ample.svo, "smooth", smooth).status, SegmentStatus::kApplied);
+    EXPECT_EQ(voxels(), ample.voxels());
+}
+
 TEST(ToolExecuter, ListsEveryToolInTheFolder) {
     std::vector<std::string> names;
     for (const ToolInfo& t : list_tools()) names.push_back(t.name);

@@ -15,14 +15,16 @@ polyvox_add_test(NAME render_link_tests LABEL render
 # Scenes are painted with the Tool Executer, so these need PoCL as well as llvmpipe.
 polyvox_add_test(NAME render_renderer_tests LABEL render
   SOURCES render_fixture.cpp render_compare_test.cpp lod_test.cpp upload_test.cpp overlay_test.cpp
+          adaptive_resolution_test.cpp
   LIBS polyvox_app_scenes polyvox_test_support)
 
 polyvox_add_test(NAME render_shader_tests LABEL render
   SOURCES shader_test.cpp
   LIBS polyvox_renderer)
 
+# Plain C++ parts of the renderer: the proxy geometry and the adaptive-resolution controller.
 polyvox_add_test(NAME render_geometry_tests LABEL render
-  SOURCES proxy_geometry_test.cpp
+  SOURCES proxy_geometry_test.cpp resolution_scale_test.cpp
   LIBS polyvox_renderer)
 
 # `polyvox render` end to end: a built-in scene into a PNG; bad input is a clear error.

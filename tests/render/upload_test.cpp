@@ -1,6 +1,7 @@
 // The data path: the GL copy of the Data Buffer receives exactly the ranges the Voxel State
-// reports as changed, everything after creation or a change of capacity, and equals the
-// OpenCL buffer afterwards.
+// reports as changed — nothing but the trees after creation (every other node is free),
+// everything after a growth — and equals the OpenCL buffer on every node a tree reaches.
+#include <algorithm>
 #include <cstring>
 
 #include "render_fixture.h"
@@ -17,10 +18,30 @@ std::vector<pv_node> gl_nodes(GLuint buffer, uint32_t first, uint32_t count) {
 
 bool same(const pv_node& a, const pv_node& b) { return std::memcmp(&a, &b, sizeof(pv_node)) == 0; }
 
-TEST_F(RenderTest, UploadsEverythingFirstThenOnlyChangedRanges) {
+// Every node reachable from a head of the snapshot (what the trace can read).
+std::vector<bool> reachable(const VoxelStateSnapshot& s) {
+    std::vector<bool> seen(s.nodes.size(), false);
+    std::vector<uint32_t> stack;
+    for (uint32_t head : s.heads)
+        if (head != PV_NONE) stack.push_back(head);
+    while (!stack.empty()) {
+        const uint32_t n = stack.back();
+        stack.pop_back();
+        if (seen[n]) continue;
+        seen[n] = true;
+        for (uint32_t c : s.nodes[n].child)
+            if (c != PV_NONE) stack.push_back(c);
+    }
+    return seen;
+}
+
+TEST_F(RenderTest, UploadsOnlyTheTreesFirstThenOnlyChangedRanges) {
+    // A fresh Voxel State is all free nodes: the first copy holds at most the roots, not the
+    // whole buffer (192 MiB by default).
     const UploadStats first = renderer_->upload();
     EXPECT_TRUE(first.reallocated);
-    EXPECT_EQ(first.bytes, uint64_t(state_->capacity()) * sizeof(pv_node));
+    EXPECT_LE(first.bytes, uint64_t(state_->max_svos()) * (1u << PV_DIRTY_PAGE_SHIFT) * sizeof(pv_node));
+    EXPECT_LT(first.bytes, uint64_t(state_->capacity()) * sizeof(pv_node));
 
     const UploadStats idle = renderer_->upload();
     EXPECT_FALSE(idle.reallocated);
@@ -54,17 +75,24 @@ TEST_F(RenderTest, CopyEqualsTheDataBufferAfterStrokes) {
     EXPECT_GT(after.bytes, 0u);
     const VoxelStateSnapshot snap = state_->snapshot();
     const std::vector<pv_node> copy = gl_nodes(renderer_->mirror().buffer(), 0, state_->capacity());
-    size_t differ = 0;
-    for (size_t i = 0; i < copy.size(); ++i) differ += !same(copy[i], snap.nodes[i]);
+    const std::vector<bool> in_a_tree = reachable(snap);
+    size_t differ = 0, compared = 0;
+    for (size_t i = 0; i < copy.size(); ++i)
+        if (in_a_tree[i]) {
+            ++compared;
+            differ += !same(copy[i], snap.nodes[i]);
+        }
+    EXPECT_GT(compared, 1000u);
     EXPECT_EQ(differ, 0u);
 }
 
 TEST_F(RenderTest, NewCapacityReallocatesAndUploadsEverything) {
     NodeMirror mirror;
-    EXPECT_TRUE(mirror.sync(*state_).reallocated);
-    EXPECT_FALSE(mirror.sync(*state_).reallocated);
-    // A Data Buffer of another capacity (as after the Memory Manager grows it).
-    VoxelState bigger(pv::test::runtime(), {.capacity_nodes = 1u << 19, .max_svos = 8});
+    VoxelState bigger(pv::test::runtime(), {.capacity_nodes = 1u << 18, .max_svos = 8});
+    EXPECT_TRUE(mirror.sync(bigger).reallocated);
+    EXPECT_FALSE(mirror.sync(bigger).reallocated);
+    // The Data Buffer grown, as the Memory Manager does.
+    bigger.grow(1u << 19);
     const UploadStats grown = mirror.sync(bigger);
     EXPECT_TRUE(grown.reallocated);
     EXPECT_EQ(grown.bytes, uint64_t(1u << 19) * sizeof(pv_node));
@@ -74,25 +102,37 @@ TEST_F(RenderTest, NewCapacityReallocatesAndUploadsEverything) {
     EXPECT_EQ(size, GLint64(1u << 19) * GLint64(sizeof(pv_node)));
 }
 
-TEST_F(RenderTest, DefaultCapacitySpansSeveralShaderStorageBlocksWhenNeeded) {
-    // The default Data Buffer (192 MiB) is larger than llvmpipe's 128 MiB block limit: the copy is
-    // bound as several ranges and the trace reads across them.
-    GLint64 max_block = 0;
-    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block);
-    VoxelState big(pv::test::runtime(), {.capacity_nodes = kDefaultCapacityNodes, .max_svos = 4});
-    ToolExecuter ex(big);
-    const Scene s = build_builtin_scene("sphere", big, ex);
-    Renderer renderer(big);
+TEST_F(RenderTest, TraceReadsAcrossSeveralTextureRanges) {
+    // One buffer texture holds at most GL_MAX_TEXTURE_BUFFER_SIZE texels (2^27 on llvmpipe: the
+    // default 192 MiB Data Buffer fits one); beyond that the copy is bound as several ranges.
+    // Ranges of 2^16 nodes split this 2^18-node state into four, and the trace reads across them.
+    const Scene s = scene("sphere");
+    RendererOptions options;
+    options.max_chunk_nodes = 1u << 16;
+    Renderer renderer(*state_, options);
     renderer.upload();
-    const int expected_chunks = int(
-        (uint64_t(kDefaultCapacityNodes) * sizeof(pv_node) + uint64_t(max_block) - 1) / uint64_t(max_block));
-    EXPECT_EQ(renderer.mirror().chunks(), std::max(expected_chunks, 1));
+    EXPECT_EQ(renderer.mirror().chunks(), 4);
+    EXPECT_EQ(renderer.mirror().chunk_nodes(), 1u << 16);
+    // The sphere's nodes lie in more than one range (heap sets hand out nodes across the buffer).
+    const VoxelStateSnapshot snap = state_->snapshot();
+    std::vector<bool> range_used(4, false);
+    std::vector<uint32_t> stack{snap.heads.at(s.svos[0].svo.slot)};
+    while (!stack.empty()) {
+        const uint32_t n = stack.back();
+        stack.pop_back();
+        range_used[n >> 16] = true;
+        for (uint32_t c : snap.nodes[n].child)
+            if (c != PV_NONE) stack.push_back(c);
+    }
+    EXPECT_GE(std::count(range_used.begin(), range_used.end(), true), 2);
+
     const View view = look_at(s.eye, s.target, s.fovy, 48, 32);
     gl::OffscreenTarget target(48, 32);
     target.bind();
     renderer.draw(view, bare_frame(s));
+    renderer.end_frame();
     const std::vector<uint8_t> rgba = target.read_rgba();
-    const ReferenceImage ref = render_reference(big.snapshot(), big, bare_frame(s), view);
+    const ReferenceImage ref = render_reference(snap, *state_, bare_frame(s), view);
     size_t agree = 0;
     for (size_t p = 0; p < ref.rgba.size(); ++p) agree += (rgba[p * 4 + 3] >= 128) == (ref.rgba[p].a >= 0.5f);
     EXPECT_GE(double(agree) / double(ref.rgba.size()), 0.995);

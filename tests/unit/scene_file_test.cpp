@@ -276,6 +276,22 @@ TEST(SceneFile, BrokenTreesWithValidChecksumsAreNamed) {
     expect_error(detail::encode_scene_unchecked(s), "shape", "shape");
 }
 
+TEST(SceneFile, ASharedNodeNamesBothParents) {
+    // 0 -> 1, 2; 1 -> 3 and 2 -> 3: the reader names the first parent it met and the second.
+    std::vector<pv_node> n(4);
+    for (pv_node& x : n) {
+        x = {};
+        x.meta = PV_META_MIXED;
+        for (uint32_t& c : x.child) c = PV_NONE;
+    }
+    n[3].meta = PV_META_SOLID;
+    n[0].child[0] = 1, n[0].child[5] = 2, n[1].child[4] = 3, n[2].child[1] = 3;
+    EXPECT_EQ(check_compacted(n, 3), "node 3 is referenced twice (by nodes 1 and 2)");
+    n[2].child[1] = PV_NONE;
+    n[1].child[7] = 3;  // the same parent twice
+    EXPECT_EQ(check_compacted(n, 3), "node 3 is referenced twice (by nodes 1 and 1)");
+}
+
 TEST(SceneFile, SaveIsAtomicAndLoadNamesTheFile) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "polyvox_scene_file_test";
     std::filesystem::remove_all(dir);

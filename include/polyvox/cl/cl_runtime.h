@@ -3,7 +3,11 @@
 
 #include <CL/cl.h>
 
+#include <condition_variable>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -30,8 +34,16 @@ public:
     // kernels/<relative_path>, built once per process per option string.
     cl_program program_from_file(const std::string& relative_path, const std::string& options = "");
     // Source text under a name (used in errors and as the cache key together with the text).
+    // Safe to call from several threads (a background thread builds the tools ahead of their
+    // first use): a program being built by one caller is waited for, not built twice.
     cl_program program_from_source(const std::string& name, const std::string& source,
                                    const std::string& options = "");
+
+    // How many programs this Runtime has compiled (cache misses), for tests of the cache.
+    uint64_t builds() const {
+        std::lock_guard lock(programs_->mutex);
+        return programs_->builds;
+    }
 
     Kernel kernel(cl_program program, const char* name) const;
     Buffer buffer(size_t bytes, const char* what, cl_mem_flags flags = CL_MEM_READ_WRITE) const;
@@ -59,7 +71,16 @@ private:
     DeviceChoice choice_;
     Context context_;
     Queue queue_;
-    std::map<std::string, Program> programs_;
+    // Behind a pointer so that the Runtime stays movable.
+    struct ProgramCache {
+        std::mutex mutex;
+        std::condition_variable built;
+        std::map<std::string, Program> programs;
+        std::set<std::string> building;
+        uint64_t builds = 0;
+    };
+    std::unique_ptr<ProgramCache> programs_ = std::make_unique<ProgramCache>();
+    Program build(const std::string& name, const std::string& source, const std::string& options) const;
     mutable std::string inject_kernels_;
     mutable uint32_t inject_count_ = 0;
     mutable cl_int inject_code_ = CL_SUCCESS;

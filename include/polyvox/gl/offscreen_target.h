@@ -19,6 +19,10 @@ public:
     std::vector<uint8_t> read_rgba() const;  // bottom-up rows, 4 bytes a pixel
     std::vector<float> read_depth() const;   // bottom-up rows, window depth 0..1
 
+    GLuint framebuffer() const { return fbo_.get(); }
+    GLuint colour_texture() const { return colour_.get(); }
+    GLuint depth_texture() const { return depth_.get(); }
+
 private:
     int width_, height_;
     GlTexture colour_, depth_;

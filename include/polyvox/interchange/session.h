@@ -16,6 +16,7 @@
 #include "polyvox/ui/menu_panel.h"
 #include "polyvox/ui/placement.h"
 #include "polyvox/yggdrasil/memory_report.h"
+#include "polyvox/yggdrasil/tool_program.h"
 
 namespace pv::interchange {
 
@@ -32,6 +33,9 @@ struct PaintingSessionDesc {
                                           // timeline time); 0: never (on exit still)
     std::filesystem::path settings_path;  // empty: ui::default_settings_path()
     bool menu = true;                     // the world-space menu (needs a GL context)
+    bool prebuild_tools = false;          // build every tool on a background thread from the start,
+                                          // so no tool's first stroke waits for the compiler (the
+                                          // window and the headset; tests leave it off)
 };
 
 class PaintingSession {
@@ -97,6 +101,7 @@ private:
     void watch_memory(bool between_strokes);
 
     std::unique_ptr<cl::Runtime> runtime_;
+    std::unique_ptr<ToolPrebuilder> prebuilder_;  // before the Engine: tools build while it starts
     std::unique_ptr<Engine> engine_;
     MainLoop loop_;
     render::Renderer renderer_;

@@ -1,4 +1,5 @@
-// node_mirror.h — the renderer's SSBO copy of the Data Buffer and the Head Buffer (design 4.2.5).
+// node_mirror.h — the renderer's GL copy of the Data Buffer (read by the trace as buffer
+// textures) and of the Head Buffer (an SSBO) (design 4.2.5).
 //
 // Two data paths (docs/renderer.md). Shared: with cl_khr_gl_sharing the Data Buffer itself would
 // be a GL buffer, acquired around kernels. Copy (what runs today, PoCL has no sharing): each frame
@@ -37,8 +38,10 @@ struct UploadStats {
 
 class NodeMirror {
 public:
-    // Needs a current GL 4.5 context. Binding ranges are sized from GL_MAX_SHADER_STORAGE_BLOCK_SIZE.
-    NodeMirror();
+    // Needs a current GL 4.5 context. Texture ranges hold at most GL_MAX_TEXTURE_BUFFER_SIZE
+    // texels, or `max_chunk_nodes` nodes when that is smaller and not 0 (tests use it to read
+    // across several ranges without a large buffer).
+    explicit NodeMirror(uint32_t max_chunk_nodes = 0);
     ~NodeMirror();
     NodeMirror(const NodeMirror&) = delete;
     NodeMirror& operator=(const NodeMirror&) = delete;
@@ -46,7 +49,7 @@ public:
     // Brings the GL copy up to date with `state` (reads the changed ranges out of OpenCL).
     UploadStats sync(VoxelState& state);
 
-    // Binds the node ranges and the Head Buffer copy to their SSBO bindings.
+    // Binds the node ranges to their texture units and the Head Buffer copy to its SSBO binding.
     void bind() const;
     // Called after the frame's draws: the next sync waits for them before overwriting.
     void fence();
@@ -61,10 +64,11 @@ private:
     void copy(VoxelState& state, const std::vector<NodeRange>& ranges);
 
     gl::GlBuffer nodes_;
+    std::vector<gl::GlTexture> node_textures_;  // one RGBA32UI buffer texture per range
     gl::GlBuffer heads_;
     uint32_t capacity_ = 0;
     uint32_t max_svos_ = 0;
-    uint32_t chunk_nodes_ = 0;  // nodes per SSBO binding range
+    uint32_t chunk_nodes_ = 0;  // nodes per texture range
     uint32_t max_chunk_nodes_ = 0;
     int chunks_ = 0;
     GLsync fence_ = nullptr;

@@ -4,6 +4,11 @@
 // Use on the thread whose GL 4.5 context (gl::HeadlessGl or gl::WindowGl) is current:
 //     Renderer r(state);
 //     per frame: r.upload(); for each eye: r.draw(eye_view, frame); r.end_frame();
+//
+// Adaptive resolution (resolution_scale.h): below scale 1 the SVOs are traced into a smaller
+// target and upscaled into the eye's viewport; the grid, outline and brush previews (and
+// whatever the caller draws after) stay at full resolution. The scale is fixed for a frame at its
+// first draw, so both eyes match, and chosen at end_frame() from the GPU time of earlier frames.
 #pragma once
 
 #include <cstdint>
@@ -11,11 +16,22 @@
 #include <vector>
 
 #include "polyvox/gl/gl_handle.h"
+#include "polyvox/render/frame_timer.h"
 #include "polyvox/render/node_mirror.h"
+#include "polyvox/render/resolution_scale.h"
 #include "polyvox/render/svo_draw.h"
 #include "polyvox/render/view.h"
 
+namespace pv::gl {
+class OffscreenTarget;
+}
+
 namespace pv::render {
+
+struct RendererOptions {
+    ResolutionPolicy resolution;   // default: pinned at full scale
+    uint32_t max_chunk_nodes = 0;  // nodes per texture range (0: the GL limit); tests lower it
+};
 
 struct TraceCounters {
     uint64_t rays = 0;        // fragments traced (one per SVO proxy fragment)
@@ -30,7 +46,7 @@ class Renderer {
 public:
     // Throws gl::GlError when no GL 4.5 core context is current and BuildError when a shader of
     // shaders/ does not build.
-    explicit Renderer(VoxelState& state);
+    explicit Renderer(VoxelState& state, const RendererOptions& options = {});
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -43,8 +59,16 @@ public:
     // clearing it first when `clear` is set. The framebuffer needs a depth attachment.
     void draw(const View& view, const FrameDesc& frame, bool clear = true);
 
-    // Marks the frame's end, so the next upload waits only for what this frame drew.
+    // Marks the frame's end, so the next upload waits only for what this frame drew, and feeds
+    // the frame times that have come in to the resolution controller.
     void end_frame();
+
+    // Adapt (with a frame budget) or pin the trace's scale; takes effect at the next frame.
+    void set_resolution_policy(const ResolutionPolicy& policy) { resolution_.set_policy(policy); }
+    const ResolutionController& resolution() const { return resolution_; }
+    // The scale the next frame is traced at, and the last frame time measured (ms; 0: none yet).
+    float resolution_scale() const { return resolution_.scale(); }
+    double last_gpu_ms() const { return last_gpu_ms_; }
 
     // Debug counters: while counting, every traced fragment adds its nodes visited.
     void set_counting(bool on) { counting_ = on; }
@@ -56,6 +80,10 @@ public:
 
 private:
     void build_trace_program(int chunks);
+    // Draws the SVOs' proxies; returns the rectangle they cover, in normalised device
+    // coordinates (min x, min y, max x, max y; empty when min > max).
+    glm::vec4 draw_svos(const View& view, const FrameDesc& frame, std::vector<SvoDraw>& draws);
+    void upscale(const View& view, int traced_width, int traced_height);
     void draw_grid(const View& view, const glm::mat4& clip_from_world);
     void draw_outline(const SvoDraw& draw);
     void draw_brush(const glm::mat4& clip_from_world, const BrushPreview& brush);
@@ -78,6 +106,14 @@ private:
     gl::GlBuffer counters_;
     bool counting_ = false;
     std::vector<ProxyVertex> proxy_;
+
+    ResolutionController resolution_;
+    GpuFrameTimer timer_;
+    gl::GlProgram upscale_;
+    std::unique_ptr<gl::OffscreenTarget> traced_;  // the smaller target, sized for scale 1
+    float frame_scale_ = 1.0f;                     // this frame's scale, fixed at its first draw
+    bool frame_open_ = false;
+    double last_gpu_ms_ = 0.0;
 };
 
 }  // namespace pv::render

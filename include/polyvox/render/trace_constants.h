@@ -16,8 +16,9 @@
 /* Front-to-back compositing stops once the remaining transmittance falls below 1/256. */
 #define PV_TRACE_MIN_TRANSMITTANCE 0.00390625f
 
-/* The traversal stack: each level pops one node and pushes at most four children (a ray crosses
- * at most four octants of a cube), so 3 per level plus the root. */
+/* The CPU reference's traversal stack: each level pops one node and pushes at most four children
+ * (a ray crosses at most four octants of a cube), so 3 per level plus the root. (The shader keeps
+ * at most one ancestor per level, PV_MAX_DEPTH entries: docs/renderer.md.) */
 #define PV_TRACE_STACK_SIZE 62
 
 /* Directions closer than this to an axis plane are nudged, so 1/d stays finite in both tracers. */
@@ -32,9 +33,9 @@
 #define PV_LIGHT_SKY 0.38f
 #define PV_LIGHT_GROUND 0.18f
 
-/* Node data: the SSBO copy of the Data Buffer is bound as up to this many ranges (bindings
- * PV_BINDING_NODES_0 ..), each no larger than GL_MAX_SHADER_STORAGE_BLOCK_SIZE (128 MiB on
- * llvmpipe), because the default Data Buffer (192 MiB) is larger than one block may be. */
+/* Node data: the GL copy of the Data Buffer is read as up to this many RGBA32UI buffer textures
+ * (texture units PV_BINDING_NODES_0 ..), each no larger than GL_MAX_TEXTURE_BUFFER_SIZE texels;
+ * the Head Buffer copy and the counters are SSBOs (bindings PV_BINDING_HEADS, _COUNTERS). */
 #define PV_DATA_MAX_CHUNKS 4
 #define PV_BINDING_NODES_0 0
 #define PV_BINDING_HEADS 4

@@ -90,8 +90,9 @@ public:
     void set_depth(SvoId svo, uint32_t depth);
 
     // Node ranges of the Data Buffer written since the last call, sorted and coalesced; after a
-    // growth or a restore, one range over the whole buffer. The renderer's copy of the Data
-    // Buffer uploads exactly these. Writers of the Data Buffer call mark_changed.
+    // growth or a restore, one range over the whole buffer; none for the free nodes a new state
+    // starts with (no tree reaches them). The renderer's copy of the Data Buffer uploads exactly
+    // these. Writers of the Data Buffer call mark_changed.
     std::vector<NodeRange> take_changed_ranges();
     void mark_changed(NodeRange range);
     void mark_all_changed() { mark_changed({0, capacity_}); }
@@ -112,7 +113,7 @@ public:
     // threaded into balanced free lists on the device, as a new Voxel State's are. The trees are
     // taken as sound (interchange's check_compacted); they must fit the capacity and the slots.
     // The same bytes as restore() of the snapshot interchange::scene_snapshot builds, without
-    // building it on the host.
+    // building it on the host; the changed ranges are the trees' nodes only.
     void restore_packed(std::span<const std::span<const pv_node>> trees);
 
 private:

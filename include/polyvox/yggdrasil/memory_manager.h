@@ -62,6 +62,10 @@ public:
     void balance_journalled(uint32_t passes, cl_mem journal, uint32_t journal_capacity, cl_mem counters);
     // Only the reduction.
     HeapBalance measure();
+    // Queues the shortest list's length into counters[index], which must hold 0xFFFFFFFF: the
+    // Tool Executer ends a segment with it and reads it with its other counters, so the next
+    // segment knows whether to balance first without reading the Heap Buffer.
+    void queue_shortest_set(cl_mem counters, uint32_t index);
     MemoryReport report();
 
     // The largest capacity growth may reach under `policy` (device buffer limit, 3/4 of the
@@ -82,6 +86,7 @@ private:
     VoxelState& state_;
     cl::Kernel balance_;
     cl::Kernel reduce_;
+    cl::Kernel shortest_;
     cl::Kernel expand_;
     cl::Kernel cull_;
     cl::Kernel cull_aggregate_;

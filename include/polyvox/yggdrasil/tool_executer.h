@@ -2,9 +2,10 @@
 //
 // A tool is kernels/tools/<name>.cl defining tool_descend, tool_leaf and tool_aggregate (see
 // docs/tools.md). The executer injects it into kernels/tool_executer.cl, builds it once, and
-// runs the template: descend level by level from the root (one work item per frontier node,
-// children allocated from the work item's own heap set), evaluate leaves, commit them, then
-// aggregate back up so every level summarises its children.
+// runs the template: descend level by level from the root (work items striding over each level's
+// list, children allocated from the work item's own heap set), evaluate leaves, commit them,
+// then aggregate back up so every level summarises its children. A segment is queued whole and
+// its counters are read once, at its end.
 #pragma once
 
 #include <cstdint>
@@ -65,12 +66,12 @@ struct StrokeStats {
     SegmentStatus status = SegmentStatus::kUnchanged;
     bool changed = false;                  // status == kApplied
     uint32_t levels = 0;                   // levels descended
-    uint64_t frontier_nodes = 0;           // nodes visited over all levels
+    uint64_t frontier_nodes = 0;           // nodes descended into or applied, over all levels
     uint64_t applied = 0;                  // nodes whose new state the tool's leaf function set
     uint32_t journal_entries = 0;          // nodes saved by the segment's journal
-    uint32_t attempts = 0;                 // runs of the segment (a full journal grows and reruns it)
+    uint32_t attempts = 0;                 // runs of the segment (see apply)
     uint32_t estimated_nodes_per_set = 0;  // the conservative need checked before the segment
-    bool balanced_first = false;           // the estimate asked for balancing before the segment
+    bool balanced_first = false;           // the heap sets were balanced before the last run
 };
 
 // A conservative bound on the nodes one work item (heap set) may allocate for this prepared
@@ -84,6 +85,9 @@ struct ExecuterOptions {
     bool journal = true;
     // The journal's first size in entries; it doubles (rerunning the segment) when too small.
     uint32_t journal_entries = kDefaultJournalEntries;
+    // The work lists' first size in entries (level pool and apply list each); 0: from the
+    // stroke's bounds. They grow, rerunning the segment, when too small, and keep their size.
+    uint32_t list_entries = 0;
 };
 
 class ToolExecuter {
@@ -97,10 +101,11 @@ public:
 
     // Applies one segment as a transaction. `stroke` has its given fields filled (p0, p1,
     // extent, orientation, colour, params, weight, speed, phase, shape); root and depth come from
-    // the SVO. Before it runs, the heap sets it will use are checked against
-    // estimate_nodes_per_set and balanced when short. A heap set running dry rolls it back and
-    // returns kNeedMemory; an OpenCL error rolls it back and is rethrown. Throws StrokeError for
-    // bad input (nothing changed).
+    // the SVO. Before it runs, the shortest heap set is checked against estimate_nodes_per_set
+    // and the sets balanced when short. A heap set running dry rolls it back; unless the sets
+    // were balanced, they are and it runs again, else it returns kNeedMemory. A full journal or
+    // work list rolls it back, grows and runs it again. An OpenCL error rolls it back and is
+    // rethrown. Throws StrokeError for bad input (nothing changed).
     StrokeStats apply(SvoId svo, const std::string& tool, pv_stroke stroke);
 
     // The journal of the last applied segment, for undo.

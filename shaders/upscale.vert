@@ -1,0 +1,8 @@
+#version 450 core
+// upscale.vert — one triangle over the whole viewport, for the upscale of the cone trace's
+// smaller target (upscale.frag).
+
+void main() {
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
