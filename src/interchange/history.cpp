@@ -14,8 +14,7 @@ size_t entry_bytes(const HistoryEntry& entry) {
 }
 
 void History::begin_stroke(uint64_t layout_epoch) {
-    open_.emplace();
-    open_->layout_epoch = layout_epoch;
+    open_ = OpenStroke{{}, {}, {}, layout_epoch};
     redo_.clear();  // painting anew forgets what was undone
 }
 

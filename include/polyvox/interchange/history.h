@@ -97,11 +97,13 @@ public:
     uint64_t dropped() const { return dropped_; }
 
 private:
+    // No default member initialisers: clang decides std::optional<OpenStroke>'s constructibility
+    // while History is still incomplete, and a nested struct with them is not constructible there.
     struct OpenStroke {
         std::unordered_map<uint32_t, pv_node> first;  // earliest before-image of each written node
         std::vector<uint32_t> order;
         std::vector<pv_heap_set> heap_before;  // from the first segment's journal
-        uint64_t layout_epoch = kNoLayoutEpoch;
+        uint64_t layout_epoch;
     };
     void trim();
 
