@@ -41,7 +41,8 @@ void InputLog::write(const input::InputFrame& f, const std::string& state) {
 std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene,
                                                            const std::string& cl_device, bool recover,
                                                            const std::string& documents, double autosave_s,
-                                                           bool keep_recovery, bool prebuild_tools) {
+                                                           bool keep_recovery, bool prebuild_tools,
+                                                           bool world_menu) {
     if (scene.rfind("builtin:", 0) == 0)
         throw std::invalid_argument(
             "--scene " + scene +
@@ -55,6 +56,7 @@ std::unique_ptr<interchange::PaintingSession> make_session(const std::string& sc
     desc.autosave_s = autosave_s;
     desc.recovery = keep_recovery;
     desc.prebuild_tools = prebuild_tools;
+    desc.menu = world_menu;
     return std::make_unique<interchange::PaintingSession>(desc);
 }
 

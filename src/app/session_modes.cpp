@@ -65,11 +65,18 @@ void add_session_options(CLI::App& app, SessionOptions& o) {
         ->check(kFileName);
     auto* desktop = app.add_flag_callback(
         "--desktop", [&o] { o.mode = SessionMode::kDesktop; },
-        "Use the desktop simulator (mouse and keyboard) even when OpenXR is available");
+        "Paint in a desktop window with the mouse (docs/desktop.md), even when OpenXR is available");
+    auto* simulate =
+        app.add_flag_callback(
+               "--simulate-xr", [&o] { o.mode = SessionMode::kSimulateXr; },
+               "Simulate the headset and controllers with mouse and keyboard in a window, for trying "
+               "the XR controls (docs/xr.md)")
+            ->excludes(desktop);
     app.add_flag_callback(
            "--xr", [&o] { o.mode = SessionMode::kXr; },
            "Use OpenXR and fail when no runtime is active (default: fall back to the desktop)")
-        ->excludes(desktop);
+        ->excludes(desktop)
+        ->excludes(simulate);
     app.add_option("--eye-shots", o.eye_shots,
                    "Write the last frame's eye images to PREFIX-left.png and PREFIX-right.png")
         ->check(kFileName);
@@ -107,48 +114,61 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
     const StopSignals signals;  // SIGTERM, SIGINT, SIGHUP end the run cleanly from here on
     std::string why_not_xr;
     bool use_xr = false;
-    if (o.mode != SessionMode::kDesktop) {
+    const bool windowed = o.mode == SessionMode::kDesktop || o.mode == SessionMode::kSimulateXr;
+    if (!windowed) {
         const xr::RuntimeProbe probe = xr::probe_runtime();
         use_xr = probe.present;
         if (!use_xr) why_not_xr = probe.detail;
         if (!use_xr && o.mode == SessionMode::kXr) throw std::runtime_error("--xr: " + probe.detail);
     } else {
-        why_not_xr = "--desktop was given";
+        why_not_xr = o.mode == SessionMode::kDesktop ? "--desktop was given" : "--simulate-xr was given";
     }
     if (!use_xr && !has_display()) {
         if (o.mode == SessionMode::kAuto && fallback != nullptr) {
             // The demo paints its own picture: it must not stand in for what was asked of a session.
             if (const std::string needs = needs_a_session(o, why_not_xr); !needs.empty())
                 throw std::runtime_error(needs);
-            say("polyvox: OpenXR not used (" + why_not_xr + ") and no display for the desktop simulator");
+            say("polyvox: OpenXR not used (" + why_not_xr + ") and no display for the desktop window");
             const int rc = fallback();
             return stop_requested() ? signal_exit_status(stop_signal()) : rc;
         }
         throw std::runtime_error(
-            "the desktop simulator needs a display (DISPLAY or WAYLAND_DISPLAY); OpenXR not used: " +
+            "the desktop window needs a display (DISPLAY or WAYLAND_DISPLAY); OpenXR not used: " +
             why_not_xr);
     }
-    if (!use_xr) say("polyvox: OpenXR not used (" + why_not_xr + "); using the desktop simulator");
+    const bool simulate = o.mode == SessionMode::kSimulateXr;
+    if (!use_xr)
+        say("polyvox: OpenXR not used (" + why_not_xr + "); " +
+            (simulate ? "simulating the headset in a window" : "painting in the desktop window"));
     // Before the window: a mistake in an output's name costs nothing yet.
     check_outputs({{"--voxels", o.voxels},
                    {"--input-log", o.input_log},
                    {"--eye-shots", o.eye_shots.empty() ? "" : o.eye_shots + "-left.png"}});
 
     gl::WindowGl window(use_xr ? 640 : 1280, use_xr ? 360 : 720,
-                        use_xr ? "PolyVox (XR mirror)" : "PolyVox (desktop)");
+                        use_xr     ? "PolyVox (XR mirror)"
+                        : simulate ? "PolyVox (simulated XR)"
+                                   : "PolyVox");
+    // The desktop window has its own screen-space interface instead of the world panel.
+    const bool world_menu = use_xr || simulate;
     const std::unique_ptr<interchange::PaintingSession> world =
-        make_session(o.scene, o.cl_device, o.recover, o.documents, o.autosave_s, true, true);
+        make_session(o.scene, o.cl_device, o.recover, o.documents, o.autosave_s, true, true, world_menu);
     Autosave autosave(*world);
+    auto run_window = [&] {
+        return simulate ? run_simulated_xr(o, window, *world, autosave)
+                        : run_desktop(o, window, *world, autosave);
+    };
     int rc = 0;
     try {
         if (!use_xr) {
-            rc = run_desktop(o, window, *world, autosave);
+            rc = run_window();
         } else {
             try {
                 rc = run_xr(o, window, *world, autosave);
             } catch (const xr::XrError& e) {
                 if (o.mode != SessionMode::kAuto || !xr::means_no_runtime(e.result())) throw;
-                say(std::string("polyvox: OpenXR not used (") + e.what() + "); using the desktop simulator");
+                say(std::string("polyvox: OpenXR not used (") + e.what() + "); using the desktop window");
+                world->drop_world_menu();
                 rc = run_desktop(o, window, *world, autosave);
             }
         }

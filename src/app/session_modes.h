@@ -21,7 +21,9 @@ class Autosave;
 // OpenXR runtime was lost and no new session could be built. The painting is saved in each case.
 inline constexpr int kExitRuntimeLost = 3;
 
-enum class SessionMode { kAuto, kXr, kDesktop };
+// kDesktop: painting with the mouse (desktop_mode.cpp); kSimulateXr: the headset simulated with
+// mouse and keyboard, for trying the XR controls (simulate_xr_mode.cpp).
+enum class SessionMode { kAuto, kXr, kDesktop, kSimulateXr };
 
 struct SessionOptions {
     SessionMode mode = SessionMode::kAuto;  // auto: OpenXR when a runtime is active, else desktop
@@ -38,7 +40,7 @@ struct SessionOptions {
     std::string render_scale = "auto";  // the trace's scale: auto (adaptive) or pinned, 0.35..1
 };
 
-// Adds --frames, --input-log, --desktop, --xr, --eye-shots, --scene, --voxels, --recover,
+// Adds --frames, --input-log, --desktop, --simulate-xr, --xr, --eye-shots, --scene, --voxels, --recover,
 // --eye-width, --documents, --autosave, --render-scale to `app`.
 void add_session_options(CLI::App& app, SessionOptions& options);
 bool session_options_given(const SessionOptions& options);
@@ -68,6 +70,8 @@ int run_xr(const SessionOptions& options, gl::WindowGl& window, interchange::Pai
            Autosave& autosave);
 int run_desktop(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session,
                 Autosave& autosave);
+int run_simulated_xr(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session,
+                     Autosave& autosave);
 
 CLI::App* add_replay_command(CLI::App& app, ReplayOptions& options);
 int run_replay_command(const ReplayOptions& options);

@@ -1,5 +1,6 @@
 # polyvox_input: the one input struct (InputFrame) and what makes and reads it without OpenXR —
 # per-hand button mapping, scripted timelines and input logs, the desktop simulator.
-add_library(polyvox_input STATIC input_mapping.cpp input_script.cpp desktop_simulator.cpp)
+add_library(polyvox_input STATIC input_mapping.cpp input_script.cpp desktop_simulator.cpp orbit_camera.cpp
+  cursor_brush.cpp desktop_shortcuts.cpp)
 target_link_libraries(polyvox_input PUBLIC polyvox_core glm::glm
   PRIVATE glfw nlohmann_json::nlohmann_json polyvox_warnings)

@@ -14,6 +14,7 @@
 #include "polyvox/core/overloaded.h"
 #include "polyvox/voxel_state/free_lists.h"
 #include "polyvox/voxel_state/validator.h"
+#include "polyvox/voxel_state/voxel_lookup.h"
 
 namespace pv::interchange {
 namespace {
@@ -23,6 +24,50 @@ CommandResult failed(std::string why) {
     r.ok = false;
     r.error = std::move(why);
     return r;
+}
+
+// Distance from p to the cube of leaf voxel v ([v, v + 1) on each axis), in voxels.
+float distance_to_voxel(glm::vec3 p, glm::ivec3 v) {
+    const glm::vec3 lo(v);
+    return glm::length(p - glm::clamp(p, lo, lo + 1.0f));
+}
+
+DroppedColour dropped(const Layer& layer, glm::ivec3 voxel, const VoxelSample& s) {
+    return DroppedColour{.layer = layer.id, .voxel = voxel, .rgba = s.rgba, .colour = s.colour};
+}
+
+std::optional<DroppedColour> colour_in_layer(const VoxelState& state, const Layer& layer, glm::vec3 world) {
+    const glm::vec3 p = layer_from_world(layer, world);
+    // Far outside the cube no voxel is near, and the index would not fit an int.
+    const float side = std::ldexp(1.0f, static_cast<int>(state.depth(layer.svo)));
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(p[a]) || p[a] < -1.0f || p[a] > side + 1.0f) return std::nullopt;
+    const glm::ivec3 base(glm::floor(p));
+    if (const auto s = sample_voxel(state, layer.svo, base); s && s->filled) return dropped(layer, base, *s);
+
+    struct Candidate {
+        glm::ivec3 voxel;
+        float distance;         // to the voxel's cube
+        float centre_distance;  // breaks ties between voxels touching the point equally
+    };
+    std::vector<Candidate> near;
+    for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const glm::ivec3 v = base + glm::ivec3(dx, dy, dz);
+                const float d = distance_to_voxel(p, v);
+                if (v != base && d <= kDropperReachVoxels)
+                    near.push_back({v, d, glm::length(p - (glm::vec3(v) + 0.5f))});
+            }
+    std::stable_sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
+        return a.distance != b.distance ? a.distance < b.distance : a.centre_distance < b.centre_distance;
+    });
+    std::vector<glm::ivec3> voxels;
+    for (const Candidate& c : near) voxels.push_back(c.voxel);
+    const std::vector<std::optional<VoxelSample>> samples = sample_voxels(state, layer.svo, voxels);
+    for (size_t i = 0; i < samples.size(); ++i)
+        if (samples[i] && samples[i]->filled) return dropped(layer, voxels[i], *samples[i]);
+    return std::nullopt;
 }
 
 }  // namespace
@@ -192,6 +237,18 @@ void Engine::replace_layers(std::vector<Layer> layers, std::optional<LayerId> se
                 : layers_.empty()            ? std::nullopt
                                              : std::optional<LayerId>(layers_.front().id);
     brush_ = brush;
+}
+
+std::optional<DroppedColour> Engine::colour_at(glm::vec3 world_point) const {
+    if (!finite(world_point)) return std::nullopt;
+    std::vector<const Layer*> order;
+    if (const Layer* s = selected_ ? layer(*selected_) : nullptr) order.push_back(s);
+    for (const Layer& l : layers_)
+        if (!selected_ || l.id != *selected_) order.push_back(&l);
+    for (const Layer* l : order)
+        if (l->visible)
+            if (std::optional<DroppedColour> found = colour_in_layer(state_, *l, world_point)) return found;
+    return std::nullopt;
 }
 
 CommandResult Engine::paint(const PaintSegment& segment) {

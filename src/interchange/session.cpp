@@ -1,17 +1,23 @@
 #include "polyvox/interchange/session.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "polyvox/core/overloaded.h"
+#include "polyvox/gl/gl_check.h"
+#include "polyvox/gl/offscreen_target.h"
+#include "polyvox/gl/png_writer.h"
 #include "polyvox/input/input_mapping.h"
 #include "polyvox/interchange/mesh_export.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
 #include "polyvox/ui/settings.h"
+#include "polyvox/voxel_state/content_bounds.h"
 
 namespace pv::interchange {
 namespace {
@@ -20,12 +26,25 @@ namespace {
 constexpr uint32_t kQuestionQuit = 1;
 constexpr uint32_t kQuestionOpen = 2;
 constexpr uint32_t kQuestionRecovery = 3;
+constexpr uint32_t kQuestionNew = 4;
 // How long past its interval an autosave waits for a stroke to end.
 constexpr double kMaxAutosaveDelay_s = 10.0;
 
 std::filesystem::path default_documents() {
     const char* home = std::getenv("HOME");
     return std::filesystem::path(home && *home ? home : ".") / "PolyVox";
+}
+
+// A 1.28 m canvas of 5 mm voxels in front of where the artist stands, its floor at 0.5 m.
+void add_canvas(Engine& engine) {
+    const CommandResult r = engine.run(CreateLayer{"Canvas", {-0.64f, 0.5f, -1.2f}, {1, 0, 0, 0}, 0.005f, 8});
+    if (!r.ok) throw std::runtime_error("the first layer: " + r.error);
+}
+
+glm::vec4 preview_colour(const Brush& brush) {
+    if (brush.tool == "remove") return {0.95f, 0.12f, 0.10f, 1.0f};
+    if (brush.tool == "smooth") return {0.30f, 0.65f, 1.0f, 1.0f};
+    return brush.colour;
 }
 
 std::unique_ptr<Engine> make_engine(cl::Runtime& runtime, const std::string& script) {
@@ -37,10 +56,7 @@ std::unique_ptr<Engine> make_engine(cl::Runtime& runtime, const std::string& scr
     }
     if (script.empty()) {
         auto engine = std::make_unique<Engine>(runtime);
-        // A 1.28 m canvas of 5 mm voxels in front of where the artist stands, its floor at 0.5 m.
-        const CommandResult r =
-            engine->run(CreateLayer{"Canvas", {-0.64f, 0.5f, -1.2f}, {1, 0, 0, 0}, 0.005f, 8});
-        if (!r.ok) throw std::runtime_error("the first layer: " + r.error);
+        add_canvas(*engine);
         return engine;
     }
     const ReplayScript s = load_replay(script);
@@ -191,9 +207,64 @@ bool PaintingSession::ask_to_quit() {
     return false;
 }
 
+std::string PaintingSession::painting_name_problem(const std::string& name) {
+    if (name.empty()) return "the name is empty";
+    if (name.size() > 100) return "the name is longer than 100 characters";
+    if (name.front() == '.') return "the name starts with a dot";
+    if (name == "recovery" || name.rfind("recovery-", 0) == 0) return "recovery names are the autosave's";
+    for (const char c : name)
+        if (c == '/' || c == '\\' || (static_cast<unsigned char>(c) < 0x20))
+            return "the name holds a slash or a control character";
+    return "";
+}
+
+void PaintingSession::write_thumbnail() {
+    // The painting from the front, as the sketchbook shows it. A failure costs only the picture.
+    constexpr int kSize = 160;
+    try {
+        const auto [lo, hi] = visible_bounds();
+        const glm::vec3 centre = 0.5f * (lo + hi);
+        const float radius = std::max(0.5f * glm::length(hi - lo), 0.01f);
+        const float fov = 0.8f;
+        const glm::vec3 eye = centre + glm::vec3(0.0f, 0.25f, 1.0f) * (1.1f * radius / std::sin(0.5f * fov));
+        GLint previous = 0;
+        PV_CHECK_GL(glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous));
+        gl::OffscreenTarget target(kSize, kSize);
+        target.bind();
+        render::FrameDesc frame = scene();
+        frame.brushes.clear();
+        frame.selected = -1;
+        frame.grid = false;
+        renderer_.draw(render::look_at(eye, centre, fov, kSize, kSize, 0.01f, 100.0f * radius + 10.0f),
+                       frame);
+        const std::vector<uint8_t> rgba = target.read_rgba();
+        PV_CHECK_GL(glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous)));
+        gl::write_png_rgba8(thumbnail_path().string(), kSize, kSize, rgba, true);
+    } catch (const std::exception& e) {
+        menu_.toast(ui::Severity::kWarning,
+                    std::string("the sketchbook thumbnail was not written: ") + e.what());
+    }
+}
+
+void PaintingSession::new_painting_now() {
+    try {
+        for (const Layer& l : std::vector<Layer>(engine_->layers())) engine_->run(DeleteLayer{l.id});
+        add_canvas(*engine_);
+        engine_->start_history_here();
+        name_ = "painting";
+        for (int n = 2; std::filesystem::exists(scene_path()); ++n) name_ = "painting-" + std::to_string(n);
+        dirty_ = true;  // the recovery file follows the new painting
+        unsaved_ = false;
+        menu_.toast(ui::Severity::kInfo, "a new painting: " + name_);
+    } catch (const std::exception& e) {
+        menu_.toast(ui::Severity::kError, std::string("a new painting failed: ") + e.what(), 8.0f);
+    }
+}
+
 bool PaintingSession::save_scene_now() {
     try {
         save_to(scene_path(), "save");
+        write_thumbnail();
         dirty_ = unsaved_ = false;
         menu_.toast(ui::Severity::kInfo, "saved " + scene_path().string());
         return true;
@@ -203,14 +274,16 @@ bool PaintingSession::save_scene_now() {
     }
 }
 
-void PaintingSession::open_scene_now() {
+bool PaintingSession::open_scene_now() {
     try {
         open_scene_file(*engine_, scene_path().string());
         dirty_ = unsaved_ = false;
         menu_.toast(ui::Severity::kInfo, "opened " + scene_path().string());
+        return true;
     } catch (const std::exception& e) {
         // The open scene is untouched: the file is checked before anything changes.
         menu_.toast(ui::Severity::kError, std::string("opening failed: ") + e.what(), 8.0f);
+        return false;
     }
 }
 
@@ -238,7 +311,16 @@ void PaintingSession::answer(const ui::action::Answer& a) {
             break;
         case kQuestionOpen:
             if (a.choice == 0 && !save_scene_now()) break;
-            if (a.choice == 0 || a.choice == 1) open_scene_now();
+            if (a.choice == 0 || a.choice == 1) {
+                const std::string before = name_;
+                if (!pending_open_.empty()) name_ = pending_open_;
+                if (!open_scene_now()) name_ = before;
+            }
+            pending_open_.clear();
+            break;
+        case kQuestionNew:
+            if (a.choice == 0 && !save_scene_now()) break;
+            if (a.choice == 0 || a.choice == 1) new_painting_now();
             break;
         case kQuestionRecovery:
             if (a.choice == 0) restore_earlier_recovery();
@@ -305,12 +387,13 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                                      SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
                 },
                 [&](const ui::action::NewLayer& l) {
-                    // Centred 0.7 m in front of the head, axis-aligned.
+                    // Centred where asked, or 0.7 m in front of the head; axis-aligned.
                     const glm::vec3 forward =
                         input.head_valid ? input.head.orientation * glm::vec3(0, 0, -1) : glm::vec3(0, 0, -1);
                     const glm::vec3 centre =
-                        (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
-                        0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f);
+                        l.centre ? *l.centre
+                                 : (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
+                                       0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f);
                     const float half = 0.5f * l.voxel_size * float(1u << l.depth);
                     out.emplace_back(
                         std::in_place_type<CreateLayer>,
@@ -342,12 +425,41 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                 // Files: here, above the Engine (the scene library depends on it).
                 [&](const ui::action::Save&) { save_scene_now(); },
                 [&](const ui::action::Open&) {
-                    if (!unsaved_) return open_scene_now();
+                    if (!unsaved_) return (void)open_scene_now();
+                    pending_open_.clear();
                     menu_.ask({kQuestionOpen,
                                "Opening replaces the painting, which has changes you have not saved.",
                                {"Save, then open", "Open without saving", "Cancel"}});
                 },
                 [&](const ui::action::Answer& q) { answer(q); },
+                [&](const ui::action::SaveAs& s) {
+                    if (const std::string problem = painting_name_problem(s.name); !problem.empty())
+                        return menu_.toast(ui::Severity::kError, "not saved: " + problem, 8.0f);
+                    const std::string before = name_;
+                    name_ = s.name;
+                    if (!save_scene_now()) name_ = before;
+                },
+                [&](const ui::action::OpenFile& f) {
+                    if (const std::string problem = painting_name_problem(f.name); !problem.empty())
+                        return menu_.toast(ui::Severity::kError, "not opened: " + problem, 8.0f);
+                    if (!unsaved_) {
+                        const std::string before = name_;
+                        name_ = f.name;
+                        if (!open_scene_now()) name_ = before;  // the painting is still the old one
+                        return;
+                    }
+                    pending_open_ = f.name;
+                    menu_.ask({kQuestionOpen,
+                               "Opening " + f.name +
+                                   " replaces the painting, which has changes you have not saved.",
+                               {"Save, then open", "Open without saving", "Cancel"}});
+                },
+                [&](const ui::action::NewPainting&) {
+                    if (!unsaved_) return new_painting_now();
+                    menu_.ask({kQuestionNew,
+                               "A new painting replaces this one, which has changes you have not saved.",
+                               {"Save, then start anew", "Start anew without saving", "Cancel"}});
+                },
                 [&](const ui::action::Export&) {
                     try {
                         std::filesystem::create_directories(export_path().parent_path());
@@ -396,6 +508,8 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     }
     // The laser: while it is on the panel, the trigger clicks the menu instead of painting.
     pointer_ = ui::laser_pointer(panel_pose_, dominant, dominant.trigger > 0.55f);
+    if (!panel_)
+        pointer_.hovering = false;  // no panel in the world (the desktop window): nothing to point at
     if (panel_) {
         const std::vector<ui::Action> a = panel_->render_texture(menu_, pointer_, dt_s);
         actions.insert(actions.end(), a.begin(), a.end());
@@ -495,10 +609,33 @@ render::FrameDesc PaintingSession::scene() const {
         b.orientation = tip->orientation;
         b.extent = engine_->brush().extent;
         b.shape = engine_->brush().shape;
-        b.colour = engine_->brush().colour;
+        b.colour = preview_colour(engine_->brush());
         frame.brushes.push_back(b);
     }
     return frame;
+}
+
+std::pair<glm::vec3, glm::vec3> PaintingSession::visible_bounds() const {
+    // What is painted in the visible layers; with nothing painted, the layers' boxes.
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    glm::vec3 box_lo = lo, box_hi = hi;
+    auto take = [](const Layer& l, glm::vec3 a, glm::vec3 b, glm::vec3& out_lo, glm::vec3& out_hi) {
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner((c & 1) ? b.x : a.x, (c & 2) ? b.y : a.y, (c & 4) ? b.z : a.z);
+            const glm::vec3 w = world_from_layer(l, corner);
+            out_lo = glm::min(out_lo, w);
+            out_hi = glm::max(out_hi, w);
+        }
+    };
+    for (const Layer& l : engine_->layers()) {
+        if (!l.visible) continue;
+        take(l, glm::vec3(0.0f), glm::vec3(float(1u << engine_->state().depth(l.svo))), box_lo, box_hi);
+        if (const auto painted = content_bounds(engine_->state(), l.svo))
+            take(l, painted->min, painted->max, lo, hi);
+    }
+    if (lo.x <= hi.x) return {lo, hi};
+    if (box_lo.x <= box_hi.x) return {box_lo, box_hi};
+    return {glm::vec3(-0.5f, 0.6f, -1.7f), glm::vec3(0.5f, 1.6f, -0.7f)};
 }
 
 void PaintingSession::draw_eye(const render::View& view, bool clear) {

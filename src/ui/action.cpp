@@ -57,6 +57,14 @@ std::string describe(const Action& action) {
                 return "open";
             else if constexpr (std::is_same_v<T, action::Answer>)
                 return "answer " + num(a.question) + " " + std::to_string(a.choice);
+            else if constexpr (std::is_same_v<T, action::SaveAs>)
+                return "save_as " + a.name;
+            else if constexpr (std::is_same_v<T, action::OpenFile>)
+                return "open_file " + a.name;
+            else if constexpr (std::is_same_v<T, action::NewPainting>)
+                return "new_painting";
+            else if constexpr (std::is_same_v<T, action::RenameLayer>)
+                return "rename_layer " + num(a.layer.value) + " " + a.name;
             else
                 return "export";
         },

@@ -352,6 +352,11 @@ void Menu::rebuild() {
 
 void Menu::set_context(const MenuContext& context) {
     context_ = context;
+    if (!new_layer_set_ && context_.selected)
+        if (const LayerInfo* l = layer(context_.selected->value)) {
+            new_voxel_size_ = l->voxel_size;
+            new_depth_ = l->depth;
+        }
     sync_hsv();
     // A Layer page whose layer is gone goes back to the Layers page.
     while (!stack_.empty() && stack_.back().page == Page::kLayer && !layer(stack_.back().arg))
@@ -533,7 +538,7 @@ std::vector<Action> Menu::press(const Element& e) {
             return set_brush(b);
         }
         case Control::kNewLayer:
-            return {action::NewLayer{new_voxel_size_, new_depth_}};
+            return {action::NewLayer{new_voxel_size_, new_depth_, std::nullopt}};
         case Control::kLayerSelect: {
             context_.selected = LayerId{e.arg};
             rebuild();
@@ -653,10 +658,12 @@ std::vector<Action> Menu::apply_value(const Element& e, float value) {
             return colour(2);
         case Control::kNewLayerVoxelSize:
             new_voxel_size_ = value;
+            new_layer_set_ = true;
             rebuild();
             return {};
         case Control::kNewLayerDepth:
             new_depth_ = int(value);
+            new_layer_set_ = true;
             rebuild();
             return {};
         case Control::kLayerVoxelSize:

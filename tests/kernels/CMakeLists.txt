@@ -17,6 +17,8 @@ polyvox_add_test(NAME stroke_transaction_test LABEL kernels SOURCES stroke_trans
 polyvox_add_test(NAME interchange_test LABEL kernels SOURCES interchange_test.cpp
                  LIBS polyvox_interchange polyvox_reference ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME history_test LABEL kernels SOURCES history_test.cpp LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME voxel_lookup_test LABEL kernels SOURCES voxel_lookup_test.cpp
+                 LIBS polyvox_interchange ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME scene_io_test LABEL kernels SOURCES scene_io_test.cpp
                  LIBS polyvox_scene PkgConfig::XXHASH ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME tip_orientation_test LABEL kernels SOURCES tip_orientation_test.cpp

@@ -27,5 +27,9 @@ polyvox_add_test(NAME input_timeline_reader_test LABEL unit SOURCES input_timeli
 polyvox_add_test(NAME cli_numbers_test LABEL unit SOURCES cli_numbers_test.cpp ${PROJECT_SOURCE_DIR}/src/app/cli_numbers.cpp
                  LIBS polyvox_core)
 target_include_directories(cli_numbers_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
+# The desktop window's camera, cursor brush and shortcut table (pure: no window, no GPU).
+polyvox_add_test(NAME orbit_camera_test LABEL unit SOURCES orbit_camera_test.cpp LIBS polyvox_input)
+polyvox_add_test(NAME cursor_brush_test LABEL unit SOURCES cursor_brush_test.cpp LIBS polyvox_input)
+polyvox_add_test(NAME desktop_shortcuts_test LABEL unit SOURCES desktop_shortcuts_test.cpp LIBS polyvox_input glfw)
 polyvox_add_test(NAME mesh_voxeliser_test LABEL unit SOURCES mesh_voxeliser_test.cpp LIBS polyvox_scene)
 polyvox_add_test(NAME mesh_import_hostile_test LABEL unit SOURCES mesh_import_hostile_test.cpp LIBS polyvox_scene)

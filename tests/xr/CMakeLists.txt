@@ -24,7 +24,7 @@ if(TARGET polyvox)
     COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:polyvox> --frames 3
             --input-log ${CMAKE_CURRENT_BINARY_DIR}/desktop-input.jsonl)
   set_tests_properties(xr_no_runtime_falls_back_to_desktop PROPERTIES LABELS xr ENVIRONMENT "${_no_runtime};${_pocl}"
-    PASS_REGULAR_EXPRESSION "OpenXR not used \\(xrCreateInstance returned XR_ERROR_RUNTIME_UNAVAILABLE[^\n]*\\); using the desktop simulator.*desktop session ended after 3 frames")
+    PASS_REGULAR_EXPRESSION "OpenXR not used \\(xrCreateInstance returned XR_ERROR_RUNTIME_UNAVAILABLE[^\n]*\\); painting in the desktop window.*desktop session ended after 3 frames")
   # Stop signals end the desktop session cleanly: the recovery file, --voxels, --eye-shots, 128 + N.
   add_test(NAME desktop_stops_on_signals
     COMMAND xvfb-run -a -s "-screen 0 1280x800x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/desktop_signals.sh

@@ -52,6 +52,18 @@ struct EngineTotals {
     uint64_t history_rebuilt = 0;  // undos and redos that rebuilt the free lists on a snapshot
 };
 
+// What the colour dropper found (Engine::colour_at): the filled leaf voxel and its layer.
+struct DroppedColour {
+    LayerId layer;
+    glm::ivec3 voxel{0};     // the leaf voxel, in the layer's voxels at its current depth
+    uint32_t rgba = 0;       // the voxel's colour attribute, RGBA8 with R in the lowest byte
+    glm::vec4 colour{0.0f};  // `rgba` decoded as the renderer decodes it: linear 0..1
+};
+
+// How far outside a filled voxel the dropper still takes its colour, in that layer's voxels: it
+// is aimed at a surface point from the depth buffer, which may land just past the last voxel.
+inline constexpr float kDropperReachVoxels = 0.5f;
+
 class Engine {
 public:
     Engine(cl::Runtime& runtime, const EngineDesc& desc = {});
@@ -86,6 +98,13 @@ public:
     // state(); ids are kept, and new layers get ids above the largest. The undo history is
     // cleared (its records name the nodes of the painting that was replaced).
     void replace_layers(std::vector<Layer> layers, std::optional<LayerId> selected, const Brush& brush);
+
+    // The colour dropper: the painted voxel at a world point (metres). Visible layers only, the
+    // selected one first, then the others in order; in each, the voxel holding the point, or else
+    // the filled one of its 26 neighbours nearest the point (at most kDropperReachVoxels away).
+    // Nothing for a non-finite point or one that no painted voxel is near. Reads a few nodes per
+    // layer from the device (voxel_lookup.h); a device error throws cl::ClError.
+    std::optional<DroppedColour> colour_at(glm::vec3 world_point) const;
 
     VoxelState& state() { return state_; }
     MemoryManager& memory() { return memory_; }

@@ -44,10 +44,18 @@ public:
     explicit PaintingSession(const PaintingSessionDesc& desc);
     ~PaintingSession();  // saves the recovery file
 
-    // The files Save, Export and the autosave use.
-    std::filesystem::path scene_path() const { return documents_ / "painting.pvox"; }
+    // The files Save, Export and the autosave use. A painting has a name ("painting" until Save
+    // As or Open gives it another): Save writes <documents>/<name>.pvox and, beside it, a
+    // thumbnail <name>.png for the sketchbook (desktop); Export writes <name>.glb.
+    const std::string& painting_name() const { return name_; }
+    std::filesystem::path documents() const { return documents_; }
+    std::filesystem::path scene_path() const { return documents_ / (name_ + ".pvox"); }
+    std::filesystem::path thumbnail_path() const { return documents_ / (name_ + ".png"); }
     std::filesystem::path recovery_path() const { return documents_ / "recovery.pvox"; }
-    std::filesystem::path export_path() const { return documents_ / "painting.glb"; }
+    std::filesystem::path export_path() const { return documents_ / (name_ + ".glb"); }
+    // Why `name` cannot name a painting (empty, a path, hidden, too long, a reserved name), or
+    // empty when it can.
+    static std::string painting_name_problem(const std::string& name);
     // An earlier session's recovery file found at start, moved aside so this session's autosave
     // cannot overwrite it (recovery-YYYYMMDD-HHMMSS.pvox), and offered: restore / keep / discard.
     const std::filesystem::path& earlier_recovery() const { return earlier_recovery_; }
@@ -75,7 +83,13 @@ public:
     // Carries out menu actions outside a frame (what a frame does with the menu's own).
     FrameReport frame_actions(const std::vector<ui::Action>& actions);
 
-    // The scene for this frame: visible layers, the brush previews, the selected layer's outline.
+    // The world box (min, max) of what is painted in the visible layers (voxel_state/
+    // content_bounds.h: coarse); with nothing painted, the visible layers' boxes; with no visible
+    // layer, a 1 m box where the canvas would be. What the desktop camera frames.
+    std::pair<glm::vec3, glm::vec3> visible_bounds() const;
+
+    // The scene for this frame: visible layers, the brush previews (coloured by tool: `remove`
+    // red, `smooth` blue, others the brush's colour), the selected layer's outline.
     render::FrameDesc scene() const;
     // Draws one eye into the bound framebuffer: the painting, then the menu panel in the world.
     void draw_eye(const render::View& view, bool clear = true);
@@ -86,6 +100,8 @@ public:
     cl::Runtime& runtime() { return *runtime_; }
     render::Renderer& renderer() { return renderer_; }
     ui::Menu& menu() { return menu_; }
+    // Removes the world panel (the desktop window draws its own interface instead).
+    void drop_world_menu() { panel_.reset(); }
     const ui::PanelPose& panel_pose() const { return panel_pose_; }
     input::Hand painting_hand() const { return settings_.dominant_hand; }
 
@@ -94,8 +110,10 @@ private:
     void save_to(const std::filesystem::path& path, const char* what);
     ui::MenuContext menu_context();
     void answer(const ui::action::Answer& a);
-    void open_scene_now();
+    bool open_scene_now();
     bool save_scene_now();
+    void write_thumbnail();
+    void new_painting_now();
     void restore_earlier_recovery();
     void autosave(float dt_s, FrameReport& report);
     void watch_memory(bool between_strokes);
@@ -119,6 +137,8 @@ private:
     MemoryReport memory_;
     std::vector<std::string> tool_names_;
     std::filesystem::path documents_;
+    std::string name_ = "painting";
+    std::string pending_open_;  // the painting an Open question is about
     double autosave_s_ = 0.0;
     bool recovery_ = true;
     double since_autosave_s_ = 0.0;

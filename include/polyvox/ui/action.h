@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -44,6 +45,7 @@ struct SetBrush {
 struct NewLayer {
     float voxel_size;
     int depth;
+    std::optional<glm::vec3> centre;  // world; none: 0.7 m in front of the head
 };
 struct SelectLayer {
     LayerId layer;
@@ -81,6 +83,19 @@ struct Redo {};
 struct Save {};
 struct Open {};
 struct Export {};
+// The desktop's File menu and sketchbook (docs/desktop.md): a painting has a name; Save writes
+// <documents>/<name>.pvox and a thumbnail <name>.png beside it.
+struct SaveAs {
+    std::string name;  // a file name without folder or extension
+};
+struct OpenFile {
+    std::string name;  // a painting of the documents folder, by name
+};
+struct NewPainting {};
+struct RenameLayer {
+    LayerId layer;
+    std::string name;
+};
 // The artist answered a question the menu asked (Menu::ask): `choice` indexes its answers; -1
 // when they dismissed it with Back.
 struct Answer {
@@ -94,7 +109,8 @@ using Action =
                  action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
                  action::SetLayerDepth, action::SetRotationLock, action::MovePanel, action::SetDominantHand,
                  action::SetPanelDistance, action::SetPanelScale, action::Undo, action::Redo, action::Save,
-                 action::Open, action::Export, action::Answer>;
+                 action::Open, action::Export, action::Answer, action::SaveAs, action::OpenFile,
+                 action::NewPainting, action::RenameLayer>;
 
 // "set_tool add", "set_layer_visible 3 false", ...: for logs and test messages.
 std::string describe(const Action& action);

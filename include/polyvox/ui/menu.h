@@ -216,6 +216,8 @@ public:
     // and Back (dismiss) come back as action::Answer.
     void ask(Question question);
     const std::optional<Question>& question() const { return question_; }
+    // Answers the open question with answer `choice` (-1: dismissed), as a click on it would.
+    std::vector<Action> answer_question(int choice) { return answer(choice); }
 
     // Short messages for warnings and errors the engine raises; the oldest go when there are too many.
     void toast(Severity severity, std::string text, float lifetime_s = 4.0f);
@@ -258,8 +260,10 @@ private:
     std::vector<glm::vec4> recent_;
     glm::vec3 hsv_{0.0f};
     glm::vec4 colour_on_entry_{0.0f};
+    // Until the artist sets them, a new layer takes the selected layer's voxel size and depth.
     float new_voxel_size_ = 0.005f;
-    int new_depth_ = 10;
+    int new_depth_ = 8;
+    bool new_layer_set_ = false;
 };
 
 // Trackpad to NavEvents: a direction fires when the thumb enters it and repeats while held
