@@ -19,6 +19,7 @@
 // glad's header first: GLFW_INCLUDE_NONE keeps GLFW from pulling in the system GL header.
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -143,6 +144,7 @@ public:
 
     void end_frame(const interchange::FrameStart& f, const interchange::FrameReport& report) override {
         for (const std::string& e : report.errors) say("polyvox: " + e);
+        say_new_messages();
         if (f.render) {
             PV_CHECK_GL(glBindFramebuffer(GL_FRAMEBUFFER, 0));
             PV_CHECK_GL(glViewport(0, 0, width_, height_));
@@ -252,6 +254,21 @@ private:
         if (title == title_) return;
         glfwSetWindowTitle(window_.handle(), title.c_str());
         title_ = std::move(title);
+    }
+
+    // Each message once on stdout as well as on screen, as it appears.
+    void say_new_messages() {
+        std::vector<std::string> now;
+        for (const ui::Toast& t : world_.menu().toasts()) {
+            now.push_back(t.text);
+            if (std::find(messages_.begin(), messages_.end(), t.text) == messages_.end())
+                say(std::string("polyvox: ") +
+                    (t.severity == ui::Severity::kError     ? "error: "
+                     : t.severity == ui::Severity::kWarning ? "warning: "
+                                                            : "") +
+                    t.text);
+        }
+        messages_ = std::move(now);
     }
 
     void read_depth() {
@@ -414,6 +431,11 @@ private:
                 break;
             }
             case C::kQuit:
+                if (world_.menu().question()) {  // Esc dismisses a question, as Back does in the headset
+                    const std::vector<ui::Action> a = world_.menu().answer_question(-1);
+                    actions.insert(actions.end(), a.begin(), a.end());
+                    break;
+                }
                 if (ui_.close_top()) break;
                 if (picking_) {
                     picking_ = false;
@@ -512,6 +534,7 @@ private:
     bool stopped_ = false;
     bool quit_now_ = false;
     bool said_tool_buttons_ = false;
+    std::vector<std::string> messages_;  // the messages on screen at the last frame
     // The mouse.
     glm::vec2 cursor_{0.0f};
     bool cursor_in_ = false;

@@ -224,6 +224,16 @@ const Layer* Engine::layer(LayerId id) const {
     return nullptr;
 }
 
+std::string Engine::rename_layer(LayerId id, const std::string& name) {
+    if (const std::string why = rules::check_layer_name(name); !why.empty()) return why;
+    for (Layer& l : layers_)
+        if (l.id == id) {
+            l.name = name;
+            return "";
+        }
+    return "there is no layer " + std::to_string(id.value);
+}
+
 void Engine::replace_layers(std::vector<Layer> layers, std::optional<LayerId> selected, const Brush& brush) {
     next_id_ = 0;
     for (const Layer& l : layers) {

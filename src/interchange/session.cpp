@@ -235,6 +235,7 @@ void PaintingSession::write_thumbnail() {
         frame.brushes.clear();
         frame.selected = -1;
         frame.grid = false;
+        frame.full_resolution = true;
         renderer_.draw(render::look_at(eye, centre, fov, kSize, kSize, 0.01f, 100.0f * radius + 10.0f),
                        frame);
         const std::vector<uint8_t> rgba = target.read_rgba();
@@ -453,6 +454,11 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                                "Opening " + f.name +
                                    " replaces the painting, which has changes you have not saved.",
                                {"Save, then open", "Open without saving", "Cancel"}});
+                },
+                [&](const ui::action::RenameLayer& r) {
+                    if (const std::string why = engine_->rename_layer(r.layer, r.name); !why.empty())
+                        return menu_.toast(ui::Severity::kError, "not renamed: " + why, 8.0f);
+                    dirty_ = unsaved_ = true;
                 },
                 [&](const ui::action::NewPainting&) {
                     if (!unsaved_) return new_painting_now();

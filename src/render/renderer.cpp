@@ -191,9 +191,10 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     };
 
     // The trace's own viewport: the eye's, or `scale` times it (per axis) in the smaller target.
-    const int traced_w = std::max(1, int(std::lround(float(view.width) * frame_scale_)));
-    const int traced_h = std::max(1, int(std::lround(float(view.height) * frame_scale_)));
-    const bool scaled = frame_scale_ < 1.0f && (traced_w < view.width || traced_h < view.height);
+    const float scale = frame.full_resolution ? 1.0f : frame_scale_;
+    const int traced_w = std::max(1, int(std::lround(float(view.width) * scale)));
+    const int traced_h = std::max(1, int(std::lround(float(view.height) * scale)));
+    const bool scaled = scale < 1.0f && (traced_w < view.width || traced_h < view.height);
     View traced = view;
     if (scaled) {
         if (!traced_ || traced_->width() < view.width || traced_->height() < view.height) {
@@ -237,7 +238,7 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
         if (clear) clear_to(frame.background);
         if (ndc.x < ndc.z && ndc.y < ndc.w) {
             // Only where the proxies were drawn, and the filter's reach (a traced pixel) beyond.
-            const int margin = int(std::ceil(1.0f / frame_scale_)) + 1;
+            const int margin = int(std::ceil(1.0f / scale)) + 1;
             const int x0 = std::max(
                 view.x, view.x + int(std::floor((ndc.x * 0.5f + 0.5f) * float(view.width))) - margin);
             const int y0 = std::max(

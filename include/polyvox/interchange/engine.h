@@ -88,6 +88,9 @@ public:
 
     const std::vector<Layer>& layers() const { return layers_; }
     const Layer* layer(LayerId id) const;
+    // Renames a layer. Not a command: a name is not paint, so undo and redo leave it alone. The
+    // scene file's rule for names applies (scene_rules.h). Returns why not, or empty when renamed.
+    std::string rename_layer(LayerId id, const std::string& name);
     // The selected layer's id, or none when there are no layers.
     std::optional<LayerId> selected() const { return selected_; }
     const Brush& brush() const { return brush_; }

@@ -55,7 +55,8 @@ struct FrameDesc {
     std::vector<BrushPreview> brushes;  // one per controller
     bool grid = true;                   // the floor grid at y = 0
     glm::vec4 background{0.08f, 0.09f, 0.11f, 1.0f};
-    int output = 0;  // PV_OUTPUT_SHADED or PV_OUTPUT_VISITS
+    int output = 0;                // PV_OUTPUT_SHADED or PV_OUTPUT_VISITS
+    bool full_resolution = false;  // trace at scale 1 whatever the frame's adaptive scale (a thumbnail)
 };
 
 }  // namespace pv::render
