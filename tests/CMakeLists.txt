@@ -1,5 +1,6 @@
 # Tests, one folder per kind, each labelled for ctest -L: unit (host only), kernels (OpenCL on
-# PoCL), render (OpenGL on llvmpipe), xr. Device tests fail, never skip, when the device is missing.
+# PoCL), render (OpenGL on llvmpipe), xr, desktop (the desktop window under Xvfb, driven by xdotool).
+# Device tests fail, never skip, when the device is missing.
 
 # One PoCL kernel cache for every preset and for scripts/test (which sets the same folder).
 set(POLYVOX_POCL_CACHE "${PROJECT_SOURCE_DIR}/build/pocl-cache")
@@ -33,6 +34,7 @@ add_subdirectory(xr)
 add_subdirectory(crash)
 add_subdirectory(hostile)
 add_subdirectory(layering)
+add_subdirectory(desktop)
 if(POLYVOX_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -19,6 +19,7 @@ DesktopEvents::DesktopEvents(GLFWwindow* window) : window_(window) {
         e.down = action != GLFW_RELEASE;
         e.repeat = action == GLFW_REPEAT;
         e.mods = mods;
+        e.time = glfwGetTime();
         of(w)->events_.push_back(e);
     });
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
@@ -28,12 +29,14 @@ DesktopEvents::DesktopEvents(GLFWwindow* window) : window_(window) {
         e.down = action == GLFW_PRESS;
         e.mods = mods;
         glfwGetCursorPos(w, &e.value.x, &e.value.y);
+        e.time = glfwGetTime();
         of(w)->events_.push_back(e);
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
         DesktopEvent e;
         e.kind = DesktopEvent::Kind::kCursor;
         e.value = {x, y};
+        e.time = glfwGetTime();
         of(w)->events_.push_back(e);
     });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double dx, double dy) {
@@ -49,6 +52,7 @@ DesktopEvents::DesktopEvents(GLFWwindow* window) : window_(window) {
             e.mods |= GLFW_MOD_CONTROL;
         if (glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_ALT) == GLFW_PRESS)
             e.mods |= GLFW_MOD_ALT;
+        e.time = glfwGetTime();
         of(w)->events_.push_back(e);
     });
 }

@@ -20,6 +20,7 @@ struct DesktopEvent {
     bool repeat = false;
     int mods = 0;           // GLFW_MOD_* bits
     glm::dvec2 value{0.0};  // cursor: position (window pixels, top-left); scroll: offsets
+    double time = 0.0;      // glfwGetTime() when it came
 };
 
 class DesktopEvents {

@@ -42,12 +42,9 @@ private:
 // session's autosave interval on the frames' clock (0: never); `keep_recovery`: false for a run
 // that must not read, move or write any recovery file (a replay without --documents);
 // `world_menu`: the menu panel in the world (false: the desktop window's own interface).
-std::unique_ptr<interchange::PaintingSession> make_session(const std::string& scene,
-                                                           const std::string& cl_device, bool recover,
-                                                           const std::string& documents, double autosave_s,
-                                                           bool keep_recovery = true,
-                                                           bool prebuild_tools = false,
-                                                           bool world_menu = true);
+std::unique_ptr<interchange::PaintingSession> make_session(
+    const std::string& scene, const std::string& cl_device, bool recover, const std::string& documents,
+    double autosave_s, bool keep_recovery = true, bool prebuild_tools = false, bool world_menu = true);
 
 // What the modes say about the recovery file. The session owns the autosave timer (in replay it
 // runs on timeline time, so it is deterministic); after each frame that autosaved, one line says

@@ -70,8 +70,8 @@ int run_xr(const SessionOptions& options, gl::WindowGl& window, interchange::Pai
            Autosave& autosave);
 int run_desktop(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session,
                 Autosave& autosave);
-int run_simulated_xr(const SessionOptions& options, gl::WindowGl& window, interchange::PaintingSession& session,
-                     Autosave& autosave);
+int run_simulated_xr(const SessionOptions& options, gl::WindowGl& window,
+                     interchange::PaintingSession& session, Autosave& autosave);
 
 CLI::App* add_replay_command(CLI::App& app, ReplayOptions& options);
 int run_replay_command(const ReplayOptions& options);

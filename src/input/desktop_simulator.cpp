@@ -1,32 +1,9 @@
 #include "polyvox/input/desktop_simulator.h"
 
-#include <GLFW/glfw3.h>
-
 #include <algorithm>
+#include <cmath>
 
 namespace pv::input {
-
-DesktopControls read_glfw_controls(GLFWwindow* w) {
-    auto key = [w](int k) { return glfwGetKey(w, k) == GLFW_PRESS; };
-    DesktopControls c;
-    c.forward = key(GLFW_KEY_W);
-    c.back = key(GLFW_KEY_S);
-    c.left = key(GLFW_KEY_A);
-    c.right = key(GLFW_KEY_D);
-    c.down = key(GLFW_KEY_Q);
-    c.up = key(GLFW_KEY_E);
-    c.look = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-    c.trigger = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-    glfwGetCursorPos(w, &c.cursor_x, &c.cursor_y);
-    c.pad_up = key(GLFW_KEY_UP);
-    c.pad_down = key(GLFW_KEY_DOWN);
-    c.pad_left = key(GLFW_KEY_LEFT);
-    c.pad_right = key(GLFW_KEY_RIGHT);
-    c.pad_click = key(GLFW_KEY_SPACE);
-    c.grip = key(GLFW_KEY_G);
-    c.menu = key(GLFW_KEY_M);
-    return c;
-}
 
 DesktopSimulator::DesktopSimulator() = default;
 
@@ -43,10 +20,16 @@ InputFrame DesktopSimulator::update(const DesktopControls& c, double dt) {
     const glm::quat q_yaw = glm::angleAxis(yaw_, glm::vec3(0, 1, 0));
     const glm::quat q_head = q_yaw * glm::angleAxis(pitch_, glm::vec3(1, 0, 0));
     const glm::vec3 forward = q_yaw * glm::vec3(0, 0, -1), right = q_yaw * glm::vec3(1, 0, 0);
-    glm::vec3 move(0.0f);
-    move += forward * float(c.forward - c.back) + right * float(c.right - c.left);
-    move.y += float(c.up - c.down);
-    if (glm::dot(move, move) > 0.0f) position_ += glm::normalize(move) * kSpeed * static_cast<float>(dt);
+    // Per axis, the seconds moved that way this frame: held times when the window knows them (a
+    // tap moves by how long it was down), else the frame's length for each key down.
+    const double along = c.held_known ? c.forward_s - c.back_s : dt * double(int(c.forward) - int(c.back));
+    const double across = c.held_known ? c.right_s - c.left_s : dt * double(int(c.right) - int(c.left));
+    const double vertical = c.held_known ? c.up_s - c.down_s : dt * double(int(c.up) - int(c.down));
+    glm::vec3 move = forward * float(along) + right * float(across);
+    move.y += float(vertical);
+    // Diagonals no faster than one key: the longest axis sets how far.
+    const double longest = std::max({std::abs(along), std::abs(across), std::abs(vertical)});
+    if (glm::dot(move, move) > 0.0f) position_ += glm::normalize(move) * kSpeed * static_cast<float>(longest);
     position_.y = std::max(position_.y, 0.1f);
     time_ += dt;
 

@@ -138,6 +138,40 @@ void BM_DesktopAdaptive(benchmark::State& st) {
 }
 BENCHMARK(BM_DesktopAdaptive)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The desktop brush's pick (docs/desktop.md): after a 1280 x 720 frame of the demo is drawn and
+// finished, reading back the depth the layers left, the whole window (what the window does each
+// frame drawn outside a stroke) against one pixel (what a per-cursor read would cost).
+void BM_DesktopDepthReadback(benchmark::State& st) {
+    World& wd = world();
+    const int w = 1280, h = 720;
+    const bool whole = st.range(0) != 0;
+    gl::OffscreenTarget target(w, h);
+    target.bind();
+    render::FrameDesc frame;
+    frame.svos = wd.scene.svos;
+    const render::View view = render::look_at(wd.scene.eye, wd.scene.target, wd.scene.fovy, w, h);
+    wd.renderer.upload();
+    wd.renderer.draw(view, frame);
+    wd.renderer.end_frame();
+    glFinish();
+    std::vector<float> depth(size_t(w) * size_t(h));
+    for (auto _ : st) {
+        if (whole)
+            glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+        else
+            glReadPixels(w / 2, h / 2, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+        benchmark::DoNotOptimize(depth.data());
+    }
+    if (glGetError() != GL_NO_ERROR) st.SkipWithError("glReadPixels failed");
+    st.counters["pixels"] = whole ? double(w) * double(h) : 1.0;
+}
+BENCHMARK(BM_DesktopDepthReadback)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+
 // One paint stroke, then the upload of what the Voxel State reports as changed (the pages of 256
 // nodes the stroke's journal touched, VoxelState::take_changed_ranges).
 void BM_StrokeUpload(benchmark::State& st) {

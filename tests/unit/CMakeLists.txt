@@ -1,5 +1,6 @@
 polyvox_add_test(NAME cl_check_test LABEL unit SOURCES cl_check_test.cpp LIBS polyvox_cl)
 polyvox_add_test(NAME files_test LABEL unit SOURCES files_test.cpp LIBS polyvox_core)
+polyvox_add_test(NAME key_hold_test LABEL unit SOURCES key_hold_test.cpp LIBS polyvox_input)
 polyvox_add_test(NAME device_choice_test LABEL unit SOURCES device_choice_test.cpp LIBS polyvox_cl)
 polyvox_add_test(NAME validator_test LABEL unit SOURCES validator_test.cpp LIBS polyvox_voxel_state)
 polyvox_add_test(NAME swept_tip_test LABEL unit SOURCES swept_tip_test.cpp LIBS polyvox_stroke)

@@ -7,26 +7,26 @@
 //   arrow keys   touch the trackpad there      Space          trackpad click
 //   G            grip                          M              menu
 //
-// The logic takes plain control states, so tests drive it without a window; read_glfw_controls
-// fills them from a GLFW window.
+// The logic takes plain control states, so tests drive it without a window; `--simulate-xr`
+// (src/app/simulate_xr_mode.cpp) fills them from the window's events (input/key_hold.h).
 #pragma once
 
 #include "polyvox/input/input_frame.h"
-
-struct GLFWwindow;
 
 namespace pv::input {
 
 struct DesktopControls {
     bool forward = false, back = false, left = false, right = false, down = false, up = false;
+    // Seconds each movement key was held this frame (key_hold.h), when known: then movement is
+    // by these, not by the frame's length times the booleans.
+    bool held_known = false;
+    double forward_s = 0.0, back_s = 0.0, left_s = 0.0, right_s = 0.0, down_s = 0.0, up_s = 0.0;
     bool look = false;  // right mouse button held
     double cursor_x = 0.0, cursor_y = 0.0;
     bool trigger = false;  // left mouse button
     bool pad_up = false, pad_down = false, pad_left = false, pad_right = false, pad_click = false;
     bool grip = false, menu = false;
 };
-
-DesktopControls read_glfw_controls(GLFWwindow* window);
 
 class DesktopSimulator {
 public:
