@@ -52,12 +52,14 @@ class Run:
         os.makedirs(work)
         self.documents = os.path.join(work, "documents")
         self.voxels_path = os.path.join(work, "voxels.csv")
+        self.input_log = os.path.join(work, "input.jsonl")
         self.x = x_session.XServer(os.path.join(work, "xvfb.log"))
         self.app = None
         try:
             print(f"{name}: Xvfb on display {self.x.display}; polyvox's log: {os.path.join(work, 'polyvox.log')}")
             self.app = x_session.App(polyvox, ["--desktop", "--scene", SCRIPT, "--documents", self.documents,
-                                               "--autosave", "0", "--voxels", self.voxels_path],
+                                               "--autosave", "0", "--voxels", self.voxels_path,
+                                               "--input-log", self.input_log],
                                      self.x, os.path.join(work, "polyvox.log"), os.path.join(work, "config"))
             first = self.app.wait_for(FIRST_FRAME, START_TIMEOUT_S, what="\"polyvox: first frame after N s\"")
             print(f"{name}: polyvox says its first frame came after {first.group(1)} s")
@@ -91,6 +93,7 @@ class Run:
 
     def stop(self):
         """SIGTERM; the voxels it wrote and layer 0's placement (from the CSV's header, else the log)."""
+        self.settle()  # what was sent has been handled
         status = self.app.terminate()
         if status != 143:
             raise x_session.TestFailure(f"polyvox exited with status {status} after SIGTERM, not 143; its last lines:\n"
@@ -149,10 +152,27 @@ class Run:
             raise x_session.TestFailure(f"the planned path along row {row:.0f} leaves the ball")
         return pixels, hits
 
+    def frames_logged(self):
+        try:
+            with open(self.input_log, "rb") as f:
+                return f.read().count(b"\n")
+        except FileNotFoundError:
+            return 0
+
+    def settle(self, frames=3, timeout=60):
+        """Waits until polyvox has begun `frames` more frames (one input-log line each; idle, it
+        still ticks four times a second): every event sent before this call has then been handled,
+        however loaded the machine."""
+        start, deadline = self.frames_logged(), time.monotonic() + timeout
+        while self.frames_logged() < start + frames:
+            if time.monotonic() > deadline:
+                raise x_session.TestFailure(f"polyvox ran fewer than {frames} frames in {timeout} s")
+            time.sleep(0.1)
+
     def drag(self, pixels):
         steps = len(pixels) - 1
         self.x.drag(self.wid, pixels[0], pixels[-1], steps=steps)
-        time.sleep(2)  # the stroke's last segments reach the voxels
+        self.settle()  # the stroke's last segments reach the voxels
 
     def park_pointer(self, ball):
         """Moves the pointer to a corner of the safe area off the ball (no brush preview on it)."""

@@ -37,6 +37,18 @@ def check_window_chrome(shot, when):
           f"{width_share:.0%} of the width, {light} light text pixels; no pixel of the error colour")
 
 
+def shot_until(run, path, measure, ok, timeout=30.0):
+    """Screenshots every half second until ok(measure(shot)) or the timeout: the window draws the
+    change a frame or more after the input, later on a loaded machine. Returns the last (shot, value)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        shot = run.x.screenshot(run.wid, path)
+        value = measure(shot)
+        if ok(value) or time.monotonic() > deadline:
+            return shot, value
+        time.sleep(0.5)
+
+
 def main(polyvox, reference_csv, work):
     x_session.require_tools()
     ref = desktop_run.read_reference(reference_csv)
@@ -64,14 +76,13 @@ def main(polyvox, reference_csv, work):
         print(f"{NAME}: dragged with the paint tool from {pixels[0]} to {pixels[-1]} "
               f"(on the ball: {desktop_run.fmt(hits[0])} to {desktop_run.fmt(hits[-1])})")
         run.park_pointer(ball)
-        time.sleep(1.5)
-        painted_shot = run.x.screenshot(run.wid, shots("painted"))
-        painted = px.count_brush_hue(painted_shot, band)
+        painted_shot, painted = shot_until(run, shots("painted"), lambda s: px.count_brush_hue(s, band),
+                                           lambda n: n >= 100 and n > 5 * (before + 1))
         check(painted >= 100 and painted > 5 * (before + 1),
               f"the drag left {painted} orange pixels along its path (before it: {before}); nothing was painted")
-        run.x.key("ctrl+z", pause=2.0)
-        undone_shot = run.x.screenshot(run.wid, shots("undone"))
-        undone = px.count_brush_hue(undone_shot, band)
+        run.x.key("ctrl+z", pause=0.5)
+        undone_shot, undone = shot_until(run, shots("undone"), lambda s: px.count_brush_hue(s, band),
+                                         lambda n: n <= before + max(10, painted // 20))
         check(undone <= before + max(10, painted // 20),
               f"after Ctrl+Z {undone} orange pixels remain along the path (before the drag: {before}, "
               f"after: {painted})")
@@ -98,9 +109,7 @@ def main(polyvox, reference_csv, work):
         before_px = px.count_ball_hue(near_shot)
         for _ in range(WHEEL_CLICKS):
             run.x.click(4, pause=0.4)
-        time.sleep(1.5)
-        zoomed_shot = run.x.screenshot(run.wid, shots("after-wheel"))
-        after_px = px.count_ball_hue(zoomed_shot)
+        zoomed_shot, after_px = shot_until(run, shots("after-wheel"), px.count_ball_hue, lambda n: n > 1.1 * before_px)
         check(before_px >= 1000, f"only {before_px} pixels of the view have the ball's blue before the wheel")
         check(after_px > 1.1 * before_px,
               f"after {WHEEL_CLICKS} wheel-up clicks the ball's blue covers {after_px} pixels of the view, before "
