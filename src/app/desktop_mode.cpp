@@ -37,6 +37,7 @@
 #include "polyvox/interchange/controls.h"
 #include "polyvox/interchange/frame_loop.h"
 #include "polyvox/interchange/layer.h"
+#include "polyvox/interchange/mesh_import.h"
 #include "polyvox/render/resolution_scale.h"
 #include "polyvox/ui/desktop_interface.h"
 #include "start_clock.h"
@@ -215,6 +216,7 @@ private:
         if (const interchange::Layer* l = canvas()) s.selected_voxel_size = l->voxel_size;
         s.picking_colour = picking_;
         s.documents = world_.documents();
+        s.mesh_extensions = interchange::mesh_import_extensions();
         return s;
     }
 

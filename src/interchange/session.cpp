@@ -14,6 +14,7 @@
 #include "polyvox/gl/png_writer.h"
 #include "polyvox/input/input_mapping.h"
 #include "polyvox/interchange/mesh_export.h"
+#include "polyvox/interchange/mesh_import.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
 #include "polyvox/ui/settings.h"
@@ -247,6 +248,39 @@ void PaintingSession::write_thumbnail() {
     }
 }
 
+void PaintingSession::import_mesh_now(const ui::action::ImportMesh& mesh) {
+    try {
+        ImportOptions options;
+        if (const auto s = engine_->selected())
+            if (const Layer* l = engine_->layer(*s)) options.depth = engine_->state().depth(l->svo);
+        ImportedLayer imported = voxelise_mesh_file(mesh.path, options);
+        // The painting as it is, with the new layer beside its layers: opening that replaces the
+        // Voxel State, so the undo history starts again here.
+        SceneData scene = capture_scene(*engine_, menu_.recent_colours());
+        SceneLayer& layer = imported.layer;
+        uint32_t next = 0;
+        for (const SceneLayer& l : scene.layers) next = std::max(next, l.layer.id.value + 1);
+        layer.layer.id = LayerId{next};
+        if (mesh.centre) {
+            const float half = 0.5f * layer.layer.voxel_size * float(1u << layer.depth);
+            layer.layer.position = *mesh.centre - layer.layer.orientation * glm::vec3(half);
+        }
+        scene.selected = layer.layer.id;
+        const std::string name = layer.layer.name;
+        scene.layers.push_back(std::move(layer));
+        open_scene_into(*engine_, scene);
+        engine_->start_history_here();
+        dirty_ = unsaved_ = true;
+        menu_.toast(ui::Severity::kInfo,
+                    "imported " + name + ": " + std::to_string(imported.voxels) + " voxels from " +
+                        std::to_string(imported.triangles) + " triangles (undo starts again here)",
+                    8.0f);
+    } catch (const std::exception& e) {
+        // Nothing changed: the file is voxelised and the scene checked before anything is replaced.
+        menu_.toast(ui::Severity::kError, std::string("import failed: ") + e.what(), 10.0f);
+    }
+}
+
 void PaintingSession::new_painting_now() {
     try {
         for (const Layer& l : std::vector<Layer>(engine_->layers())) engine_->run(DeleteLayer{l.id});
@@ -460,6 +494,7 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                         return menu_.toast(ui::Severity::kError, "not renamed: " + why, 8.0f);
                     dirty_ = unsaved_ = true;
                 },
+                [&](const ui::action::ImportMesh& m) { import_mesh_now(m); },
                 [&](const ui::action::NewPainting&) {
                     if (!unsaved_) return new_painting_now();
                     menu_.ask({kQuestionNew,

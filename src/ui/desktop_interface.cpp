@@ -8,6 +8,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -92,6 +93,7 @@ void DesktopInterface::open_dialog(Dialog dialog, const std::string& name) {
     dialog_ = dialog;
     copy_text(name_field_, sizeof name_field_, name);
     entries_.clear();  // listed afresh when the dialog is drawn
+    meshes_.clear();
 }
 
 bool DesktopInterface::close_top() {
@@ -117,7 +119,10 @@ DesktopRequests DesktopInterface::build(Menu& menu, const DesktopStatus& status)
     status_bar(menu, status);
     messages(menu);
     if (help_) help_overlay();
-    if (dialog_ != Dialog::kNone) dialog(status, out);
+    if (dialog_ == Dialog::kImport)
+        import_dialog(status, out);
+    else if (dialog_ != Dialog::kNone)
+        dialog(status, out);
     question(menu, out);
     return out;
 }
@@ -139,6 +144,7 @@ void DesktopInterface::menu_bar(Menu& menu, const DesktopStatus& status, Desktop
         if (ImGui::MenuItem("Save", "Ctrl+S")) out.actions.push_back(action::Save{});
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) open_dialog(Dialog::kSaveAs, status.painting);
         ImGui::Separator();
+        if (ImGui::MenuItem("Import a mesh...")) open_dialog(Dialog::kImport);
         if (ImGui::MenuItem("Export GLB")) out.actions.push_back(action::Export{});
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Esc")) out.quit = true;
@@ -438,6 +444,50 @@ unsigned DesktopInterface::thumbnail(const std::filesystem::path& png) {
         t.texture = 0;
     }
     return t.texture;
+}
+
+void DesktopInterface::import_dialog(const DesktopStatus& status, DesktopRequests& out) {
+    if (meshes_.empty()) {
+        std::error_code ec;
+        for (auto it = std::filesystem::directory_iterator(status.documents, ec);
+             !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+            std::string ext = it->path().extension().string();
+            for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+            if (std::find(status.mesh_extensions.begin(), status.mesh_extensions.end(), ext) !=
+                status.mesh_extensions.end())
+                meshes_.push_back(it->path());
+        }
+        std::sort(meshes_.begin(), meshes_.end());
+    }
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 0.5f * vp->Size.x, vp->Pos.y + 0.5f * vp->Size.y),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(560.0f, 360.0f));
+    bool open = true;
+    ImGui::Begin("Import a mesh as a new layer", &open, kPinned);
+    std::string kinds;
+    for (const std::string& e : status.mesh_extensions) kinds += (kinds.empty() ? "" : " ") + e;
+    ImGui::TextWrapped(
+        "A mesh file (%s), voxelised at the selected layer's depth and centred on it. "
+        "The files in %s:",
+        kinds.c_str(), status.documents.string().c_str());
+    ImGui::BeginChild("meshes", ImVec2(0.0f, -2.0f * ImGui::GetFrameHeightWithSpacing()));
+    if (meshes_.empty()) ImGui::TextDisabled("no mesh files there: type a path below");
+    for (const std::filesystem::path& m : meshes_)
+        if (ImGui::Selectable(m.filename().string().c_str(), m.string() == name_field_))
+            copy_text(name_field_, sizeof name_field_, m.string());
+    ImGui::EndChild();
+    ImGui::SetNextItemWidth(420.0f);
+    const bool enter =
+        ImGui::InputText("file", name_field_, sizeof name_field_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if ((ImGui::Button("Import") || enter) && name_field_[0] != '\0') {
+        out.actions.push_back(action::ImportMesh{name_field_, status.new_layer_centre});
+        dialog_ = Dialog::kNone;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) dialog_ = Dialog::kNone;
+    ImGui::End();
+    if (!open) dialog_ = Dialog::kNone;
 }
 
 void DesktopInterface::dialog(const DesktopStatus& status, DesktopRequests& out) {

@@ -6,7 +6,9 @@
 #include <fstream>
 
 #include "polyvox/gl/headless_gl.h"
+#include "polyvox/gl/png_writer.h"
 #include "polyvox/interchange/session.h"
+#include "polyvox/ui/sketchbook.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "support/test_runtime.h"
 
@@ -294,6 +296,146 @@ TEST(PaintingSession, MemoryThatCannotGrowIsAnnouncedOnceBeforeAnyCull) {
         << "a warning before a cull, not one every half second";
     EXPECT_EQ(toasts_with(session, "save your work"), 1u);
     EXPECT_EQ(session.engine().layers().front().voxel_size, 0.01f) << "nothing was culled by watching";
+}
+
+}  // namespace
+}  // namespace pv::interchange
+
+// ---- The desktop's File menu and layers (docs/desktop.md) ------------------------------------
+
+namespace pv::interchange {
+namespace {
+
+TEST(PaintingSessionFiles, SaveAsNamesThePaintingAndWritesItsThumbnail) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    paint_stroke(session, 0, -0.1f);
+    session.frame_actions({ui::action::SaveAs{"ball study"}});
+    EXPECT_EQ(session.painting_name(), "ball study");
+    EXPECT_TRUE(fs::exists(docs.dir / "ball study.pvox"));
+    EXPECT_FALSE(session.unsaved());
+    // The thumbnail: 160 x 160, and not one flat colour (the stroke is in it).
+    const gl::PngImage png = gl::read_png_rgba8((docs.dir / "ball study.png").string());
+    ASSERT_EQ(png.width, 160);
+    ASSERT_EQ(png.height, 160);
+    size_t differing = 0;
+    for (size_t i = 0; i + 3 < png.rgba.size(); i += 4)
+        differing +=
+            png.rgba[i] != png.rgba[0] || png.rgba[i + 1] != png.rgba[1] || png.rgba[i + 2] != png.rgba[2];
+    EXPECT_GT(differing, 100u) << "the thumbnail shows nothing";
+    // The sketchbook lists it, and Export writes beside it under its name.
+    const std::vector<ui::SketchbookEntry> book = ui::list_sketchbook(docs.dir);
+    ASSERT_EQ(book.size(), 1u);
+    EXPECT_EQ(book[0].name, "ball study");
+    EXPECT_EQ(book[0].thumbnail, docs.dir / "ball study.png");
+    session.frame_actions({ui::action::Export{}});
+    EXPECT_TRUE(fs::exists(docs.dir / "ball study.glb"));
+}
+
+TEST(PaintingSessionFiles, NamesThatAreNotPaintingsAreRefusedAndNothingIsWritten) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    paint_stroke(session, 0, -0.1f);
+    const std::vector<std::string> names = {
+        "", "../outside", "a/b", ".hidden", "recovery", "recovery-2", std::string(101, 'x'), "tab\there"};
+    for (const std::string& bad : names) {
+        session.frame_actions({ui::action::SaveAs{bad}});
+        EXPECT_EQ(session.painting_name(), "painting") << "\"" << bad << "\" was taken";
+        EXPECT_TRUE(session.unsaved());
+    }
+    EXPECT_FALSE(fs::exists(docs.dir / "outside.pvox"));
+    EXPECT_FALSE(fs::exists(docs.dir.parent_path() / "outside.pvox"));
+    EXPECT_TRUE(ui::list_sketchbook(docs.dir).empty());
+}
+
+TEST(PaintingSessionFiles, OpenFileOpensByNameAndAsksFirstWhenThereAreUnsavedChanges) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    paint_stroke(session, 0, -0.1f);
+    session.frame_actions({ui::action::SaveAs{"first"}});
+    const size_t first = voxels(session);
+    session.frame_actions({ui::action::NewPainting{}});  // saved: no question
+    EXPECT_EQ(session.engine().layers().size(), 1u);
+    EXPECT_EQ(voxels(session), 0u) << "a new painting is an empty canvas";
+    EXPECT_NE(session.painting_name(), "first");
+    paint_stroke(session, 100'000'000, 0.1f);
+    paint_stroke(session, 200'000'000, 0.2f);
+    ASSERT_TRUE(session.unsaved());
+    session.frame_actions({ui::action::OpenFile{"first"}});
+    ASSERT_TRUE(session.menu().question().has_value()) << "opening over unsaved changes asks";
+    answer(session, 1);  // open without saving
+    EXPECT_EQ(session.painting_name(), "first");
+    EXPECT_EQ(voxels(session), first);
+    // A painting that is not there: an error, and the painting stays as it is.
+    session.frame_actions({ui::action::OpenFile{"missing"}});
+    EXPECT_EQ(session.painting_name(), "first");
+    EXPECT_EQ(voxels(session), first);
+}
+
+TEST(PaintingSessionFiles, ANewPaintingOverUnsavedChangesAsksAndTakesAFreeName) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    paint_stroke(session, 0, -0.1f);
+    session.frame_actions({ui::action::Save{}});  // painting.pvox
+    paint_stroke(session, 100'000'000, 0.1f);
+    session.frame_actions({ui::action::NewPainting{}});
+    ASSERT_TRUE(session.menu().question().has_value());
+    answer(session, 2);  // cancel
+    EXPECT_GT(voxels(session), 0u);
+    session.frame_actions({ui::action::NewPainting{}});
+    answer(session, 1);  // without saving
+    EXPECT_EQ(voxels(session), 0u);
+    EXPECT_EQ(session.painting_name(), "painting-2") << "painting.pvox is taken";
+    EXPECT_FALSE(session.unsaved());
+}
+
+TEST(PaintingSessionFiles, LayersAreRenamedAndNewOnesTakeTheCanvasSizeWhereAsked) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    const Layer canvas = session.engine().layers().front();
+    const uint32_t depth = session.engine().state().depth(canvas.svo);
+    session.frame_actions({ui::action::RenameLayer{canvas.id, "Head"}});
+    EXPECT_EQ(session.engine().layers().front().name, "Head");
+    session.frame_actions({ui::action::RenameLayer{canvas.id, std::string("bad\nname")}});
+    EXPECT_EQ(session.engine().layers().front().name, "Head") << "a control character is refused";
+    const glm::vec3 centre(0.3f, 1.2f, -0.9f);
+    session.frame_actions({ui::action::NewLayer{canvas.voxel_size, int(depth), centre}});
+    ASSERT_EQ(session.engine().layers().size(), 2u);
+    const Layer& added = session.engine().layers().back();
+    EXPECT_EQ(session.engine().state().depth(added.svo), depth);
+    EXPECT_FLOAT_EQ(added.voxel_size, canvas.voxel_size);
+    const float half = 0.5f * canvas.voxel_size * float(1u << depth);  // the box's centre, by hand
+    EXPECT_NEAR(added.position.x + half, centre.x, 1e-5f);
+    EXPECT_NEAR(added.position.y + half, centre.y, 1e-5f);
+    EXPECT_NEAR(added.position.z + half, centre.z, 1e-5f);
+}
+
+TEST(PaintingSessionFiles, AMeshImportsAsANewSelectedLayerCentredWhereAsked) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    paint_stroke(session, 0, -0.1f);
+    const size_t before = voxels(session);
+    const glm::vec3 centre(0.0f, 1.0f, -0.6f);
+    // A unit cube written by hand (tests/fuzz/mesh_seeds/cube.obj), voxelised at the canvas's depth.
+    session.frame_actions({ui::action::ImportMesh{
+        std::string(POLYVOX_SOURCE_DIR) + "/tests/fuzz/mesh_seeds/cube.obj", centre}});
+    ASSERT_EQ(session.engine().layers().size(), 2u) << "the painting keeps its layer";
+    const Layer& cube = session.engine().layers().back();
+    EXPECT_EQ(session.engine().selected(), cube.id);
+    EXPECT_EQ(cube.name, "cube");
+    const float half = 0.5f * cube.voxel_size * float(1u << session.engine().state().depth(cube.svo));
+    EXPECT_NEAR(glm::length(cube.position + glm::vec3(half) - centre), 0.0f, 1e-4f);
+    EXPECT_GT(voxels(session), before + 1000u);
+    PV_EXPECT_VALID(session.engine().state());
+    // A file that is not a mesh: an error message, nothing changes.
+    session.frame_actions({ui::action::ImportMesh{(docs.dir / "settings.json").string(), centre}});
+    EXPECT_EQ(session.engine().layers().size(), 2u);
 }
 
 }  // namespace

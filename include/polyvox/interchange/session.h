@@ -113,6 +113,7 @@ private:
     bool open_scene_now();
     bool save_scene_now();
     void write_thumbnail();
+    void import_mesh_now(const ui::action::ImportMesh& mesh);
     void new_painting_now();
     void restore_earlier_recovery();
     void autosave(float dt_s, FrameReport& report);

@@ -92,6 +92,12 @@ struct OpenFile {
     std::string name;  // a painting of the documents folder, by name
 };
 struct NewPainting {};
+// A mesh file (mesh_import_extensions()) voxelised into a new layer of the selected layer's
+// depth, its box centred at `centre` (world; none: where the mesh's own coordinates put it).
+struct ImportMesh {
+    std::string path;
+    std::optional<glm::vec3> centre;
+};
 struct RenameLayer {
     LayerId layer;
     std::string name;
@@ -110,7 +116,7 @@ using Action =
                  action::SetLayerDepth, action::SetRotationLock, action::MovePanel, action::SetDominantHand,
                  action::SetPanelDistance, action::SetPanelScale, action::Undo, action::Redo, action::Save,
                  action::Open, action::Export, action::Answer, action::SaveAs, action::OpenFile,
-                 action::NewPainting, action::RenameLayer>;
+                 action::NewPainting, action::RenameLayer, action::ImportMesh>;
 
 // "set_tool add", "set_layer_visible 3 false", ...: for logs and test messages.
 std::string describe(const Action& action);

@@ -39,6 +39,7 @@ struct DesktopStatus {
     float selected_voxel_size = 0.005f;
     bool picking_colour = false;  // the dropper waits for a click on the painting
     std::filesystem::path documents;
+    std::vector<std::string> mesh_extensions;  // what Import reads: ".obj", ...
 };
 
 struct DesktopRequests {
@@ -84,7 +85,7 @@ public:
 
     void toggle_help() { help_ = !help_; }
     bool help_open() const { return help_; }
-    enum class Dialog { kNone, kOpen, kSaveAs };
+    enum class Dialog { kNone, kOpen, kSaveAs, kImport };
     void open_dialog(Dialog dialog, const std::string& name = "");
     // Esc: closes the help or a dialog; false when there was none (then Esc means quit).
     bool close_top();
@@ -105,6 +106,7 @@ private:
     void question(Menu& menu, DesktopRequests& out);
     void help_overlay();
     void dialog(const DesktopStatus& status, DesktopRequests& out);
+    void import_dialog(const DesktopStatus& status, DesktopRequests& out);
     unsigned thumbnail(const std::filesystem::path& png);
 
     GLFWwindow* window_;
@@ -112,10 +114,11 @@ private:
     bool help_ = false;
     bool memory_open_ = false;
     Dialog dialog_ = Dialog::kNone;
-    char name_field_[128] = {};
+    char name_field_[512] = {};
     char layer_name_[128] = {};
     std::optional<LayerId> layer_name_of_;
     std::vector<SketchbookEntry> entries_;
+    std::vector<std::filesystem::path> meshes_;  // the Import dialog's list
     struct Thumbnail {
         unsigned texture = 0;
         long long stamp = 0;
