@@ -186,6 +186,8 @@ public:
     void end_frame(const interchange::FrameStart& f, const interchange::FrameReport& report) override {
         if (report.stroke_began && end_ != XrEnd::kLost)
             guard([&] { xr_.haptic_pulse(world_.painting_hand(), 0.5f, 0.05f); });
+        if (report.tick && end_ != XrEnd::kLost)  // undo or redo from the controller
+            guard([&] { xr_.haptic_pulse(world_.painting_hand(), 0.3f, 0.02f); });
         for (const std::string& e : report.errors) say("polyvox: " + e);
         bool submitted = false;
         if (end_ != XrEnd::kLost) guard([&] { submitted = xr_.end_frame(); });

@@ -522,13 +522,26 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     menu_.set_context(menu_context());
     menu_.tick(dt_s);
     std::vector<ui::Action> actions;
-    // The trackpads drive the menu: focus with directions, a press confirms.
+    // The controller shortcuts (quick_controls.h): the menu button, and undo / redo on the
+    // painting hand's pad while the menu is closed.
+    const input::Hand painting = settings_.dominant_hand;
+    const input::Hand other = painting == input::Hand::kLeft ? input::Hand::kRight : input::Hand::kLeft;
+    const bool menu_was_open = menu_.state() == ui::MenuState::kActive;
+    ui::QuickEvents quick;
+    if (input.focused)
+        quick =
+            quick_.update(input.hand(painting), input.hand(other), menu_was_open, loop_.stroke_open(), dt_s);
+    if (quick.toggle_menu) menu_was_open ? menu_.close() : menu_.open();
+    // The trackpads drive the menu: focus with directions, a press confirms. The painting hand's
+    // pad sides are the undo / redo shortcuts while the menu is closed.
     for (int h = 0; h < input::kHandCount; ++h) {
         const input::HandInput& hand = input.hands[h];
+        const bool shortcut = h == int(painting) && !menu_was_open && ui::QuickControls::on_side(hand);
         const input::PadDirection dir =
-            input.focused ? input::pad_direction(hand.trackpad, hand.trackpad_touch || hand.trackpad_click)
-                          : input::PadDirection::kNone;
-        for (ui::NavEvent e : pads_[h].update(dir, input.focused && hand.trackpad_click, dt_s)) {
+            input.focused && !shortcut
+                ? input::pad_direction(hand.trackpad, hand.trackpad_touch || hand.trackpad_click)
+                : input::PadDirection::kNone;
+        for (ui::NavEvent e : pads_[h].update(dir, input.focused && !shortcut && hand.trackpad_click, dt_s)) {
             const std::vector<ui::Action> a = menu_.navigate(e);
             actions.insert(actions.end(), a.begin(), a.end());
         }
@@ -557,8 +570,11 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     }
     focus.pointer_on_panel = pointer_.hovering;
 
-    const std::vector<Command> commands = carry_out(actions, input);
+    std::vector<Command> commands = carry_out(actions, input);
+    for (int i = 0; i < quick.undo; ++i) commands.emplace_back(std::in_place_type<Undo>, Undo{});
+    for (int i = 0; i < quick.redo; ++i) commands.emplace_back(std::in_place_type<Redo>, Redo{});
     FrameReport report = loop_.step(input, commands, focus);
+    report.tick = quick.tick();
     for (const std::string& w : report.warnings) menu_.toast(ui::Severity::kWarning, w, 6.0f);
     for (const std::string& e : report.errors) menu_.toast(ui::Severity::kError, e, 6.0f);
     if (report.stroke_began) menu_.close();

@@ -443,6 +443,11 @@ void Menu::close() {
     while (!stack_.empty() && stack_.back().page != Page::kQuestion) pop();
 }
 
+void Menu::open() {
+    if (!stack_.empty()) return;
+    push(Page::kTop, 0);
+}
+
 void Menu::ask(Question question) {
     question_ = std::move(question);
     while (!stack_.empty()) pop();

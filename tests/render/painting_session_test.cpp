@@ -438,5 +438,53 @@ TEST(PaintingSessionFiles, AMeshImportsAsANewSelectedLayerCentredWhereAsked) {
     EXPECT_EQ(session.engine().layers().size(), 2u);
 }
 
+TEST(PaintingSessionQuickControls, TheMenuButtonOpensAndClosesTheMenu) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    ASSERT_EQ(session.menu().state(), ui::MenuState::kInactive);
+    input::InputFrame f = input({0.0f, 1.0f, -0.6f}, 0.0f, 0);
+    f.hand(input::Hand::kLeft).menu_click = true;
+    session.frame(f, 0.011f);
+    EXPECT_EQ(session.menu().state(), ui::MenuState::kActive);
+    EXPECT_EQ(session.menu().page(), ui::Page::kTop);
+    session.frame(f, 0.011f);  // still held: nothing more
+    EXPECT_EQ(session.menu().state(), ui::MenuState::kActive);
+    f.hand(input::Hand::kLeft).menu_click = false;
+    session.frame(f, 0.011f);
+    f.hand(input::Hand::kRight).menu_click = true;
+    session.frame(f, 0.011f);
+    EXPECT_EQ(session.menu().state(), ui::MenuState::kInactive);
+}
+
+TEST(PaintingSessionQuickControls, ThePaintingHandsPadUndoesAndRedoesWithATick) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    int64_t t = paint_stroke(session, 0, -0.1f);
+    const size_t painted = voxels(session);
+    ASSERT_GT(painted, 0u);
+    auto click = [&](float x, bool down) {
+        input::InputFrame f = input({0.0f, 1.3f, -0.6f}, 0.0f, t += 11'000'000);
+        input::HandInput& h = f.hand(input::Hand::kRight);
+        h.trackpad = {x, 0.0f};
+        h.trackpad_touch = true;
+        h.trackpad_click = down;
+        return session.frame(f, 0.011f);
+    };
+    EXPECT_TRUE(click(-0.9f, true).tick);
+    click(-0.9f, false);
+    EXPECT_EQ(voxels(session), 0u) << "undone";
+    EXPECT_EQ(session.menu().state(), ui::MenuState::kInactive) << "the pad's side did not open the menu";
+    EXPECT_TRUE(click(0.9f, true).tick);
+    click(0.9f, false);
+    EXPECT_EQ(voxels(session), painted) << "redone";
+    // With the menu open the pad is the menu's: a left click is Back (it closes the top page).
+    session.menu().open();
+    EXPECT_FALSE(click(-0.9f, true).tick);
+    click(-0.9f, false);
+    EXPECT_EQ(voxels(session), painted);
+}
+
 }  // namespace
 }  // namespace pv::interchange

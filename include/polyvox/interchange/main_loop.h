@@ -16,6 +16,7 @@ struct FrameReport {
     size_t commands = 0;
     size_t segments = 0;                // applied, mirrored ones counted twice
     bool stroke_began = false;          // for a haptic pulse
+    bool tick = false;                  // a controller shortcut (undo, redo) fired: a short haptic tick
     std::vector<std::string> warnings;  // for the artist: toasts
     std::vector<std::string> errors;    // commands refused, with the reason
     bool damaged = false;               // a command left the painting possibly damaged (engine.h)

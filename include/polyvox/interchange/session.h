@@ -15,6 +15,7 @@
 #include "polyvox/ui/menu.h"
 #include "polyvox/ui/menu_panel.h"
 #include "polyvox/ui/placement.h"
+#include "polyvox/ui/quick_controls.h"
 #include "polyvox/yggdrasil/memory_report.h"
 #include "polyvox/yggdrasil/tool_program.h"
 
@@ -130,6 +131,7 @@ private:
     ui::Menu menu_;
     ui::Placement placement_;
     std::array<ui::PadNavigator, input::kHandCount> pads_;
+    ui::QuickControls quick_;
     std::unique_ptr<ui::MenuPanel> panel_;
     ui::PanelPose panel_pose_;
     ui::PointerInput pointer_;

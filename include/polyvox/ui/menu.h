@@ -211,6 +211,8 @@ public:
     // Closes the tree (back to the inactive state), e.g. when painting starts. A question stays
     // open until it is answered.
     void close();
+    // Opens the top page (the menu button), as pressing "Open menu" does; nothing when open.
+    void open();
 
     // Opens the menu on a page that asks `question` (replacing one already asked); its answers
     // and Back (dismiss) come back as action::Answer.
