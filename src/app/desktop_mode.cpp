@@ -292,8 +292,10 @@ private:
         return input::surface_at(image, clip, cursor_ + glm::vec2(0.5f), vp);
     }
 
-    void begin_stroke() {
+    // `straight`: Shift was held at the press, a straight line from here to the release.
+    void begin_stroke(bool straight) {
         painting_ = true;
+        straight_ = straight;
         stroke_depth_ = depth_;
         stroke_clip_ = depth_clip_;
         stroke_viewport_ = depth_viewport_;
@@ -353,6 +355,10 @@ private:
             hand.aim_valid = hand.grip_valid = true;
             hand.trigger = painting_ ? 1.0f : 0.0f;
         }
+        // A straight line is the headset's gesture: the other hand's trigger held at the press.
+        const input::Hand other =
+            world_.painting_hand() == input::Hand::kLeft ? input::Hand::kRight : input::Hand::kLeft;
+        f.hand(other).trigger = painting_ && straight_ ? 1.0f : 0.0f;
         return f;
     }
 
@@ -493,7 +499,7 @@ private:
                     else if (picking_)
                         pick_colour();
                     else
-                        begin_stroke();
+                        begin_stroke(shift);
                 }
                 return;
             }
@@ -540,7 +546,7 @@ private:
     // The mouse.
     glm::vec2 cursor_{0.0f};
     bool cursor_in_ = false;
-    bool painting_ = false, orbiting_ = false, panning_ = false, picking_ = false;
+    bool painting_ = false, orbiting_ = false, panning_ = false, picking_ = false, straight_ = false;
     float plane_offset_ = 0.0f;  // the painting plane, metres beyond the canvas centre along the view
     // The depth of the last frame drawn, and what it was drawn with.
     input::DepthImage depth_;

@@ -39,6 +39,7 @@ constexpr std::array kShortcuts{
 
 constexpr std::array kMouse{
     MouseControl{"Left drag", "paint with the tool (on the surface under the cursor)"},
+    MouseControl{"Shift+left drag", "a straight line from the press to the release"},
     MouseControl{"Middle drag / Alt+left drag", "orbit the camera"},
     MouseControl{"Shift+middle drag", "pan the camera"},
     MouseControl{"Wheel", "zoom towards the cursor"},

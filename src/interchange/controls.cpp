@@ -173,13 +173,19 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
     const bool follows =
         can_paint && state.last_tip_tracked && plausible_motion(state.last_tip, tip.position, dt_ns);
     switch (event) {
-        case input::StrokeEvent::kBegin:
+        case input::StrokeEvent::kBegin: {
             if (!can_paint) break;
             begin_here();  // a dab where the stroke starts
             out.stroke_began = true;
+            const input::Hand other =
+                settings.painting_hand == input::Hand::kLeft ? input::Hand::kRight : input::Hand::kLeft;
+            state.straight = input.focused && input.hand(other).trigger > kStraightLineTrigger;
+            state.line_start = tip.position;
+            state.line_orientation = tip.orientation;
             break;
+        }
         case input::StrokeEvent::kContinue:
-            if (!state.stroke_open || !can_paint) break;
+            if (!state.stroke_open || !can_paint || state.straight) break;
             // A jump, or a move too long to split: end the stroke and begin another here (the
             // BEGIN ends the previous stroke in the engine).
             if (!follows || !segment_to(PV_PHASE_MIDDLE)) begin_here();
@@ -188,6 +194,26 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
             // Start again from where the controller is now: nothing is painted across the gap.
             break;
         case input::StrokeEvent::kEnd:
+            if (state.stroke_open && state.straight) {
+                // The line, from the press to here, whatever the path between.
+                if (can_paint && glm::length(tip.position - state.line_start) > 1e-6f) {
+                    PaintSegment line;
+                    line.layer = context.layer->id;
+                    line.brush = context.brush;
+                    line.p0 = state.line_start;
+                    line.p1 = tip.position;
+                    line.orientation = state.line_orientation;
+                    line.weight = stroke_weight(settings.weight, 1.0f);
+                    line.phase = PV_PHASE_END;
+                    const float length = glm::length(line.p1 - line.p0);
+                    const std::vector<PaintSegment> pieces =
+                        split_segment(line, state.line_orientation,
+                                      std::max(max_length, length / float(kMaxLinePieces)), kMaxLinePieces);
+                    out.commands.insert(out.commands.end(), pieces.begin(), pieces.end());
+                }
+                state.stroke_open = state.straight = false;
+                break;
+            }
             // Nothing across a gap (released as tracking came back) or a jump.
             if (state.stroke_open && follows && glm::length(tip.position - state.last_tip) > 1e-6f)
                 segment_to(PV_PHASE_END);

@@ -75,6 +75,49 @@ TEST(Controls, PressHoldReleaseMakesABeginDabMiddleSegmentsAndAnEnd) {
     EXPECT_EQ(s.segments.size(), 4u) << "nothing is painted after the release";
 }
 
+TEST(Controls, TheOtherTriggerHeldAtThePressMakesAStraightLineFromPressToRelease) {
+    Session s;
+    auto with_other = [&](glm::vec3 tip, float trigger, float other) {
+        input::InputFrame f = s.frame(tip, trigger);
+        f.hand(input::Hand::kLeft).trigger = other;  // untracked: only its trigger is read
+        return f;
+    };
+    s.feed(with_other({0, 1, 0}, 0.0f, 1.0f));
+    s.feed(with_other({0, 1, 0}, 0.9f, 1.0f));
+    ASSERT_EQ(s.segments.size(), 1u) << "the dab at the press";
+    EXPECT_EQ(s.segments[0].phase, PV_PHASE_BEGIN);
+    // A wavy path in between paints nothing; letting go of the other trigger changes nothing.
+    for (int i = 1; i <= 20; ++i)
+        s.feed(with_other({0.01f * float(i), 1.0f + 0.02f * std::sin(float(i)), 0.0f}, 0.9f,
+                          i < 10 ? 1.0f : 0.0f));
+    EXPECT_EQ(s.segments.size(), 1u);
+    s.feed(with_other({0.3f, 1.1f, 0.0f}, 0.0f, 0.0f));
+    ASSERT_GT(s.segments.size(), 1u);
+    // The pieces run from the press to the release along one line, end to end, the last one END.
+    const glm::vec3 a(0, 1, 0), b(0.3f, 1.1f, 0.0f);
+    EXPECT_EQ(s.segments[1].p0, a);
+    EXPECT_EQ(s.segments.back().p1, b);
+    EXPECT_EQ(s.segments.back().phase, PV_PHASE_END);
+    EXPECT_LE(s.segments.size() - 1, size_t(kMaxLinePieces));
+    for (size_t i = 1; i < s.segments.size(); ++i) {
+        const PaintSegment& p = s.segments[i];
+        if (i > 1) {
+            EXPECT_EQ(p.p0, s.segments[i - 1].p1);
+        }
+        for (const glm::vec3 q : {p.p0, p.p1})
+            EXPECT_LT(glm::length(glm::cross(q - a, glm::normalize(b - a))), 1e-5f) << "off the line";
+        // Half the tip, or a 16th of the line when that is longer (0.316 m / 16 = 19.8 mm here).
+        EXPECT_LE(glm::length(p.p1 - p.p0), std::max(0.5f * 0.02f, glm::length(b - a) / 16.0f) + 1e-6f);
+        EXPECT_EQ(p.orientation, s.segments[0].orientation) << "the press's orientation throughout";
+    }
+    // The next stroke, without the other trigger, is an ordinary one again.
+    s.segments.clear();
+    s.feed(with_other({0, 1, 0}, 0.9f, 0.0f));
+    s.feed(with_other({0.005f, 1, 0}, 0.9f, 0.0f));
+    ASSERT_EQ(s.segments.size(), 2u);
+    EXPECT_EQ(s.segments[1].phase, PV_PHASE_MIDDLE);
+}
+
 TEST(Controls, TheWeightFollowsTheBrushResponse) {
     // Hand-computed: weight 0.8 at half travel is 0.8 (constant), 0.4 (linear), 0.2 (soft: 0.8 * 0.25).
     const WeightResponse constant{WeightCurve::kConstant, 0.8f}, linear{WeightCurve::kLinear, 0.8f},

@@ -7,6 +7,10 @@
 // ends it; a tracking loss pauses the stroke (no segment across the gap). Weight is the trigger's
 // value, speed the tip's motion; segments longer than half the tip's smallest extent are split,
 // with the orientation interpolated, so fast strokes follow the controller's path.
+// Straight lines: when the other hand's trigger is held as the painting trigger is pressed, the
+// stroke is a straight line: a dab at the press, nothing while it is held, and at the release the
+// segment from the press to the tip (at the press's orientation, in at most kMaxLinePieces
+// pieces), so the line is as long as the arm moved, however it moved in between.
 // Grabs: grip on one hand moves the selected layer rigidly with that hand; grips on both hands
 // also scale and rotate it about the midpoint between them.
 //
@@ -58,6 +62,8 @@ inline constexpr float kMaxHandSpeed = 20.0f;         // m/s between consecutive
 inline constexpr float kMaxFrameStep = 0.5f;          // m in one frame, however long the frame
 inline constexpr int kMaxSegmentPieces = 256;         // pieces split_segment may make of one segment
 inline constexpr float kMinGrabSpan = 0.02f;          // m between the hands for a two-hand scale/turn
+inline constexpr int kMaxLinePieces = 16;             // pieces of a straight line's one segment
+inline constexpr float kStraightLineTrigger = 0.5f;   // the other hand's trigger beyond this: a line
 
 // How the trigger's travel becomes the stroke's weight (the brush's response on the menu).
 enum class WeightCurve : uint8_t {
@@ -102,6 +108,10 @@ struct ControlState {
     glm::quat last_orientation{1.0f, 0.0f, 0.0f, 0.0f};
     int64_t last_time_ns = 0;       // the previous frame's time
     bool last_tip_tracked = false;  // last_tip is from the previous frame (tracked then)
+    // A straight-line stroke: where and how the tip was at its press.
+    bool straight = false;
+    glm::vec3 line_start{0.0f};
+    glm::quat line_orientation{1.0f, 0.0f, 0.0f, 0.0f};
     // The grab: which hands hold grip, and where they and the layer were when it (re)started.
     std::array<bool, input::kHandCount> gripping{};
     std::array<input::Pose, input::kHandCount> grab_hand{};
