@@ -48,10 +48,10 @@ glm::vec4 preview_colour(const Brush& brush) {
     return brush.colour;
 }
 
-std::unique_ptr<Engine> make_engine(cl::Runtime& runtime, const std::string& script) {
+std::unique_ptr<Engine> make_engine(cl::Runtime& runtime, const std::string& script, SceneData* opened) {
     if (script.size() > 5 && script.substr(script.size() - 5) == ".pvox") {
         auto engine = std::make_unique<Engine>(runtime);
-        open_scene_file(*engine, script);
+        *opened = open_scene_file(*engine, script);
         std::cout << "polyvox: opened " << script << " (" << engine->layers().size() << " layers)\n";
         return engine;
     }
@@ -93,7 +93,7 @@ WeightResponse weight_response(const ui::Brush& b) {
 PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
     : runtime_(std::make_unique<cl::Runtime>(cl::Runtime::create(desc.cl_device))),
       prebuilder_(desc.prebuild_tools ? std::make_unique<ToolPrebuilder>(*runtime_) : nullptr),
-      engine_(make_engine(*runtime_, desc.script)),
+      engine_(make_engine(*runtime_, desc.script, &opened_at_start_)),
       loop_(*engine_),
       renderer_(engine_->state()),
       settings_path_(desc.settings_path.empty() ? ui::default_settings_path() : desc.settings_path),
@@ -116,7 +116,7 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
         }
         if (newest.empty())
             throw std::runtime_error("--recover: there is no recovery file in " + documents_.string());
-        open_scene_file(*engine_, newest.string());
+        opened_at_start_ = open_scene_file(*engine_, newest.string());
         std::cout << "polyvox: restored the autosaved painting from " << newest << '\n';
         if (newest != recovery_path()) {
             dirty_ = unsaved_ = true;
@@ -153,8 +153,8 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
     settings_ = loaded.settings;
     if (!loaded.error.empty()) menu_.toast(ui::Severity::kWarning, loaded.error, 8.0f);
     placement_.set_settings(settings_);
-    ui_brush_.extent = engine_->brush().extent;
-    ui_brush_.colour = engine_->brush().colour;
+    adopt_opened(opened_at_start_);  // a painting opened at start: its brush and colours (else the defaults)
+    opened_at_start_ = {};
     if (desc.menu) panel_ = std::make_unique<ui::MenuPanel>();
     // The tool folder is read once: scanning it every frame would put file system calls on the
     // frame's path.
@@ -248,6 +248,14 @@ void PaintingSession::write_thumbnail() {
     }
 }
 
+void PaintingSession::adopt_opened(const SceneData& scene) {
+    const Brush& b = engine_->brush();
+    ui_brush_.extent = b.extent;
+    ui_brush_.colour = b.colour;
+    ui_brush_.shape = b.shape == PV_TIP_BOX ? ui::TipShape::kBox : ui::TipShape::kEllipsoid;
+    if (!scene.palette.empty()) menu_.set_recent_colours(scene.palette);
+}
+
 void PaintingSession::import_mesh_now(const ui::action::ImportMesh& mesh) {
     try {
         ImportOptions options;
@@ -311,7 +319,7 @@ bool PaintingSession::save_scene_now() {
 
 bool PaintingSession::open_scene_now() {
     try {
-        open_scene_file(*engine_, scene_path().string());
+        adopt_opened(open_scene_file(*engine_, scene_path().string()));
         dirty_ = unsaved_ = false;
         menu_.toast(ui::Severity::kInfo, "opened " + scene_path().string());
         return true;
@@ -324,7 +332,7 @@ bool PaintingSession::open_scene_now() {
 
 void PaintingSession::restore_earlier_recovery() {
     try {
-        open_scene_file(*engine_, earlier_recovery_.string());
+        adopt_opened(open_scene_file(*engine_, earlier_recovery_.string()));
         // Into recovery.pvox at once, so the file moved aside can go without a gap.
         dirty_ = unsaved_ = true;
         save_recovery();

@@ -267,6 +267,10 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     glDepthMask(GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
+    // Nothing of ours stays current: a program deleted while current lives on until it is
+    // replaced, and whoever saved and restores the binding (ImGui's backend does) would then
+    // restore a name that no longer exists (GL_INVALID_VALUE).
+    glUseProgram(0);
     gl::check_gl("Renderer::draw: overlays", __FILE__, __LINE__);
     timer_.end();
 }

@@ -717,6 +717,12 @@ void Menu::remember_colour(glm::vec4 colour) {
     if (page() == Page::kColour) rebuild();
 }
 
+void Menu::set_recent_colours(std::vector<glm::vec4> colours) {
+    if (colours.size() > kMaxRecentColours) colours.resize(kMaxRecentColours);
+    recent_ = std::move(colours);
+    if (page() == Page::kColour) rebuild();
+}
+
 glm::vec3 rgb_to_hsv(glm::vec3 c) {
     const float mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b}), d = mx - mn;
     float h = 0.0f;

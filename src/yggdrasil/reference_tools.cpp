@@ -34,6 +34,25 @@ uint32_t u32(int64_t v) { return static_cast<uint32_t>(v); }
 
 }  // namespace
 
+std::optional<uint32_t> ReferenceSvo::face_neighbour_mean(int64_t i, int64_t j, int64_t k) const {
+    const int64_t offsets[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+    const int64_t last = static_cast<int64_t>(side()) - 1;
+    uint32_t count = 0;
+    uint32_t sum[4] = {0, 0, 0, 0};
+    for (const auto& o : offsets) {
+        const int64_t ni = i + o[0], nj = j + o[1], nk = k + o[2];
+        if (ni < 0 || nj < 0 || nk < 0 || ni > last || nj > last || nk > last) continue;  // outside is empty
+        const auto it = voxels_.find(VoxelKey{u32(ni), u32(nj), u32(nk)});
+        if (it == voxels_.end()) continue;
+        ++count;
+        for (int c = 0; c < 4; ++c) sum[c] += (it->second.rgba >> (8 * c)) & 0xFFu;
+    }
+    if (count == 0) return std::nullopt;
+    uint32_t mean = 0;
+    for (int c = 0; c < 4; ++c) mean |= ((sum[c] + count / 2) / count) << (8 * c);
+    return mean;
+}
+
 size_t VoxelKeyHash::operator()(const VoxelKey& key) const noexcept {
     // splitmix64's finaliser over the three 20-bit coordinates.
     uint64_t x = (static_cast<uint64_t>(key.i) << 42) ^ (static_cast<uint64_t>(key.j) << 21) ^ key.k;
@@ -46,8 +65,9 @@ size_t VoxelKeyHash::operator()(const VoxelKey& key) const noexcept {
 }
 
 std::optional<WeightMode> tool_weight_mode(const std::string& tool) {
-    if (tool == "add" || tool == "remove") return WeightMode::kScalesTip;
-    if (tool == "paint" || tool == "smooth") return WeightMode::kStrength;
+    if (tool == "add" || tool == "remove" || tool == "inflate" || tool == "flatten")
+        return WeightMode::kScalesTip;
+    if (tool == "paint" || tool == "smooth" || tool == "buildup") return WeightMode::kStrength;
     return std::nullopt;
 }
 
@@ -92,7 +112,9 @@ std::vector<ReferenceVoxel> ReferenceSvo::sorted_voxels() const {
 ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
     const std::optional<WeightMode> mode = tool_weight_mode(tool);
     if (!mode)
-        throw StrokeError("unknown tool \"" + tool + "\" (the reference knows add, remove, paint, smooth)");
+        throw StrokeError("unknown tool \"" + tool +
+                          "\" (the reference knows add, remove, paint, smooth, inflate, "
+                          "buildup, flatten)");
     stroke.root = 0;
     stroke.depth = depth_;
     prepare_stroke(stroke, *mode);
@@ -105,11 +127,16 @@ ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
 
     const uint32_t colour = pv_pack_rgba8(stroke.colour);
     const float weight = stroke.weight;
-    enum class Kind { kAdd, kRemove, kPaint, kSmooth };
-    const Kind kind = tool == "add"      ? Kind::kAdd
-                      : tool == "remove" ? Kind::kRemove
-                      : tool == "paint"  ? Kind::kPaint
-                                         : Kind::kSmooth;
+    enum class Kind { kAdd, kRemove, kPaint, kSmooth, kInflate, kBuildup, kFlatten };
+    const Kind kind = tool == "add"       ? Kind::kAdd
+                      : tool == "remove"  ? Kind::kRemove
+                      : tool == "paint"   ? Kind::kPaint
+                      : tool == "inflate" ? Kind::kInflate
+                      : tool == "buildup" ? Kind::kBuildup
+                      : tool == "flatten" ? Kind::kFlatten
+                                          : Kind::kSmooth;
+    // flatten's plane: through p1, normal = the tip's z axis (row 2 of R^T, as prepared).
+    const float plane_n[3] = {stroke.axes[2][0], stroke.axes[2][1], stroke.axes[2][2]};
     // smooth reads the state before the stroke: its results wait here until every voxel is done.
     std::vector<std::pair<VoxelKey, std::optional<uint32_t>>> pending;
     if (kind == Kind::kAdd) {
@@ -131,6 +158,23 @@ ReferenceStats ReferenceSvo::apply(const std::string& tool, pv_stroke stroke) {
                     ++stats.written;
                 } else if (kind == Kind::kRemove) {
                     voxels_.erase(key);
+                    ++stats.written;
+                } else if (kind == Kind::kInflate || kind == Kind::kBuildup) {
+                    if (voxels_.count(key) != 0) continue;  // only empty voxels grow
+                    const std::optional<uint32_t> mean = face_neighbour_mean(i, j, k);
+                    if (!mean) continue;
+                    pending.emplace_back(
+                        key, kind == Kind::kInflate ? *mean : pv_blend_rgba8(*mean, colour, weight));
+                    ++stats.written;
+                } else if (kind == Kind::kFlatten) {
+                    // The same float expression, in the same order, as kernels/tools/flatten.cl.
+                    const float d =
+                        ((centre(i) - stroke.p1[0]) * plane_n[0] + (centre(j) - stroke.p1[1]) * plane_n[1]) +
+                        (centre(k) - stroke.p1[2]) * plane_n[2];
+                    if (d > 0.0f)
+                        voxels_.erase(key);
+                    else
+                        voxels_.try_emplace(key, Voxel{colour});  // filled voxels keep their colour
                     ++stats.written;
                 } else if (kind == Kind::kPaint) {
                     const auto it = voxels_.find(key);

@@ -10,6 +10,8 @@ polyvox_add_test(NAME tool_executer_test LABEL kernels SOURCES tool_executer_tes
                  LIBS polyvox_tool_executer ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME tool_property_test LABEL kernels SOURCES tool_property_test.cpp
                  LIBS polyvox_tool_executer polyvox_reference ${KERNEL_TEST_LIBS})
+polyvox_add_test(NAME sculpt_tool_test LABEL kernels SOURCES sculpt_tool_test.cpp
+                 LIBS polyvox_tool_executer polyvox_reference ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME memory_manager_test LABEL kernels SOURCES memory_manager_test.cpp
                  LIBS polyvox_tool_executer ${KERNEL_TEST_LIBS})
 polyvox_add_test(NAME stroke_transaction_test LABEL kernels SOURCES stroke_transaction_test.cpp

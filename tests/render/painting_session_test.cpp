@@ -438,6 +438,33 @@ TEST(PaintingSessionFiles, AMeshImportsAsANewSelectedLayerCentredWhereAsked) {
     EXPECT_EQ(session.engine().layers().size(), 2u);
 }
 
+TEST(PaintingSessionFiles, OpeningAPaintingBringsBackItsBrushAndRecentColours) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    const glm::vec4 red(0.8f, 0.1f, 0.1f, 1.0f), green(0.1f, 0.7f, 0.2f, 1.0f);
+    {
+        PaintingSession session(desc(docs.dir, 0.0));
+        session.menu().remember_colour(red);
+        session.menu().remember_colour(green);  // most recent first: green, red
+        ui::Brush b = session.menu().context().brush;
+        b.extent = glm::vec3(0.08f);
+        b.colour = green;
+        session.frame_actions({ui::action::SetBrush{b}});
+        paint_stroke(session, 0, -0.1f);
+        session.frame_actions({ui::action::SaveAs{"colours"}});
+    }
+    PaintingSessionDesc d = desc(docs.dir, 0.0);
+    d.script = (docs.dir / "colours.pvox").string();
+    PaintingSession reopened(d);
+    const std::vector<glm::vec4>& recent = reopened.menu().recent_colours();
+    ASSERT_GE(recent.size(), 2u);
+    EXPECT_LT(glm::length(recent[0] - green), 1e-3f);
+    EXPECT_LT(glm::length(recent[1] - red), 1e-3f);
+    reopened.frame(input({0.0f, 1.3f, -0.6f}, 0.0f, 0), 0.011f);  // the menu's context follows the session
+    EXPECT_NEAR(reopened.menu().context().brush.extent.x, 0.08f, 1e-5f);
+    EXPECT_LT(glm::length(reopened.menu().context().brush.colour - green), 1e-3f);
+}
+
 TEST(PaintingSessionQuickControls, TheMenuButtonOpensAndClosesTheMenu) {
     gl::HeadlessGl gl;
     Documents docs;

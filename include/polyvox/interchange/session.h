@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "polyvox/interchange/main_loop.h"
+#include "polyvox/interchange/scene_file.h"
 #include "polyvox/render/renderer.h"
 #include "polyvox/ui/menu.h"
 #include "polyvox/ui/menu_panel.h"
@@ -114,6 +115,8 @@ private:
     bool open_scene_now();
     bool save_scene_now();
     void write_thumbnail();
+    // After a painting is opened: the menu's brush and recent colours become the file's.
+    void adopt_opened(const SceneData& scene);
     void import_mesh_now(const ui::action::ImportMesh& mesh);
     void new_painting_now();
     void restore_earlier_recovery();
@@ -122,6 +125,7 @@ private:
 
     std::unique_ptr<cl::Runtime> runtime_;
     std::unique_ptr<ToolPrebuilder> prebuilder_;  // before the Engine: tools build while it starts
+    SceneData opened_at_start_;                   // a .pvox (or --recover) opened before the menu existed
     std::unique_ptr<Engine> engine_;
     MainLoop loop_;
     render::Renderer renderer_;

@@ -230,6 +230,8 @@ public:
     // does this itself when the artist leaves the Colour page having changed the colour.
     void remember_colour(glm::vec4 colour);
     const std::vector<glm::vec4>& recent_colours() const { return recent_; }
+    // The recent colours an opened painting saved (most recent first; at most kMaxRecentColours).
+    void set_recent_colours(std::vector<glm::vec4> colours);
 
     // Settings for a new layer (the Layers page).
     float new_layer_voxel_size() const { return new_voxel_size_; }

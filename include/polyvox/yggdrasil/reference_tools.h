@@ -12,9 +12,16 @@
 //           (v included; outside the grid is empty), count = filled voxels of N. count >= 14:
 //           v = pv_blend_rgba8(v filled ? old : avg, avg, weight), avg per channel
 //           = (sum over filled voxels of N + count / 2) / count; otherwise v becomes empty.
+//   inflate on the state before the stroke: each inside, empty voxel with at least one filled face
+//           neighbour (6 of them; outside the grid is empty) becomes filled with their mean colour
+//           (per channel (sum + count / 2) / count). Filled voxels never change.
+//   buildup the same voxels as inflate, filled with pv_blend_rgba8(mean, pv_pack_rgba8(colour), weight).
+//   flatten d = ((ci - p1x) nx + (cj - p1y) ny) + (ck - p1z) nz, n = the tip's z axis (axes[2]),
+//           c the voxel centre: an inside voxel with d > 0 becomes empty, one with d <= 0 filled
+//           (an empty one with pv_pack_rgba8(colour), a filled one keeps its colour).
 //
-// add and remove scale the tip by the weight (WeightMode::kScalesTip); paint and smooth use it as
-// strength (WeightMode::kStrength).
+// add, remove, inflate and flatten scale the tip by the weight (WeightMode::kScalesTip); paint,
+// smooth and buildup use it as strength (WeightMode::kStrength).
 #pragma once
 
 #include <cstdint>
@@ -69,9 +76,9 @@ public:
     uint32_t depth() const { return depth_; }
     uint32_t side() const { return 1u << depth_; }  // voxels along each axis
 
-    // Applies a built-in tool ("add", "remove", "paint", "smooth") to the stroke, whose given
-    // fields are filled; root and depth are set here and prepare_stroke() derives the rest with the
-    // tool's weight mode. Throws StrokeError for an unknown tool or a refused stroke, before
+    // Applies a built-in tool ("add", "remove", "paint", "smooth", "inflate", "buildup", "flatten") to the
+    // stroke, whose given fields are filled; root and depth are set here and prepare_stroke() derives the
+    // rest with the tool's weight mode. Throws StrokeError for an unknown tool or a refused stroke, before
     // anything changed.
     ReferenceStats apply(const std::string& tool, pv_stroke stroke);
 
@@ -88,6 +95,8 @@ public:
 
 private:
     void check_key(uint32_t i, uint32_t j, uint32_t k) const;
+    // The mean colour of the filled face neighbours of voxel (i, j, k), nullopt when none is filled.
+    std::optional<uint32_t> face_neighbour_mean(int64_t i, int64_t j, int64_t k) const;
 
     uint32_t depth_;
     std::unordered_map<VoxelKey, Voxel, VoxelKeyHash> voxels_;
