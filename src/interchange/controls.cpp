@@ -134,7 +134,8 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
 
     // --- Strokes, with the painting hand (whose trigger the menu may hold this frame).
     input::HandInput hand = input.hand(settings.painting_hand);
-    if (context.menu.pointer_on_panel || context.menu.panel_moving) hand.trigger = 0.0f;
+    if (context.menu.pointer_on_panel || context.menu.panel_moving || context.menu.trigger_taken)
+        hand.trigger = 0.0f;
     input::HandMapping& mapping = state.hands[static_cast<int>(settings.painting_hand)];
     const input::StrokeEvent event = mapping.update(hand, input.focused);
     const input::Pose tip = tip_pose(hand, settings.tip_offset);

@@ -503,6 +503,11 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                     dirty_ = unsaved_ = true;
                 },
                 [&](const ui::action::ImportMesh& m) { import_mesh_now(m); },
+                [&](const ui::action::ArmDropper&) {
+                    dropper_armed_ = true;
+                    menu_.toast(ui::Severity::kInfo,
+                                "dropper: put the tip on the painting and press the trigger");
+                },
                 [&](const ui::action::NewPainting&) {
                     if (!unsaved_) return new_painting_now();
                     menu_.ask({kQuestionNew,
@@ -577,6 +582,27 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
         actions.insert(actions.end(), a.begin(), a.end());
     }
     focus.pointer_on_panel = pointer_.hovering;
+    // The dropper takes one press of the trigger: the colour at the tip, nothing painted.
+    if (dropper_press_ && dominant.trigger < 0.3f) dropper_press_ = false;
+    if (dropper_armed_ && !focus.pointer_on_panel && input.focused && dominant.trigger > 0.55f &&
+        !loop_.stroke_open()) {
+        dropper_armed_ = false;
+        dropper_press_ = true;
+        const input::Pose tip = tip_pose(dominant, loop_.settings().tip_offset);
+        try {
+            if (const auto picked = engine_->colour_at(tip.position)) {
+                ui_brush_.colour = glm::vec4(glm::vec3(picked->colour), 1.0f);
+                actions.push_back(ui::action::SetBrush{ui_brush_});
+                menu_.remember_colour(ui_brush_.colour);
+                menu_.toast(ui::Severity::kInfo, "picked the colour at the tip");
+            } else {
+                menu_.toast(ui::Severity::kInfo, "no painted voxel at the tip: no colour picked");
+            }
+        } catch (const std::exception& e) {
+            menu_.toast(ui::Severity::kError, std::string("the dropper failed: ") + e.what());
+        }
+    }
+    focus.trigger_taken = dropper_press_;
 
     std::vector<Command> commands = carry_out(actions, input);
     for (int i = 0; i < quick.undo; ++i) commands.emplace_back(std::in_place_type<Undo>, Undo{});

@@ -226,6 +226,7 @@ void Menu::build_page(Page page, uint32_t arg) {
             add(slider(Control::kSaturation, "Saturation", hsv_.y, 0.0f, 1.0f, 0.05f, false, "%.2f"),
                 "saturation");
             add(slider(Control::kValue, "Value", hsv_.z, 0.0f, 1.0f, 0.05f, false, "%.2f"), "value");
+            add(button(Control::kPickColour, "Pick from the painting (then the trigger)"), "pick");
             if (recent_.empty()) add(text(Control::kNone, "No recent colours yet"), "recent");
             for (size_t i = 0; i < recent_.size(); ++i) {
                 Element e;
@@ -542,6 +543,9 @@ std::vector<Action> Menu::press(const Element& e) {
             b.colour = recent_[e.arg];
             return set_brush(b);
         }
+        case Control::kPickColour:
+            close();  // out of the way of the tip
+            return {action::ArmDropper{}};
         case Control::kNewLayer:
             return {action::NewLayer{new_voxel_size_, new_depth_, std::nullopt}};
         case Control::kLayerSelect: {

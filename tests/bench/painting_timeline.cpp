@@ -14,6 +14,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "polyvox/yggdrasil/tool_executer.h"
+
 namespace pv::bench {
 namespace {
 
@@ -35,8 +37,7 @@ constexpr int kUndoRow = 1;      // Edit page: Back, Undo, Redo
 constexpr int kNewLayerRow = 1;  // Layers page: Back, New layer, voxel size, depth, layers...
 constexpr int kNewDepthRow = 3;
 constexpr int kFirstLayerRow = 4;
-constexpr int kSelectRow = 1;                                               // Layer page: Back, Select
-const std::vector<std::string> kTools{"add", "paint", "remove", "smooth"};  // sorted, rows 1..
+constexpr int kSelectRow = 1;  // Layer page: Back, Select
 
 class Writer {
 public:
@@ -169,8 +170,12 @@ public:
     }
     void set_tool(const std::string& name) {
         open_page(kToolsRow);
+        // The Tools page lists the tool files in sorted order, rows 1..: the row follows the folder.
+        const std::vector<ToolInfo> tools = list_tools();
         int row = 1;
-        while (kTools[size_t(row - 1)] != name) ++row;
+        while (size_t(row - 1) < tools.size() && tools[size_t(row - 1)].name != name) ++row;
+        if (size_t(row - 1) == tools.size())
+            throw std::logic_error("the timeline sets a tool that is not in kernels/tools: " + name);
         down(row);
         out.events.push_back({TimelineEvent::kSetTool, press(), name});
         tool_ = name;

@@ -5,6 +5,7 @@ with our own pinhole maths, stop with SIGTERM and read --voxels. What the tests 
 painting with is the ball alone, written by `polyvox replay` (the ctest fixture desktop_reference)."""
 import math
 import os
+import re
 import shutil
 import time
 
@@ -24,6 +25,8 @@ WINDOW_SIZE = (1280, 720)
 SAFE_X, SAFE_Y = (400, 880), (200, 520)
 FIRST_FRAME = r"^polyvox: first frame after ([0-9.]+) s"
 START_TIMEOUT_S = 180  # the first start on a cold PoCL cache builds every kernel
+# Printed once the first frame has listed the tools: "add X Y, paint X Y, ..." in key order (1, 2, ...).
+TOOL_BUTTONS_LINE = r"^polyvox: tool buttons: (.*)$"
 
 
 class Ball:
@@ -239,3 +242,22 @@ def near_path_count(ref, placement, path, tolerance):
 
 def fmt(p):
     return "(" + ", ".join(f"{c:.3f}" for c in p) + ")"
+
+
+def tool_buttons(app, timeout=60):
+    """The tool buttons polyvox printed, {name: (x, y)} in the line's order, which is the key order."""
+    line = app.wait_for(TOOL_BUTTONS_LINE, timeout, what="\"polyvox: tool buttons: add X Y, paint X Y, ...\"").group(1)
+    return {m.group(1): (float(m.group(2)), float(m.group(3)))
+            for m in re.finditer(r"([A-Za-z0-9_-]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)", line)}
+
+
+def tool_key(buttons, tool):
+    """The number key (xdotool name) that picks `tool`: its 1-based place on the Tools bar, which the
+    set of kernels/tools decides, so it is read from polyvox's line rather than assumed."""
+    names = list(buttons)
+    if tool not in names:
+        raise x_session.TestFailure(f"polyvox's tool buttons are {names}, without {tool!r}")
+    number = names.index(tool) + 1
+    if number > 9:
+        raise x_session.TestFailure(f"{tool!r} is tool {number} of {names}: no number key picks it")
+    return str(number)

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The desktop painting mode as a user sees it, in one polyvox run (ctest desktop_session): the
-window's status bar (its colour along the bottom, light text) and no error box; a paint drag (key
-2) shows orange in the view, Ctrl+Z takes it away and the voxels written on SIGTERM equal the ball
-alone; Ctrl+S writes DOCUMENTS/painting.pvox with the scene file magic; wheel-up at the window's
+window's status bar (its colour along the bottom, light text) and no error box; a paint drag
+(paint's number key) shows orange in the view, Ctrl+Z takes it away and the voxels written on
+SIGTERM equal the ball alone; Ctrl+S writes DOCUMENTS/painting.pvox with the scene file magic; wheel-up at the window's
 centre makes the ball's blue cover more of the view. One run because each start costs seconds and kernels.
 Usage: desktop_session_test.py POLYVOX REFERENCE_CSV WORK_DIR"""
 import os
@@ -71,9 +71,10 @@ def main(polyvox, reference_csv, work):
         pixels, hits = run.plan_path(ball, round(cy))
         band = (pixels[0][0] - 10, cy - 25, pixels[-1][0] + 10, cy + 25)
         before = px.count_brush_hue(start, band)
-        run.x.key("2", pause=1.5)
+        paint_key = desktop_run.tool_key(desktop_run.tool_buttons(run.app), "paint")
+        run.x.key(paint_key, pause=1.5)
         run.drag(pixels)
-        print(f"{NAME}: dragged with the paint tool from {pixels[0]} to {pixels[-1]} "
+        print(f"{NAME}: dragged with the paint tool (key {paint_key}) from {pixels[0]} to {pixels[-1]} "
               f"(on the ball: {desktop_run.fmt(hits[0])} to {desktop_run.fmt(hits[-1])})")
         run.park_pointer(ball)
         painted_shot, painted = shot_until(run, shots("painted"), lambda s: px.count_brush_hue(s, band),

@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """The desktop brush lands where the cursor points (ctest desktop_tools): in one polyvox run, a
-paint drag (key 2) across the ball's middle and, after a click on the toolbar's `remove` button, a
-remove drag along a lower row. From the camera line polyvox prints we cast our own rays through the
-cursor path onto the analytic ball; the voxels written on SIGTERM must be recoloured only near the
-first path (on the surface, in the brush colour) and missing only near the second, ends included.
+paint drag (paint's number key, its place in the tool buttons line) across the ball's middle and,
+after a click on the toolbar's `remove` button, a remove drag along a lower row. From the camera
+line polyvox prints we cast our own rays through the cursor path onto the analytic ball; the
+voxels written on SIGTERM must be recoloured only near the first path (on the surface, in the
+brush colour) and missing only near the second, ends included.
 Usage: desktop_tools_test.py POLYVOX REFERENCE_CSV WORK_DIR"""
 import math
 import os
-import re
 import sys
 import time
 
@@ -18,8 +18,7 @@ import scene_geometry as geo  # noqa: E402
 import x_session  # noqa: E402
 
 NAME = "desktop_tools"
-TOOLS = ("add", "paint", "remove", "smooth")  # kernels/tools in sorted file order, keys 1..4
-BUTTONS_LINE = r"^polyvox: tool buttons: (.*)$"
+TOOLS = ("add", "paint", "remove", "smooth")  # tools that must be on the bar (there may be more)
 
 
 def check(condition, message):
@@ -28,14 +27,15 @@ def check(condition, message):
 
 
 def tool_buttons(run):
-    line = run.app.wait_for(BUTTONS_LINE, 60, what="\"polyvox: tool buttons: add X Y, paint X Y, ...\"").group(1)
-    buttons = {m.group(1): (float(m.group(2)), float(m.group(3)))
-               for m in re.finditer(r"([A-Za-z0-9_-]+)\s+(-?[0-9.]+)\s+(-?[0-9.]+)", line)}
-    check(all(t in buttons for t in TOOLS), f"the tool buttons line names {sorted(buttons)}, not {list(TOOLS)}: {line}")
-    ys = [buttons[t][1] for t in TOOLS]
+    buttons = desktop_run.tool_buttons(run.app)
+    line = ", ".join(f"{t} {x:.0f} {y:.0f}" for t, (x, y) in buttons.items())
+    check(all(t in buttons for t in TOOLS),
+          f"the tool buttons line names {sorted(buttons)}, without all of {list(TOOLS)}: {line}")
+    check(list(buttons) == sorted(buttons), f"the tool buttons line is not in sorted file order: {line}")
+    ys = [y for _, y in buttons.values()]
     check(ys == sorted(ys) and len(set(ys)) == len(ys), f"the tool buttons are not top to bottom in file order: {line}")
-    check(all(buttons[t][0] < 200 for t in TOOLS), f"the tool buttons are not at the window's left edge: {line}")
-    print(f"{NAME}: tool buttons, top to bottom: " + ", ".join(f"{t} at {buttons[t]}" for t in TOOLS))
+    check(all(x < 200 for x, _ in buttons.values()), f"the tool buttons are not at the window's left edge: {line}")
+    print(f"{NAME}: tool buttons, top to bottom: " + ", ".join(f"{t} at {buttons[t]}" for t in buttons))
     return buttons
 
 
@@ -123,9 +123,10 @@ def main(polyvox, reference_csv, work):
               f"the planned paths are {gap * 1000:.0f} mm apart on the ball, too close to tell their voxels apart")
 
         run.x.move(run.wid, *paint_pixels[0], pause=0.3)
-        run.x.key("2", pause=1.5)
+        paint_key = desktop_run.tool_key(buttons, "paint")
+        run.x.key(paint_key, pause=1.5)
         run.drag(paint_pixels)
-        print(f"{NAME}: paint (key 2): dragged from {paint_pixels[0]} to {paint_pixels[-1]}, on the ball "
+        print(f"{NAME}: paint (key {paint_key}): dragged from {paint_pixels[0]} to {paint_pixels[-1]}, on the ball "
               f"{desktop_run.fmt(paint_hits[0])} to {desktop_run.fmt(paint_hits[-1])}")
 
         run.x.move(run.wid, *buttons["remove"], pause=0.3)

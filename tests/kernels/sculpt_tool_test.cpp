@@ -47,7 +47,8 @@ struct Scene {
     }
 
     void apply(const char* tool, const pv_stroke& s, reference::ReferenceSvo* reference) {
-        ASSERT_EQ(executer.apply(svo, tool, s).status, SegmentStatus::kApplied);
+        // kUnchanged is fine: a tip that touches no material grows nothing.
+        ASSERT_NE(executer.apply(svo, tool, s).status, SegmentStatus::kNeedMemory);
         if (reference) reference->apply(tool, s);
     }
 
@@ -121,13 +122,16 @@ TEST_P(SculptTool, DeviceMatchesTheCpuReference) {
     Scene scene;
     reference::ReferenceSvo reference(kDepth);
     scene.make_ball(&reference);
+    size_t changed_steps = 0;  // the strokes must do something, or the comparison proves little
     for (int step = 0; step < 8; ++step) {
         const pv_stroke s = random_stroke(rng);
         SCOPED_TRACE(::testing::Message()
                      << tool << " seed " << seed << " step " << step << " " << describe(s));
+        const size_t before = reference.size();
         scene.apply(tool, s, &reference);
         const VoxelMap device = scene.voxels();
         ASSERT_EQ(device.size(), reference.size());
+        if (reference.size() != before) ++changed_steps;
         int mismatched = 0;
         for (const auto& [key, rgba] : device) {
             const auto [i, j, k] = key;
@@ -142,6 +146,7 @@ TEST_P(SculptTool, DeviceMatchesTheCpuReference) {
             }
         }
     }
+    EXPECT_GE(changed_steps, 3u) << "too few of the strokes changed the voxel count";
 }
 
 // Inflate and buildup: nothing filled changes, and exactly the empty voxels inside the tip that

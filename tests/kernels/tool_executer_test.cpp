@@ -290,10 +290,14 @@ TEST(ToolExecuter, WorkListsTooShortGrowAndTheSegmentStillLandsWhole) {
 TEST(ToolExecuter, ListsEveryToolInTheFolder) {
     std::vector<std::string> names;
     for (const ToolInfo& t : list_tools()) names.push_back(t.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"add", "paint", "remove", "smooth"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"add", "buildup", "flatten", "inflate", "paint", "remove",
+                                               "smooth"}));
     for (const ToolInfo& t : list_tools())
         EXPECT_EQ(t.weight_mode,
-                  t.name == "add" || t.name == "remove" ? WeightMode::kScalesTip : WeightMode::kStrength);
+                  t.name == "add" || t.name == "remove" || t.name == "inflate" || t.name == "flatten"
+                      ? WeightMode::kScalesTip
+                      : WeightMode::kStrength)
+            << t.name;
 }
 
 // A copy of the data folder with one broken tool beside the real ones.

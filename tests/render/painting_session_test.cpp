@@ -465,6 +465,30 @@ TEST(PaintingSessionFiles, OpeningAPaintingBringsBackItsBrushAndRecentColours) {
     EXPECT_LT(glm::length(reopened.menu().context().brush.colour - green), 1e-3f);
 }
 
+TEST(PaintingSessionQuickControls, TheDropperTakesTheColourAtTheTipAndPaintsNothing) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    const glm::vec4 teal(51.0f / 255.0f, 153.0f / 255.0f, 153.0f / 255.0f, 1.0f);  // whole bytes
+    ui::Brush b = session.menu().context().brush;
+    b.colour = teal;
+    session.frame_actions({ui::action::SetBrush{b}});
+    int64_t t = paint_stroke(session, 0, -0.1f);  // along x at y = 1, z = -0.6
+    b.colour = glm::vec4(1.0f, 1.0f, 0.0f, 1.0f);
+    session.frame_actions({ui::action::SetBrush{b}, ui::action::ArmDropper{}});
+    const size_t painted = voxels(session);
+    // The trigger with the tip on the stroke: the colour comes back, and no voxel is added.
+    session.frame(input({-0.06f, 1.0f, -0.6f}, 1.0f, t += 11'000'000), 0.011f);
+    session.frame(input({-0.04f, 1.0f, -0.6f}, 1.0f, t += 11'000'000), 0.011f);
+    session.frame(input({-0.04f, 1.0f, -0.6f}, 0.0f, t += 11'000'000), 0.011f);
+    EXPECT_EQ(voxels(session), painted) << "the dropper's press painted";
+    const glm::vec4 now = session.engine().brush().colour;
+    EXPECT_LT(glm::length(now - teal), 1e-3f) << now.r << "," << now.g << "," << now.b;
+    // The next press paints again.
+    paint_stroke(session, t + 11'000'000, 0.2f);
+    EXPECT_GT(voxels(session), painted);
+}
+
 TEST(PaintingSessionQuickControls, TheMenuButtonOpensAndClosesTheMenu) {
     gl::HeadlessGl gl;
     Documents docs;

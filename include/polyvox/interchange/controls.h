@@ -91,6 +91,7 @@ struct ControlSettings {
 struct MenuFocus {
     bool pointer_on_panel = false;
     bool panel_moving = false;
+    bool trigger_taken = false;  // the dropper has this press of the trigger
 };
 
 struct ControlContext {

@@ -136,6 +136,8 @@ private:
     ui::Placement placement_;
     std::array<ui::PadNavigator, input::kHandCount> pads_;
     ui::QuickControls quick_;
+    bool dropper_armed_ = false;  // the next trigger press picks a colour
+    bool dropper_press_ = false;  // this press of the trigger is the dropper's (until released)
     std::unique_ptr<ui::MenuPanel> panel_;
     ui::PanelPose panel_pose_;
     ui::PointerInput pointer_;

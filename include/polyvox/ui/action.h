@@ -92,6 +92,9 @@ struct OpenFile {
     std::string name;  // a painting of the documents folder, by name
 };
 struct NewPainting {};
+// The headset's dropper: the painting hand's next trigger press takes the colour of the painted
+// voxel at the tip (and paints nothing).
+struct ArmDropper {};
 // A mesh file (mesh_import_extensions()) voxelised into a new layer of the selected layer's
 // depth, its box centred at `centre` (world; none: where the mesh's own coordinates put it).
 struct ImportMesh {
@@ -116,7 +119,7 @@ using Action =
                  action::SetLayerDepth, action::SetRotationLock, action::MovePanel, action::SetDominantHand,
                  action::SetPanelDistance, action::SetPanelScale, action::Undo, action::Redo, action::Save,
                  action::Open, action::Export, action::Answer, action::SaveAs, action::OpenFile,
-                 action::NewPainting, action::RenameLayer, action::ImportMesh>;
+                 action::NewPainting, action::RenameLayer, action::ImportMesh, action::ArmDropper>;
 
 // "set_tool add", "set_layer_visible 3 false", ...: for logs and test messages.
 std::string describe(const Action& action);

@@ -117,6 +117,7 @@ enum class Control : uint8_t {
     kSaturation,
     kValue,
     kRecentColour,
+    kPickColour,  // the dropper: the next trigger press takes the colour at the tip
     kNewLayerVoxelSize,
     kNewLayerDepth,
     kNewLayer,
