@@ -34,6 +34,10 @@ std::string describe(const Command& command) {
             [](const SetMirror& c) {
                 return "mirror on layer " + to_string(c.layer) + (c.plane ? " on" : " off");
             },
+            [](const SetRadial& c) {
+                return "radial symmetry on layer " + to_string(c.layer) + ": " +
+                       std::to_string(c.radial.copies) + " copies";
+            },
             [](const SetBrush& c) { return "brush " + c.brush.tool + " " + vec(c.brush.extent); },
             [](const Undo&) { return std::string("undo"); },
             [](const Redo&) { return std::string("redo"); },

@@ -455,6 +455,19 @@ CommandResult Engine::run_checked(const Command& command) {
                 record_layer_change(before, *l);
                 return CommandResult{};
             },
+            [&](const SetRadial& c) {
+                Layer* l = find(c.layer);
+                if (!l) return failed("radial symmetry: there is no layer " + to_string(c.layer));
+                if (c.radial.copies < 1 || c.radial.copies > kMaxRadialCopies)
+                    return failed("radial symmetry: " + std::to_string(c.radial.copies) + " copies (1 to " +
+                                  std::to_string(kMaxRadialCopies) + ")");
+                if (!finite(c.radial.point) || !finite(c.radial.axis) || glm::length(c.radial.axis) < 1e-6f)
+                    return failed("radial symmetry: the axis is not finite or is zero");
+                const Layer before = *l;
+                l->radial = c.radial;
+                record_layer_change(before, *l);
+                return CommandResult{};
+            },
             [&](const SetBrush& c) {
                 if (std::string why = rules::check_tool_name(c.brush.tool); !why.empty())
                     return failed("brush: " + why);

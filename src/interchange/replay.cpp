@@ -151,6 +151,7 @@ const char* script_op(const Command& command) {
                           [](const TransformLayer&) { return "move"; },
                           [](const SetLayerVisible& c) { return c.visible ? "show" : "hide"; },
                           [](const SetMirror&) { return "mirror"; },
+                          [](const SetRadial&) { return "radial"; },
                           [](const SetBrush&) { return "brush"; },
                           [](const Undo&) { return "undo"; },
                           [](const Redo&) { return "redo"; },

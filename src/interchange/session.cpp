@@ -42,6 +42,20 @@ void add_canvas(Engine& engine) {
     if (!r.ok) throw std::runtime_error("the first layer: " + r.error);
 }
 
+// The layer's centre in its own leaf-voxel coordinates.
+glm::vec3 layer_centre(int depth) { return glm::vec3(0.5f * float(1u << depth)); }
+
+// Which axis the layer's mirror plane crosses through its centre (0..2), -1 none, 3 another plane.
+int symmetry_axis(const Layer& l, int depth) {
+    if (!l.mirror) return -1;
+    const glm::vec3 n = glm::normalize(l.mirror->normal);
+    for (int a = 0; a < 3; ++a)
+        if (std::abs(std::abs(n[a]) - 1.0f) < 1e-4f &&
+            glm::length(l.mirror->point - layer_centre(depth)) < 1e-3f)
+            return a;
+    return 3;
+}
+
 glm::vec4 preview_colour(const Brush& brush) {
     if (brush.tool == "remove") return {0.95f, 0.12f, 0.10f, 1.0f};
     if (brush.tool == "smooth") return {0.30f, 0.65f, 1.0f, 1.0f};
@@ -383,8 +397,13 @@ ui::MenuContext PaintingSession::menu_context() {
     ui::MenuContext c;
     c.tools = tool_names_;
     c.tool = engine_->brush().tool;
-    for (const Layer& l : engine_->layers())
-        c.layers.push_back({l.id, l.name, l.visible, l.voxel_size, int(engine_->state().depth(l.svo))});
+    for (const Layer& l : engine_->layers()) {
+        const int depth = int(engine_->state().depth(l.svo));
+        ui::LayerInfo info{l.id, l.name, l.visible, l.voxel_size, depth};
+        info.mirror_axis = symmetry_axis(l, depth);
+        info.radial_copies = l.radial.copies;
+        c.layers.push_back(info);
+    }
     if (const auto s = engine_->selected()) c.selected = *s;
     c.memory.capacity_bytes = memory_.capacity_bytes;
     c.memory.used_bytes = memory_.used_bytes;
@@ -503,6 +522,24 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                     dirty_ = unsaved_ = true;
                 },
                 [&](const ui::action::ImportMesh& m) { import_mesh_now(m); },
+                [&](const ui::action::SetSymmetry& sym) {
+                    const auto id = engine_->selected();
+                    const Layer* l = id ? engine_->layer(*id) : nullptr;
+                    if (l == nullptr) return;
+                    const glm::vec3 centre = layer_centre(int(engine_->state().depth(l->svo)));
+                    std::optional<MirrorPlane> plane;
+                    if (sym.mirror_axis >= 0 && sym.mirror_axis <= 2) {
+                        glm::vec3 n(0.0f);
+                        n[sym.mirror_axis] = 1.0f;
+                        plane = MirrorPlane{centre, n};
+                    } else if (sym.mirror_axis == 3) {
+                        plane = l->mirror;  // a plane placed otherwise (a script) stays
+                    }
+                    out.emplace_back(std::in_place_type<SetMirror>, SetMirror{l->id, plane});
+                    out.emplace_back(
+                        std::in_place_type<SetRadial>,
+                        SetRadial{l->id, RadialSymmetry{sym.radial_copies, centre, {0.0f, 1.0f, 0.0f}}});
+                },
                 [&](const ui::action::ArmDropper&) {
                     dropper_armed_ = true;
                     menu_.toast(ui::Severity::kInfo,

@@ -63,6 +63,8 @@ std::string describe(const Action& action) {
                 return "open_file " + a.name;
             else if constexpr (std::is_same_v<T, action::NewPainting>)
                 return "new_painting";
+            else if constexpr (std::is_same_v<T, action::SetSymmetry>)
+                return "set_symmetry mirror " + num(a.mirror_axis) + " radial " + num(a.radial_copies);
             else if constexpr (std::is_same_v<T, action::ArmDropper>)
                 return "arm_dropper";
             else if constexpr (std::is_same_v<T, action::ImportMesh>)

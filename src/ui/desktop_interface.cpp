@@ -210,9 +210,28 @@ void DesktopInterface::tools_panel(Menu& menu, const DesktopStatus& status, Desk
         b.response = WeightResponse(response);
         changed = true;
     }
+    if (changed) out.actions.push_back(action::SetBrush{b});
+    // The selected layer's symmetry: every stroke is painted in each copy, one undo.
+    for (const LayerInfo& l : c.layers) {
+        if (!c.selected || l.id != *c.selected) continue;
+        ImGui::Separator();
+        ImGui::TextUnformatted("Symmetry");
+        action::SetSymmetry sym{l.mirror_axis, l.radial_copies};
+        int mirror = l.mirror_axis >= 0 && l.mirror_axis <= 2 ? l.mirror_axis + 1 : 0;
+        bool sym_changed = false;
+        if (ImGui::Combo("mirror", &mirror, "off\0across x\0across y\0across z\0")) {
+            sym.mirror_axis = mirror - 1;
+            sym_changed = true;
+        }
+        int radial = l.radial_copies;
+        if (ImGui::SliderInt("radial", &radial, 1, 16)) {
+            sym.radial_copies = radial;
+            sym_changed = true;
+        }
+        if (sym_changed) out.actions.push_back(sym);
+    }
     ImGui::PopItemWidth();
     ImGui::TextDisabled("(no parameters for %s)", c.tool.c_str());
-    if (changed) out.actions.push_back(action::SetBrush{b});
     ImGui::End();
 }
 

@@ -216,6 +216,13 @@ void Menu::build_page(Page page, uint32_t arg) {
                 "response");
             add(slider(Control::kBrushWeight, "Weight", b.weight, 0.0f, 1.0f, 0.05f, false, "%.2f"),
                 "weight");
+            if (const LayerInfo* l = context_.selected ? layer(context_.selected->value) : nullptr) {
+                add(choice(Control::kMirror, l->mirror_axis == 3 ? "Mirror (a placed plane)" : "Mirror",
+                           {"off", "across x", "across y", "across z"},
+                           l->mirror_axis < 0 || l->mirror_axis > 2 ? 0 : l->mirror_axis + 1),
+                    "mirror");
+                add(int_slider(Control::kRadial, "Radial copies", l->radial_copies, 1, 16), "radial");
+            }
             Element colour = page_node(Page::kColour, "Colour");
             colour.colour = b.colour;
             add(std::move(colour), "colour");
@@ -537,6 +544,7 @@ std::vector<Action> Menu::press(const Element& e) {
         case Control::kBrushShape:
         case Control::kBrushResponse:
         case Control::kDominantHand:
+        case Control::kMirror:
             return adjust(e, +1);
         case Control::kRecentColour: {
             Brush b = c.brush;
@@ -659,6 +667,15 @@ std::vector<Action> Menu::apply_value(const Element& e, float value) {
         case Control::kBrushWeight:
             b.weight = value;
             return set_brush(b);
+        case Control::kMirror:
+        case Control::kRadial: {
+            const LayerInfo* l = context_.selected ? layer(context_.selected->value) : nullptr;
+            if (l == nullptr) return {};
+            action::SetSymmetry sym{l->mirror_axis, l->radial_copies};
+            if (e.control == Control::kMirror) sym.mirror_axis = index >= 1 && index <= 3 ? index - 1 : -1;
+            if (e.control == Control::kRadial) sym.radial_copies = int(value);
+            return {sym};
+        }
         case Control::kHue:
             return colour(0);
         case Control::kSaturation:

@@ -489,6 +489,27 @@ TEST(PaintingSessionQuickControls, TheDropperTakesTheColourAtTheTipAndPaintsNoth
     EXPECT_GT(voxels(session), painted);
 }
 
+TEST(PaintingSessionQuickControls, AMirroredStrokePaintsBothSidesAsOneUndo) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    session.frame(input({0.0f, 1.3f, -0.6f}, 0.0f, 0), 0.011f);  // the menu's context has the layer
+    session.frame_actions({ui::action::SetSymmetry{0, 1}});      // across x, through the canvas's centre
+    ASSERT_TRUE(session.engine().layers().front().mirror.has_value());
+    paint_stroke(session, 100'000'000, 0.2f);  // x from 0.2 m: right of the centre (x = 0) only
+    const Layer& canvas = session.engine().layers().front();
+    const uint32_t depth = session.engine().state().depth(canvas.svo);
+    const std::vector<LeafVoxel> v =
+        leaf_voxels(session.engine().state().snapshot(), session.engine().state().root(canvas.svo), depth);
+    const uint32_t half = 1u << (depth - 1);
+    size_t left = 0, right = 0;
+    for (const LeafVoxel& x : v) (x.i < half ? left : right)++;
+    EXPECT_GT(right, 100u);
+    EXPECT_EQ(left, right) << "the mirrored copy is the stroke's reflection, voxel for voxel";
+    session.frame_actions({ui::action::Undo{}});
+    EXPECT_EQ(voxels(session), 0u) << "one undo takes both copies";
+}
+
 TEST(PaintingSessionQuickControls, TheMenuButtonOpensAndClosesTheMenu) {
     gl::HeadlessGl gl;
     Documents docs;

@@ -12,6 +12,7 @@ polyvox_add_test(NAME memory_report_test LABEL unit SOURCES memory_report_test.c
 polyvox_add_test(NAME controls_test LABEL unit SOURCES controls_test.cpp LIBS polyvox_interchange)
 polyvox_add_test(NAME ui_menu_test LABEL unit SOURCES ui_menu_test.cpp LIBS polyvox_ui)
 polyvox_add_test(NAME quick_controls_test LABEL unit SOURCES quick_controls_test.cpp LIBS polyvox_ui)
+polyvox_add_test(NAME symmetry_test LABEL unit SOURCES symmetry_test.cpp LIBS polyvox_interchange)
 polyvox_add_test(NAME ui_placement_test LABEL unit SOURCES ui_placement_test.cpp LIBS polyvox_ui)
 polyvox_add_test(NAME ui_settings_test LABEL unit SOURCES ui_settings_test.cpp LIBS polyvox_ui)
 polyvox_add_test(NAME scene_file_test LABEL unit SOURCES scene_file_test.cpp LIBS polyvox_scene PkgConfig::XXHASH)

@@ -62,6 +62,10 @@ struct SetMirror {
     LayerId layer;
     std::optional<MirrorPlane> plane;
 };
+struct SetRadial {
+    LayerId layer;
+    RadialSymmetry radial;  // copies 1 (off) .. kMaxRadialCopies
+};
 struct SetBrush {
     Brush brush;
 };
@@ -71,7 +75,7 @@ struct Redo {};
 // Only what the Engine runs. Saving, opening and exporting are the session's (session.h): they
 // read or write files around the Engine, and the Engine knows no files.
 using Command = std::variant<PaintSegment, CreateLayer, DeleteLayer, SelectLayer, TransformLayer,
-                             SetLayerVisible, SetMirror, SetBrush, Undo, Redo>;
+                             SetLayerVisible, SetMirror, SetRadial, SetBrush, Undo, Redo>;
 
 // "paint segment (layer 1, add) ...": for logs and test failures.
 std::string describe(const Command& command);

@@ -23,6 +23,17 @@ struct MirrorPlane {
     glm::vec3 normal{1.0f, 0.0f, 0.0f};  // need not be unit length; not zero
 };
 
+// Radial symmetry about an axis of the layer, in its leaf-voxel coordinates like MirrorPlane:
+// every segment is painted `copies` times, each turned 360°/copies further about the axis (with a
+// mirror plane too, each copy is also mirrored). 1: off. A session setting: scene files do not
+// hold it (they hold the mirror plane).
+inline constexpr int kMaxRadialCopies = 16;
+struct RadialSymmetry {
+    int copies = 1;
+    glm::vec3 point{0.0f};
+    glm::vec3 axis{0.0f, 1.0f, 0.0f};  // need not be unit length; not zero
+};
+
 struct Layer {
     LayerId id;  // stable for the session; commands name layers by it
     std::string name;
@@ -32,6 +43,7 @@ struct Layer {
     float voxel_size = 0.005f;  // metres per leaf voxel at the SVO's current depth
     bool visible = true;
     std::optional<MirrorPlane> mirror;
+    RadialSymmetry radial;
 };
 
 glm::vec3 layer_from_world(const Layer& layer, glm::vec3 world);

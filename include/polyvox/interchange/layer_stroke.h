@@ -1,5 +1,5 @@
 // layer_stroke.h — a world-space PaintSegment as the Tool Executer takes it: a pv_stroke in the
-// layer's leaf-voxel coordinates (layer.h), plus one reflected copy per mirror plane.
+// layer's leaf-voxel coordinates (layer.h), plus the copies its symmetry makes (mirror, radial).
 #pragma once
 
 #include <vector>
@@ -13,7 +13,8 @@ namespace pv::interchange {
 // The segment in the layer's leaf-voxel coordinates.
 pv_stroke layer_stroke(const Layer& layer, const PaintSegment& segment);
 
-// The segment and, when the layer has a mirror plane, its reflection: every copy one stroke.
+// The segment, its reflection when the layer has a mirror plane, and each of those turned about
+// the layer's radial axis (radial.copies - 1 more of each): every copy one stroke.
 std::vector<pv_stroke> layer_strokes(const Layer& layer, const PaintSegment& segment);
 
 }  // namespace pv::interchange

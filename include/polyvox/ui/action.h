@@ -95,6 +95,12 @@ struct NewPainting {};
 // The headset's dropper: the painting hand's next trigger press takes the colour of the painted
 // voxel at the tip (and paints nothing).
 struct ArmDropper {};
+// The selected layer's symmetry: a mirror plane through its centre across axis `mirror_axis`
+// (-1: none) and `radial_copies` (1: none) about the vertical axis through its centre.
+struct SetSymmetry {
+    int mirror_axis = -1;
+    int radial_copies = 1;
+};
 // A mesh file (mesh_import_extensions()) voxelised into a new layer of the selected layer's
 // depth, its box centred at `centre` (world; none: where the mesh's own coordinates put it).
 struct ImportMesh {
@@ -113,13 +119,13 @@ struct Answer {
 };
 }  // namespace action
 
-using Action =
-    std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,
-                 action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
-                 action::SetLayerDepth, action::SetRotationLock, action::MovePanel, action::SetDominantHand,
-                 action::SetPanelDistance, action::SetPanelScale, action::Undo, action::Redo, action::Save,
-                 action::Open, action::Export, action::Answer, action::SaveAs, action::OpenFile,
-                 action::NewPainting, action::RenameLayer, action::ImportMesh, action::ArmDropper>;
+using Action = std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,
+                            action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
+                            action::SetLayerDepth, action::SetRotationLock, action::MovePanel,
+                            action::SetDominantHand, action::SetPanelDistance, action::SetPanelScale,
+                            action::Undo, action::Redo, action::Save, action::Open, action::Export,
+                            action::Answer, action::SaveAs, action::OpenFile, action::NewPainting,
+                            action::RenameLayer, action::ImportMesh, action::ArmDropper, action::SetSymmetry>;
 
 // "set_tool add", "set_layer_visible 3 false", ...: for logs and test messages.
 std::string describe(const Action& action);

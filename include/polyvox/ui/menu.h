@@ -30,6 +30,8 @@ struct LayerInfo {
     bool visible = true;
     float voxel_size = 0.005f;  // metres per leaf voxel
     int depth = 10;             // PV_MIN_DEPTH..PV_MAX_DEPTH
+    int mirror_axis = -1;       // -1 none, 0..2 the plane through the centre across x, y, z; 3 another
+    int radial_copies = 1;      // 1: no radial symmetry
 };
 
 // Which back ends exist yet. An element whose back end is missing is shown disabled with a note.
@@ -118,6 +120,8 @@ enum class Control : uint8_t {
     kValue,
     kRecentColour,
     kPickColour,  // the dropper: the next trigger press takes the colour at the tip
+    kMirror,      // the selected layer's mirror plane: off, x, y, z through its centre
+    kRadial,      // the selected layer's radial symmetry: copies about its vertical axis
     kNewLayerVoxelSize,
     kNewLayerDepth,
     kNewLayer,
