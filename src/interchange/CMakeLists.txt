@@ -2,7 +2,8 @@
 # Engine with its memory flag loop, undo history, stroke scripts, the frame loop and the painting
 # session every mode runs.
 add_library(polyvox_interchange STATIC
-  paint_segment.cpp layer.cpp commands.cpp controls.cpp engine.cpp history.cpp replay.cpp main_loop.cpp layer_stroke.cpp)
+  paint_segment.cpp layer.cpp commands.cpp controls.cpp engine.cpp history.cpp replay.cpp main_loop.cpp layer_stroke.cpp
+  tool_watcher.cpp)
 target_link_libraries(polyvox_interchange PUBLIC polyvox_tool_executer polyvox_input glm::glm nlohmann_json::nlohmann_json
   PRIVATE polyvox_warnings)
 

@@ -30,6 +30,8 @@ constexpr uint32_t kQuestionRecovery = 3;
 constexpr uint32_t kQuestionNew = 4;
 // How long past its interval an autosave waits for a stroke to end.
 constexpr double kMaxAutosaveDelay_s = 10.0;
+// How often the tool folder is looked at for hot reload.
+constexpr double kToolCheckInterval_s = 1.0;
 
 std::filesystem::path default_documents() {
     const char* home = std::getenv("HOME");
@@ -670,6 +672,7 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
         }
     }
     watch_memory(!loop_.stroke_open());
+    watch_tools(dt_s);
     autosave(dt_s, report);
     last_input_ = input;
     return report;
@@ -700,6 +703,35 @@ void PaintingSession::autosave(float dt_s, FrameReport& report) {
         menu_.toast(ui::Severity::kWarning, std::string("autosave failed: ") + e.what());
         since_autosave_s_ = 0.0;
     }
+}
+
+void PaintingSession::watch_tools(float dt_s) {
+    // Once a second, between strokes: a few stat calls, so no frame pays for a stroke's rebuild.
+    since_tool_check_s_ += dt_s;
+    if (since_tool_check_s_ < kToolCheckInterval_s || loop_.stroke_open()) return;
+    since_tool_check_s_ = 0.0;
+    const ToolFolderChanges changes = tool_watcher_.poll();
+    if (!changes.any()) return;
+    if (!changes.added.empty() || !changes.removed.empty()) {
+        tool_names_.clear();
+        for (const ToolInfo& t : list_tools()) tool_names_.push_back(t.name);
+    }
+    std::vector<std::string> rebuild = changes.changed;
+    rebuild.insert(rebuild.end(), changes.added.begin(), changes.added.end());
+    for (const std::string& name : rebuild) {
+        if (const auto error = engine_->executer().reload(name)) {
+            menu_.toast(ui::Severity::kError,
+                        "tool " + name + " did not build; the last good build still paints: " + *error,
+                        12.0f);
+            std::cout << "polyvox: tool " << name << " did not build: " << *error << '\n';
+        } else {
+            menu_.toast(ui::Severity::kInfo, "rebuilt the tool " + name + " from its file");
+            std::cout << "polyvox: rebuilt the tool " << name << '\n';
+        }
+    }
+    for (const std::string& name : changes.removed)
+        menu_.toast(ui::Severity::kWarning,
+                    "the tool " + name + "'s file is gone; its last build still paints");
 }
 
 void PaintingSession::watch_memory(bool between_strokes) {

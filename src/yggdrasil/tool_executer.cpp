@@ -203,6 +203,25 @@ struct ToolExecuter::Impl {
 
     const LoadedTool& load(const std::string& name) {
         if (auto found = tools.find(name); found != tools.end()) return found->second;
+        return tools.emplace(name, build(name)).first->second;
+    }
+
+    // Builds the tool from its file as it is now; the loaded one (if any) is replaced only when
+    // the new one builds.
+    std::optional<std::string> reload(const std::string& name) {
+        try {
+            LoadedTool fresh = build(name);
+            tools.insert_or_assign(name, std::move(fresh));
+            return std::nullopt;
+        } catch (const ToolBuildError& e) {
+            const std::string what = e.what();
+            return what.substr(0, what.find("\nbuild log:"));
+        } catch (const std::exception& e) {
+            return std::string(e.what());
+        }
+    }
+
+    LoadedTool build(const std::string& name) {
         if (!valid_tool_name(name))
             throw StrokeError("\"" + name + "\" is not a tool name (use a-z, 0-9 and _)");
         const std::string path = "kernels/tools/" + name + ".cl";
@@ -221,12 +240,11 @@ struct ToolExecuter::Impl {
             throw ToolBuildError("tool \"" + name + "\" does not compile: " + first_error(e.log(), path) +
                                  "\nbuild log:\n" + e.log());
         }
-        LoadedTool tool{{name, path, weight_mode_of(source)},
-                        rt.kernel(program, "te_descend"),
-                        rt.kernel(program, "te_leaf"),
-                        rt.kernel(program, "te_commit"),
-                        rt.kernel(program, "te_aggregate")};
-        return tools.emplace(name, std::move(tool)).first->second;
+        return LoadedTool{{name, path, weight_mode_of(source)},
+                          rt.kernel(program, "te_descend"),
+                          rt.kernel(program, "te_leaf"),
+                          rt.kernel(program, "te_commit"),
+                          rt.kernel(program, "te_aggregate")};
     }
 
     Counters read_counters() const {
@@ -427,6 +445,8 @@ ToolExecuter::ToolExecuter(VoxelState& state, ExecuterOptions options)
 ToolExecuter::~ToolExecuter() = default;
 
 const ToolInfo& ToolExecuter::load(const std::string& name) { return impl_->load(name).info; }
+
+std::optional<std::string> ToolExecuter::reload(const std::string& name) { return impl_->reload(name); }
 
 StrokeStats ToolExecuter::apply(SvoId svo, const std::string& tool, pv_stroke stroke) {
     return impl_->apply(svo, tool, stroke);

@@ -2,6 +2,7 @@
 // carried out (brush, layers, undo), save and the recovery file on exit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -508,6 +509,79 @@ TEST(PaintingSessionQuickControls, AMirroredStrokePaintsBothSidesAsOneUndo) {
     EXPECT_EQ(left, right) << "the mirrored copy is the stroke's reflection, voxel for voxel";
     session.frame_actions({ui::action::Undo{}});
     EXPECT_EQ(voxels(session), 0u) << "one undo takes both copies";
+}
+
+// A data root whose tool folder a test may edit: kernels/ copied, include/ and shaders/ linked,
+// POLYVOX_DATA_DIR pointing at it for the test's life.
+struct EditableDataRoot {
+    fs::path dir = fs::temp_directory_path() / ("polyvox_data_" + std::to_string(::getpid()));
+    EditableDataRoot() {
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        const fs::path source(POLYVOX_SOURCE_DIR);
+        fs::copy(source / "kernels", dir / "kernels", fs::copy_options::recursive);
+        fs::create_directory_symlink(source / "include", dir / "include");
+        fs::create_directory_symlink(source / "shaders", dir / "shaders");
+        setenv("POLYVOX_DATA_DIR", dir.c_str(), 1);
+    }
+    ~EditableDataRoot() {
+        unsetenv("POLYVOX_DATA_DIR");
+        fs::remove_all(dir);
+    }
+    void write_tool(const std::string& name, const std::string& text) const {
+        std::ofstream(dir / "kernels" / "tools" / (name + ".cl"), std::ios::trunc) << text;
+    }
+    std::string read_tool(const std::string& name) const {
+        std::ifstream in(dir / "kernels" / "tools" / (name + ".cl"));
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }
+};
+
+bool toasted(PaintingSession& session, const std::string& words) {
+    for (const ui::Toast& t : session.menu().toasts())
+        if (t.text.find(words) != std::string::npos) return true;
+    return false;
+}
+
+TEST(PaintingSessionHotReload, AToolFileChangedWhileRunningIsRebuiltAndABrokenEditKeepsTheLastGoodBuild) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    const EditableDataRoot root;
+    PaintingSession session(desc(docs.dir, 0.0));
+    int64_t t = 0;
+    auto look = [&] { session.frame(input({0.0f, 1.3f, -0.6f}, 0.0f, t += 11'000'000), 1.1f); };
+    // A new tool file: listed and built within a second.
+    root.write_tool("probe", root.read_tool("add"));
+    look();
+    look();  // the menu lists what the frame before found
+    const auto& tools = session.menu().context().tools;
+    EXPECT_NE(std::find(tools.begin(), tools.end(), "probe"), tools.end());
+    EXPECT_TRUE(toasted(session, "rebuilt the tool probe"));
+    session.frame_actions({ui::action::SetTool{"probe"}});
+    t = paint_stroke(session, t, -0.1f);
+    const size_t added = voxels(session);
+    ASSERT_GT(added, 100u) << "probe adds, as add.cl does";
+    // Edited into a remover: the next stroke removes.
+    root.write_tool("probe", root.read_tool("remove"));
+    look();
+    t = paint_stroke(session, t, -0.1f);
+    const size_t after_remove = voxels(session);
+    EXPECT_LT(after_remove, added) << "the next stroke used the new code";
+    // A broken edit: an error that names the file and a line, and the remover still paints.
+    root.write_tool("probe",
+                    "// @weight scales-tip\nint tool_descend(const pv_node* node) {\n    this is not C\n}\n");
+    look();
+    bool named = false;
+    for (const ui::Toast& toast : session.menu().toasts())
+        named = named ||
+                (toast.severity == ui::Severity::kError && toast.text.find("kernels/tools/probe.cl line 3") != std::string::npos);
+    EXPECT_TRUE(named) << "no error naming probe.cl and its line";
+    session.frame_actions({ui::action::SetTool{"add"}});
+    t = paint_stroke(session, t, 0.2f);
+    const size_t before_probe = voxels(session);
+    session.frame_actions({ui::action::SetTool{"probe"}});
+    paint_stroke(session, t, 0.2f);
+    EXPECT_LT(voxels(session), before_probe) << "the last good build (the remover) still paints";
 }
 
 TEST(PaintingSessionQuickControls, TheMenuButtonOpensAndClosesTheMenu) {

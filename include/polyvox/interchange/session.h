@@ -12,6 +12,7 @@
 
 #include "polyvox/interchange/main_loop.h"
 #include "polyvox/interchange/scene_file.h"
+#include "polyvox/interchange/tool_watcher.h"
 #include "polyvox/render/renderer.h"
 #include "polyvox/ui/menu.h"
 #include "polyvox/ui/menu_panel.h"
@@ -122,6 +123,7 @@ private:
     void restore_earlier_recovery();
     void autosave(float dt_s, FrameReport& report);
     void watch_memory(bool between_strokes);
+    void watch_tools(float dt_s);
 
     std::unique_ptr<cl::Runtime> runtime_;
     std::unique_ptr<ToolPrebuilder> prebuilder_;  // before the Engine: tools build while it starts
@@ -136,6 +138,8 @@ private:
     ui::Placement placement_;
     std::array<ui::PadNavigator, input::kHandCount> pads_;
     ui::QuickControls quick_;
+    ToolWatcher tool_watcher_;  // hot reload: kernels/tools as at the last look
+    double since_tool_check_s_ = 0.0;
     bool dropper_armed_ = false;  // the next trigger press picks a colour
     bool dropper_press_ = false;  // this press of the trigger is the dropper's (until released)
     std::unique_ptr<ui::MenuPanel> panel_;

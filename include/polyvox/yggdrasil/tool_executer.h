@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -98,6 +99,12 @@ public:
     // Loads (injects and builds) a tool; already-loaded tools are kept. Throws ToolBuildError,
     // and the tools loaded before keep working.
     const ToolInfo& load(const std::string& name);
+    // Hot reload: builds the tool again from its file as it is now and uses it from the next
+    // segment on. When the new text does not build, the last good build stays in use and the
+    // compiler's first error comes back ("tool ... does not compile: kernels/tools/<name>.cl line L,
+    // column C: ..."); nothing
+    // when it built.
+    std::optional<std::string> reload(const std::string& name);
 
     // Applies one segment as a transaction. `stroke` has its given fields filled (p0, p1,
     // extent, orientation, colour, params, weight, speed, phase, shape); root and depth come from
