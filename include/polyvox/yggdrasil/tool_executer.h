@@ -101,9 +101,8 @@ public:
     const ToolInfo& load(const std::string& name);
     // Hot reload: builds the tool again from its file as it is now and uses it from the next
     // segment on. When the new text does not build, the last good build stays in use and the
-    // compiler's first error comes back ("tool ... does not compile: kernels/tools/<name>.cl line L,
-    // column C: ..."); nothing
-    // when it built.
+    // compiler's first error comes back ("tool ... does not compile: kernels/tools/<name>.cl line
+    // L, column C: ..."); nothing when it built.
     std::optional<std::string> reload(const std::string& name);
 
     // Applies one segment as a transaction. `stroke` has its given fields filled (p0, p1,
