@@ -185,7 +185,10 @@ int run_replay_command(const ReplayOptions& o) {
     if (!o.out.empty() && !out_written) ++failed;
     say("polyvox: replayed " + std::to_string(source.frames_done()) + " frames of " + o.timeline + " (" +
         std::to_string(segments) + " segments painted)" + (png_written ? "; wrote " + o.png : ""));
-    if (!signalled) recovery_written = autosave.save_at_end(out_written ? o.out : "");
+    // A signal while the outputs were written: the recovery file is named as for any signal.
+    if (!signalled)
+        recovery_written =
+            stop_requested() ? autosave.save_now() : autosave.save_at_end(out_written ? o.out : "");
     if (!recovery_written) ++failed;
     if (stop_requested()) {
         const int rc = signal_exit_status(stop_signal());

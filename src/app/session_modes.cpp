@@ -178,10 +178,12 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
     }
     // A signal after the mode's last frame: the mode did not see it, so the file is written here.
     bool recovery_written = true;
-    if (stop_requested() && world->dirty()) recovery_written = autosave.save_now();
+    const bool signalled = stop_requested() && world->dirty();
+    if (signalled) recovery_written = autosave.save_now();
     const bool voxels_failed =
         !o.voxels.empty() && !write_output("--voxels", [&] { write_voxels(*world, o.voxels); });
-    if (!stop_requested()) recovery_written = autosave.save_at_end("");
+    // A signal while --voxels was written: the recovery file is named as for any signal.
+    if (!signalled) recovery_written = stop_requested() ? autosave.save_now() : autosave.save_at_end("");
     if (stop_requested()) {
         rc = signal_exit_status(stop_signal());
         say("polyvox: stopped by " + signal_name(stop_signal()) + "; exit status " + std::to_string(rc));

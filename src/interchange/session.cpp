@@ -614,8 +614,9 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     }
     // The laser: while it is on the panel, the trigger clicks the menu instead of painting.
     pointer_ = ui::laser_pointer(panel_pose_, dominant, dominant.trigger > 0.55f);
-    if (!panel_)
-        pointer_.hovering = false;  // no panel in the world (the desktop window): nothing to point at
+    // No panel in the world (the desktop window), or a laser through its transparent part (below
+    // the inactive menu's few rows): nothing to click, so the trigger paints.
+    if (!panel_ || !panel_->covers(pointer_.pixel)) pointer_.hovering = false;
     if (panel_) {
         const std::vector<ui::Action> a = panel_->render_texture(menu_, pointer_, dt_s);
         actions.insert(actions.end(), a.begin(), a.end());

@@ -222,6 +222,11 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
         }
         ImGui::PopID();
     }
+    const auto window_rect = [] {
+        const ImVec2 p = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+        return glm::vec4(p.x, p.y, p.x + size.x, p.y + size.y);
+    };
+    windows_.assign(1, window_rect());
     ImGui::End();
 
     if (!menu.toasts().empty()) {
@@ -239,6 +244,7 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
             ImGui::TextWrapped("%s", t.text.c_str());
             ImGui::PopStyleColor();
         }
+        windows_.push_back(window_rect());
         ImGui::End();
     }
     ImGui::Render();
@@ -274,6 +280,12 @@ std::vector<Action> MenuPanel::render_texture(Menu& menu, const PointerInput& po
     PV_CHECK_GL(glViewport(viewport[0], viewport[1], viewport[2], viewport[3]));
     PV_CHECK_GL(glGenerateTextureMipmap(colour_.get()));
     return actions;
+}
+
+bool MenuPanel::covers(glm::vec2 pixel) const {
+    for (const glm::vec4& w : windows_)
+        if (pixel.x >= w.x && pixel.y >= w.y && pixel.x < w.z && pixel.y < w.w) return true;
+    return false;
 }
 
 std::vector<uint8_t> MenuPanel::read_texture() const {

@@ -573,8 +573,8 @@ TEST(PaintingSessionHotReload, AToolFileChangedWhileRunningIsRebuiltAndABrokenEd
     look();
     bool named = false;
     for (const ui::Toast& toast : session.menu().toasts())
-        named = named ||
-                (toast.severity == ui::Severity::kError && toast.text.find("kernels/tools/probe.cl line 3") != std::string::npos);
+        named = named || (toast.severity == ui::Severity::kError &&
+                          toast.text.find("kernels/tools/probe.cl line 3") != std::string::npos);
     EXPECT_TRUE(named) << "no error naming probe.cl and its line";
     session.frame_actions({ui::action::SetTool{"add"}});
     t = paint_stroke(session, t, 0.2f);

@@ -77,6 +77,31 @@ TEST_F(GlTest, UiPanelTextureHasTheMenuAtItsFixedSize) {
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+TEST_F(GlTest, UiPanelCoversOnlyWhereItDrewSoALaserPassesThroughTheRest) {
+    MenuPanel panel;
+    Menu menu;
+    menu.set_context(context());
+    for (int open = 0; open < 2; ++open) {
+        if (open) menu.open();
+        panel.render_texture(menu, {}, 1.0f / 60.0f);
+        const std::vector<uint8_t> rgba = panel.read_texture();  // bottom-up rows
+        // Down the middle of the panel: covered exactly where the texture is not transparent
+        // (one step of slack at the window's edge).
+        int mismatches = 0, covered = 0;
+        for (int y = 1; y < 640; y += 8) {
+            const uint8_t alpha = rgba[(size_t(639 - y) * 512 + 256) * 4 + 3];
+            const bool drawn = panel.covers({256.0f, float(y)});
+            mismatches += drawn != (alpha > 0);
+            covered += drawn;
+        }
+        EXPECT_LE(mismatches, 1) << (open ? "open" : "inactive");
+        if (open)
+            EXPECT_GT(covered, 70) << "the open menu covers the panel";
+        else
+            EXPECT_LT(covered, 40) << "the inactive menu covers its few rows only";
+    }
+}
+
 TEST_F(GlTest, UiLaserClickOnARowActsOnTheMenu) {
     MenuPanel panel;
     Menu menu;

@@ -62,6 +62,10 @@ public:
     // Where the last frame drew each of menu.elements(): (min x, min y, max x, max y) in panel pixels,
     // y down (what a laser must hit to click it; for haptics on hover and for tests).
     const std::vector<glm::vec4>& element_rects() const { return rects_; }
+    // Whether the last frame drew anything at this panel pixel (y down): its windows (the menu,
+    // the messages). Where it did not, the quad is transparent and a laser passes through it,
+    // so the trigger there paints instead of clicking.
+    bool covers(glm::vec2 pixel) const;
     // The texture's pixels, bottom-up rows, premultiplied RGBA8 (tests and debugging).
     std::vector<uint8_t> read_texture() const;
 
@@ -77,6 +81,7 @@ private:
     gl::GlVertexArray vao_;
     GLint clip_from_panel_ = -1;
     std::vector<glm::vec4> rects_;
+    std::vector<glm::vec4> windows_;  // the last frame's window rectangles, like rects_
     int last_focus_ = -1;
     Page last_page_ = Page::kInactive;
 };
