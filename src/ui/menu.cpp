@@ -210,6 +210,13 @@ void Menu::build_page(Page page, uint32_t arg) {
             add(slider(Control::kBrushDepth, "Depth (m)", b.extent.z, kMinExtent, kMaxExtent, 1.2f, true,
                        "%.3f"),
                 "depth");
+            if (const LayerInfo* l = context_.selected ? layer(context_.selected->value) : nullptr) {
+                // What the size means in the painting: a small tip on a fine layer paints detail.
+                char line[96];
+                std::snprintf(line, sizeof line, "= %.0f voxels across in %s",
+                              double(b.extent.x / l->voxel_size), l->name.c_str());
+                add(text(Control::kNone, line), "voxels");
+            }
             add(choice(Control::kBrushShape, "Tip", {"ellipsoid", "box"}, int(b.shape)), "shape");
             add(choice(Control::kBrushResponse, "Trigger response", {"constant", "linear", "soft"},
                        int(b.response)),
