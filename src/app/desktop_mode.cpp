@@ -568,10 +568,6 @@ int run_desktop(const SessionOptions& o, gl::WindowGl& window, interchange::Pain
                 Autosave& autosave) {
     say("polyvox: desktop: left drag paints, middle drag (or Alt+left) orbits, wheel zooms, F1 shows every "
         "control");
-    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-    const GLFWvidmode* mode = monitor != nullptr ? glfwGetVideoMode(monitor) : nullptr;
-    world.renderer().set_resolution_policy(render::parse_resolution_scale(
-        o.render_scale, render::frame_budget_ms(mode != nullptr ? mode->refreshRate : 0)));
     DesktopPainting frames(o, window, world, autosave);
     interchange::run_frames(frames, frames, world);
     if (frames.stopped()) autosave.save_now();

@@ -4,6 +4,10 @@
 // (--recover, --voxels, --eye-shots): those say that they need a window or a headset.
 #include "session_modes.h"
 
+#include <glad/gl.h>
+// glad's header first: GLFW_INCLUDE_NONE keeps GLFW from pulling in the system GL header.
+#include <GLFW/glfw3.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +16,7 @@
 
 #include "frame_sources.h"
 #include "polyvox/gl/window_gl.h"
+#include "polyvox/interchange/session.h"
 #include "polyvox/render/resolution_scale.h"
 #include "polyvox/xr/runtime_probe.h"
 #include "polyvox/xr/xr_check.h"
@@ -49,6 +54,15 @@ std::string needs_a_session(const SessionOptions& o, const std::string& why_not_
     if (!o.voxels.empty()) return "--voxels" + neither;
     if (!o.eye_shots.empty()) return "--eye-shots" + neither;
     return "";
+}
+
+// Adaptive resolution against the display's refresh rate (60 Hz when unknown), unless pinned:
+// what both window modes draw with.
+void adapt_to_display(const SessionOptions& o, interchange::PaintingSession& world) {
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    const GLFWvidmode* mode = monitor != nullptr ? glfwGetVideoMode(monitor) : nullptr;
+    world.renderer().set_resolution_policy(render::parse_resolution_scale(
+        o.render_scale, render::frame_budget_ms(mode != nullptr ? mode->refreshRate : 0)));
 }
 
 const CLI::Validator kFileName(
@@ -155,6 +169,7 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
         make_session(o.scene, o.cl_device, o.recover, o.documents, o.autosave_s, true, true, world_menu);
     Autosave autosave(*world);
     auto run_window = [&] {
+        adapt_to_display(o, *world);
         return simulate ? run_simulated_xr(o, window, *world, autosave)
                         : run_desktop(o, window, *world, autosave);
     };
@@ -169,6 +184,7 @@ int run_session(const SessionOptions& o, int (*fallback)()) {
                 if (o.mode != SessionMode::kAuto || !xr::means_no_runtime(e.result())) throw;
                 say(std::string("polyvox: OpenXR not used (") + e.what() + "); using the desktop window");
                 world->drop_world_menu();
+                adapt_to_display(o, *world);
                 rc = run_desktop(o, window, *world, autosave);
             }
         }

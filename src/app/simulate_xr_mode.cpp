@@ -191,11 +191,6 @@ int run_simulated_xr(const SessionOptions& o, gl::WindowGl& window, interchange:
     say("polyvox: desktop simulator: WASD/QE move, right-drag look, left button trigger, arrows/Space "
         "trackpad, "
         "G grip, M menu, Esc quits");
-    // Adaptive resolution against the display's refresh rate (60 Hz when unknown), unless pinned.
-    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-    const GLFWvidmode* mode = monitor != nullptr ? glfwGetVideoMode(monitor) : nullptr;
-    world.renderer().set_resolution_policy(render::parse_resolution_scale(
-        o.render_scale, render::frame_budget_ms(mode != nullptr ? mode->refreshRate : 0)));
     SimulatedXrFrames frames(o, window, world, autosave);
     interchange::run_frames(frames, frames, world);
     if (frames.stopped()) autosave.save_now();

@@ -625,7 +625,7 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
     // The dropper takes one press of the trigger: the colour at the tip, nothing painted.
     if (dropper_press_ && dominant.trigger < 0.3f) dropper_press_ = false;
     if (dropper_armed_ && !focus.pointer_on_panel && input.focused && dominant.trigger > 0.55f &&
-        !loop_.stroke_open()) {
+        !loop_.stroke_open() && (dominant.aim_valid || dominant.grip_valid)) {
         dropper_armed_ = false;
         dropper_press_ = true;
         const input::Pose tip = tip_pose(dominant, loop_.settings().tip_offset);

@@ -40,7 +40,7 @@ std::optional<ContentBox> content_bounds(const VoxelState& state, SvoId svo) {
                     next.push_back({n.child[c],
                                     level[i].origin * 2u + glm::uvec3(c & 1u, (c >> 1) & 1u, (c >> 2) & 1u)});
         }
-        const bool last = l + 1 >= kContentBoundsLevels || uint32_t(l) + 1 > depth || next.empty() ||
+        const bool last = l >= kContentBoundsLevels || uint32_t(l) + 1 > depth || next.empty() ||
                           next.size() > kContentBoundsNodes;
         if (last) {
             for (size_t i : mixed) take(level[i], cell);

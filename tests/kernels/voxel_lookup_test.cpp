@@ -12,6 +12,7 @@
 
 #include "polyvox/interchange/engine.h"
 #include "polyvox/interchange/replay.h"
+#include "polyvox/voxel_state/content_bounds.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "polyvox/voxel_state/voxel_lookup.h"
 #include "support/test_runtime.h"
@@ -456,6 +457,38 @@ TEST(ColourDropper, TheSelectedLayerFirstThenTheOthersAndNeverAHiddenOne) {
     ASSERT_TRUE(e.run(SetLayerVisible{sphere, true}).ok);
     ASSERT_TRUE(at(centre));
     EXPECT_EQ(at(centre)->layer, sphere);
+}
+
+// ---- content_bounds (what F frames) --------------------------------------------------------
+
+TEST(ContentBounds, HoldsEveryPaintedVoxelWithinOneCellOfTheLevelItStopsAt) {
+    auto e = sphere_scene();
+    const Layer& l = e->layers().front();
+    const uint32_t depth = e->state().depth(l.svo);
+    // The exact box, from the leaf voxels of a snapshot.
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const auto& [key, rgba] : filled_voxels(*e, l.svo)) {
+        const glm::vec3 v(float(std::get<0>(key)), float(std::get<1>(key)), float(std::get<2>(key)));
+        lo = glm::min(lo, v);
+        hi = glm::max(hi, v + 1.0f);
+    }
+    const auto box = content_bounds(e->state(), l.svo);
+    ASSERT_TRUE(box.has_value());
+    // It descends at most kContentBoundsLevels levels: its cells are at least this coarse.
+    const float cell =
+        float(1u << (depth > uint32_t(kContentBoundsLevels) ? depth - kContentBoundsLevels : 0u));
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_LE(box->min[a], lo[a]) << "axis " << a;
+        EXPECT_GE(box->max[a], hi[a]) << "axis " << a;
+        EXPECT_GT(box->min[a], lo[a] - cell) << "axis " << a << ": coarser than one cell";
+        EXPECT_LT(box->max[a], hi[a] + cell) << "axis " << a << ": coarser than one cell";
+    }
+}
+
+TEST(ContentBounds, AnEmptyLayerHasNoBox) {
+    auto e = make_engine();
+    ASSERT_TRUE(e->run(kSphereLayer).ok);
+    EXPECT_FALSE(content_bounds(e->state(), e->layers().front().svo).has_value());
 }
 
 }  // namespace
