@@ -1,5 +1,6 @@
 #include "builtin_scenes.h"
 
+#include <cstdint>
 #include <fstream>
 #include <stdexcept>
 
@@ -31,12 +32,36 @@ glm::quat about(vec3 axis, float degrees) {
     return glm::angleAxis(glm::radians(degrees), glm::normalize(axis));
 }
 
+// Paints one segment as the Interchange's retry loop would: a segment that runs out of nodes
+// (rolled back whole) grows the Data Buffer to twice its size and runs again. Without this a
+// scene would silently lose its last strokes, and which ones would depend on the device's
+// number of heap sets: a different painting on another machine.
+class ScenePainter {
+public:
+    ScenePainter(VoxelState& state, ToolExecuter& executer) : state_(state), executer_(executer) {}
+
+    void apply(SvoId svo, const std::string& tool, const pv_stroke& stroke) {
+        for (;;) {
+            const StrokeStats stats = executer_.apply(svo, tool, stroke);
+            if (stats.status != SegmentStatus::kNeedMemory) return;
+            const uint64_t doubled = 2ull * state_.capacity();
+            if (doubled > UINT32_MAX) throw std::runtime_error("a built-in scene needs more than 2^32 nodes");
+            state_.grow(uint32_t(doubled));  // throws when the device cannot hold it
+        }
+    }
+
+private:
+    VoxelState& state_;
+    ToolExecuter& executer_;
+};
+
 }  // namespace
 
 std::vector<std::string> builtin_scene_names() { return {"voxel", "sphere", "room", "pair", "painted"}; }
 
-Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecuter& ex) {
+Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecuter& executer) {
     Scene scene;
+    ScenePainter ex(state, executer);
     const glm::quat identity(1.0f, 0.0f, 0.0f, 0.0f);
     if (name == "voxel") {
         const SvoId svo = state.create_svo(4);

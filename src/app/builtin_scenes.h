@@ -27,6 +27,8 @@ std::vector<std::string> builtin_scene_names();
 // "builtin:NAME"; anything else, an unknown name or a bad field throws std::invalid_argument.
 Scene load_scene(const std::string& spec, VoxelState& state, ToolExecuter& executer);
 
+// Paints the whole scene: a segment that runs out of nodes grows the state (doubling its
+// capacity) and runs again, so every machine paints the same scene.
 Scene build_builtin_scene(const std::string& name, VoxelState& state, ToolExecuter& executer);
 
 }  // namespace pv::render

@@ -79,9 +79,8 @@ protected:
     }
 };
 
-// The demo scene ("painted", the benchmark's) needs more nodes than the fixture's 2^18: with 2^20
-// all but its last strokes fit (309 k nodes; the whole scene, 381 k, takes five times as long to
-// paint on PoCL), which is the same painting as far as an upscale is concerned.
+// The demo scene ("painted", the benchmark's) needs more nodes than the fixture's 2^18 (381 k):
+// starting at 2^20 spares build_builtin_scene its growths.
 class DemoSceneTest : public AdaptiveResolutionTest {
 protected:
     void SetUp() override {
