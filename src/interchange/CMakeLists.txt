@@ -3,7 +3,7 @@
 # session every mode runs.
 add_library(polyvox_interchange STATIC
   paint_segment.cpp layer.cpp commands.cpp controls.cpp engine.cpp history.cpp replay.cpp main_loop.cpp layer_stroke.cpp
-  tool_watcher.cpp)
+  tool_watcher.cpp navigation.cpp)
 target_link_libraries(polyvox_interchange PUBLIC polyvox_tool_executer polyvox_input glm::glm nlohmann_json::nlohmann_json
   PRIVATE polyvox_warnings)
 

@@ -138,10 +138,15 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
         hand.trigger = 0.0f;
     input::HandMapping& mapping = state.hands[static_cast<int>(settings.painting_hand)];
     const input::StrokeEvent event = mapping.update(hand, input.focused);
-    const input::Pose tip = tip_pose(hand, settings.tip_offset);
+    // The tip in the room (for the jump bounds) and in the world (where it paints), with the
+    // brush's extents taken into the world too.
+    const input::Pose tip_stage = tip_pose(hand, settings.tip_offset);
+    const input::Pose tip = world_from_stage(state.navigation, tip_stage);
+    Brush brush = context.brush;
+    brush.extent /= state.navigation.scale;
     const float trigger = std::clamp(hand.trigger, 0.0f, 1.0f);
     const float weight = stroke_weight(settings.weight, trigger);
-    const float smallest = std::min({context.brush.extent.x, context.brush.extent.y, context.brush.extent.z});
+    const float smallest = std::min({brush.extent.x, brush.extent.y, brush.extent.z});
     const float max_length = settings.max_segment_share * smallest;
 
     // Adds the segment from the last tip to this one; false (and nothing added) when it would
@@ -149,7 +154,7 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
     const auto segment_to = [&](uint32_t phase) {
         PaintSegment s;
         s.layer = context.layer->id;
-        s.brush = context.brush;
+        s.brush = brush;
         s.p0 = state.last_tip;
         s.p1 = tip.position;
         s.orientation = tip.orientation;
@@ -165,14 +170,15 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
     const auto begin_here = [&] {
         state.stroke_open = true;
         state.last_tip = tip.position;
+        state.last_tip_stage = tip_stage.position;
         state.last_orientation = tip.orientation;
         segment_to(PV_PHASE_BEGIN);
     };
 
     const bool can_paint = context.layer.has_value() && hand_tracked(hand);
     // Whether the tip can have come from the last one (a tip of the previous frame) as a hand moves.
-    const bool follows =
-        can_paint && state.last_tip_tracked && plausible_motion(state.last_tip, tip.position, dt_ns);
+    const bool follows = can_paint && state.last_tip_tracked &&
+                         plausible_motion(state.last_tip_stage, tip_stage.position, dt_ns);
     switch (event) {
         case input::StrokeEvent::kBegin: {
             if (!can_paint) break;
@@ -200,7 +206,7 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
                 if (can_paint && glm::length(tip.position - state.line_start) > 1e-6f) {
                     PaintSegment line;
                     line.layer = context.layer->id;
-                    line.brush = context.brush;
+                    line.brush = brush;
                     line.p0 = state.line_start;
                     line.p1 = tip.position;
                     line.orientation = state.line_orientation;
@@ -228,38 +234,58 @@ ControlStep step(ControlState state, const input::InputFrame& raw, const Control
     state.last_tip_tracked = hand_tracked(hand);
     if (state.last_tip_tracked) {
         state.last_tip = tip.position;
+        state.last_tip_stage = tip_stage.position;
         state.last_orientation = tip.orientation;
     }
     state.last_time_ns = input.time_ns;
 
-    // --- Grabs of the selected layer.
+    // --- Grabs: of the world (navigation.h) or of the selected layer.
     std::array<bool, input::kHandCount> gripping{};
     for (int h = 0; h < input::kHandCount; ++h)
         gripping[h] = input.focused && input.hands[h].grip_click && input.hands[h].grip_valid;
     const int now_count = int(gripping[0]) + int(gripping[1]);
-    // A gripping hand that jumped since the previous frame restarts the grab at its new pose.
+    const int one = gripping[0] ? 0 : 1;  // the gripping hand, when only one grips
+    // A gripping hand that jumped since the previous frame restarts the grab at its new pose, as
+    // does a change of what the grips move.
     bool jumped = false;
     for (int h = 0; h < input::kHandCount; ++h)
         if (gripping[h] && state.gripping[h] &&
             !plausible_motion(state.last_grip[h].position, input.hands[h].grip.position, dt_ns))
             jumped = true;
-    bool restart = gripping != state.gripping || jumped;
-    if (context.layer && now_count > 0 && !restart) {
-        const Layer moved = now_count == 2
-                                ? follow_two_hands(state.grab_layer, state.grab_hand[0], state.grab_hand[1],
-                                                   input.hands[0].grip, input.hands[1].grip)
-                                : follow_one_hand(state.grab_layer, state.grab_hand[gripping[0] ? 0 : 1],
-                                                  input.hands[gripping[0] ? 0 : 1].grip);
+    bool restart = gripping != state.gripping || jumped || settings.grab != state.grab_target;
+    if (now_count > 0 && !restart && settings.grab == GrabTarget::kWorld) {
+        const Navigation moved =
+            now_count == 2 ? grab_world(state.grab_navigation, state.grab_hand[0].position,
+                                        state.grab_hand[1].position, input.hands[0].grip.position,
+                                        input.hands[1].grip.position, settings.free_turn, kMinGrabSpan)
+                           : drag_world(state.grab_navigation, state.grab_hand[one].position,
+                                        input.hands[one].grip.position);
+        if (usable(moved))
+            state.navigation = moved;
+        else
+            restart = true;
+    }
+    if (context.layer && now_count > 0 && !restart && settings.grab == GrabTarget::kLayer) {
+        // The hands taken into the world (the navigation does not change during a layer grab).
+        const auto world = [&](const input::Pose& p) { return world_from_stage(state.navigation, p); };
+        const Layer moved =
+            now_count == 2
+                ? follow_two_hands(state.grab_layer, world(state.grab_hand[0]), world(state.grab_hand[1]),
+                                   world(input.hands[0].grip), world(input.hands[1].grip))
+                : follow_one_hand(state.grab_layer, world(state.grab_hand[one]),
+                                  world(input.hands[one].grip));
         if (usable_transform(moved))
             out.commands.push_back(
                 TransformLayer{moved.id, moved.position, moved.orientation, moved.voxel_size});
         else
             restart = true;
     }
-    if (context.layer && now_count > 0 && restart) {
-        // (Re)start the grab from the layer as it is now, so adding or releasing a hand (or a jump)
-        // never moves it.
-        state.grab_layer = *context.layer;
+    if (now_count > 0 && restart) {
+        // (Re)start the grab from the world and the layer as they are now, so adding or releasing
+        // a hand (or a jump) never moves them.
+        if (context.layer) state.grab_layer = *context.layer;
+        state.grab_navigation = state.navigation;
+        state.grab_target = settings.grab;
         for (int h = 0; h < input::kHandCount; ++h) state.grab_hand[h] = input.hands[h].grip;
     }
     state.gripping = gripping;

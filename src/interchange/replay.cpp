@@ -7,7 +7,9 @@
 #include <cctype>
 #include <chrono>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 #include "polyvox/core/json_input.h"
@@ -15,6 +17,7 @@
 #include "polyvox/interchange/controls.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "polyvox/voxel_state/surface_voxels.h"
+#include "polyvox/yggdrasil/tool_executer.h"
 
 namespace pv::interchange {
 namespace {
@@ -38,6 +41,63 @@ constexpr size_t kMaxToolBytes = 64;
 
 struct Reader {
     JsonChecker check;
+    // Each tool's header (tool_header.h), read once per script: its info, or why there is none.
+    struct ToolHeaderRead {
+        std::optional<ToolInfo> info;
+        std::string error;
+    };
+    mutable std::map<std::string, ToolHeaderRead> tool_headers;
+
+    const ToolHeaderRead& header_of(const std::string& tool) const {
+        auto found = tool_headers.find(tool);
+        if (found != tool_headers.end()) return found->second;
+        ToolHeaderRead read;
+        try {
+            read.info = tool_info(tool);
+        } catch (const std::exception& e) {  // no such tool file, a bad header, no data folder
+            read.error = e.what();
+        }
+        return tool_headers.emplace(tool, std::move(read)).first->second;
+    }
+
+    // The params of a brush whose tool names no parameters: the tool's defaults (zeros for a tool
+    // that declares none, or whose file cannot be read: painting with it reports that).
+    glm::vec4 default_params(const std::string& tool) const {
+        const ToolHeaderRead& h = header_of(tool);
+        pv_stroke s{};
+        if (h.info) apply_param_defaults(*h.info, s);
+        return glm::vec4(s.params[0], s.params[1], s.params[2], s.params[3]);
+    }
+
+    // "params": four numbers as given, or an object of the tool's parameters by name (the ones it
+    // does not name take the tool's defaults), each checked against the tool's @param range.
+    glm::vec4 params(const json& j, const std::string& at, const std::string& tool) const {
+        if (j.is_array()) return check.vec<4>(j, at, kToolParameter);
+        if (!j.is_object())
+            check.fail(at,
+                       "must be an array of 4 numbers or an object of the tool's parameters by name, not " +
+                           json_kind(j));
+        const ToolHeaderRead& h = header_of(tool);
+        if (!h.info)
+            check.fail(at, "names parameters of the tool \"" + printable(tool, 40) +
+                               "\", which has no header to declare them: " + h.error);
+        pv_stroke s{};
+        apply_param_defaults(*h.info, s);
+        for (const auto& [name, value] : j.items()) {
+            const std::string where = pointer_to(at, name);
+            const int k = param_index(*h.info, name);
+            if (k < 0) {
+                std::string known;
+                for (const ToolParam& p : h.info->params) known += (known.empty() ? "" : ", ") + p.name;
+                check.fail(where,
+                           "the tool \"" + tool + "\" has no parameter \"" + printable(name, 40) + "\" (" +
+                               (known.empty() ? "it declares none" : "its parameters: " + known) + ")");
+            }
+            const ToolParam& p = h.info->params[size_t(k)];
+            s.params[k] = static_cast<float>(check.number(value, where, NumberRange{p.min, p.max}));
+        }
+        return glm::vec4(s.params[0], s.params[1], s.params[2], s.params[3]);
+    }
 
     glm::vec3 position(const json& j, const std::string& at) const {
         return check.vec<3>(j, at, kWorldPosition);
@@ -70,7 +130,10 @@ struct Reader {
 
     Brush brush(const json& j, Brush b, const std::string& at) const {
         check.object(j, at, {"tool", "size", "extent", "shape", "colour", "params"});
-        if (const json* v = check.find(j, "tool")) b.tool = tool(*v, pointer_to(at, "tool"));
+        if (const json* v = check.find(j, "tool")) {
+            b.tool = tool(*v, pointer_to(at, "tool"));
+            if (!check.find(j, "params")) b.params = default_params(b.tool);
+        }
         const json* size = check.find(j, "size");
         const json* extent = check.find(j, "extent");
         if (size && extent) check.fail(pointer_to(at, "extent"), "give \"size\" or \"extent\", not both");
@@ -79,8 +142,7 @@ struct Reader {
         if (extent) b.extent = check.vec<3>(*extent, pointer_to(at, "extent"), kTipExtent);
         if (const json* v = check.find(j, "colour"))
             b.colour = check.vec<4>(*v, pointer_to(at, "colour"), kUnit);
-        if (const json* v = check.find(j, "params"))
-            b.params = check.vec<4>(*v, pointer_to(at, "params"), kToolParameter);
+        if (const json* v = check.find(j, "params")) b.params = params(*v, pointer_to(at, "params"), b.tool);
         if (const json* v = check.find(j, "shape")) {
             const std::string where = pointer_to(at, "shape");
             const std::string shape = v->is_string() ? v->get<std::string>() : "";
@@ -196,7 +258,7 @@ std::vector<PaintSegment> stroke_segments(const std::vector<glm::vec3>& points, 
 
 ReplayScript parse_replay(const json& script, const std::string& name) {
     try {
-        const Reader r{JsonChecker(name)};
+        const Reader r{JsonChecker(name), {}};
         const JsonChecker& check = r.check;
         ReplayScript out;
         out.name = name;
@@ -250,12 +312,19 @@ ReplayScript parse_replay(const json& script, const std::string& name) {
                 selected = r.layer(v, where);
                 out.commands.push_back(SelectLayer{selected});
             } else if (op == "stroke") {
-                check.object(v, where, {"points", "layer", "brush", "weight", "orientation"});
+                check.object(v, where, {"points", "layer", "brush", "params", "weight", "orientation"});
                 PaintSegment prototype;
                 const json* layer = check.find(v, "layer");
                 prototype.layer = layer ? r.layer(*layer, pointer_to(where, "layer")) : selected;
                 const json* own_brush = check.find(v, "brush");
                 prototype.brush = own_brush ? r.brush(*own_brush, brush, pointer_to(where, "brush")) : brush;
+                // This stroke's parameters, for its (own or current) brush's tool.
+                if (const json* p = check.find(v, "params")) {
+                    if (own_brush && check.find(*own_brush, "params"))
+                        check.fail(pointer_to(where, "params"),
+                                   "give the stroke's \"params\" or its brush's, not both");
+                    prototype.brush.params = r.params(*p, pointer_to(where, "params"), prototype.brush.tool);
+                }
                 if (const json* w = check.find(v, "weight"))
                     prototype.weight =
                         static_cast<float>(check.number(*w, pointer_to(where, "weight"), kUnit));

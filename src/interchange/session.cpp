@@ -1,7 +1,9 @@
 #include "polyvox/interchange/session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
@@ -86,9 +88,10 @@ std::unique_ptr<Engine> make_engine(cl::Runtime& runtime, const std::string& scr
     return engine;
 }
 
-Brush to_engine(const ui::Brush& b, const std::string& tool) {
+Brush to_engine(const ui::Brush& b, const std::string& tool, glm::vec4 params) {
     Brush out;
     out.tool = tool;
+    out.params = params;
     out.extent = b.extent;
     out.shape = b.shape == ui::TipShape::kBox ? PV_TIP_BOX : PV_TIP_ELLIPSOID;
     out.colour = b.colour;
@@ -171,7 +174,10 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
     placement_.set_settings(settings_);
     adopt_opened(opened_at_start_);  // a painting opened at start: its brush and colours (else the defaults)
     opened_at_start_ = {};
-    if (desc.menu) panel_ = std::make_unique<ui::MenuPanel>();
+    if (desc.menu) {
+        panel_ = std::make_unique<ui::MenuPanel>();
+        laser_beam_ = std::make_unique<ui::LaserBeam>();
+    }
     // The tool folder is read once: scanning it every frame would put file system calls on the
     // frame's path.
     for (const ToolInfo& t : list_tools()) tool_names_.push_back(t.name);
@@ -179,7 +185,7 @@ PaintingSession::PaintingSession(const PaintingSessionDesc& desc)
     controls.painting_hand = settings_.dominant_hand;
     controls.weight = weight_response(ui_brush_);
     loop_.set_settings(controls);
-    engine_->run(SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
+    engine_->run(SetBrush{to_engine(ui_brush_, engine_->brush().tool, tool_params(engine_->brush().tool))});
 }
 
 PaintingSession::~PaintingSession() {
@@ -421,6 +427,19 @@ ui::MenuContext PaintingSession::menu_context() {
     c.history_entries = static_cast<uint32_t>(engine_->history().undo_count());
     c.brush = ui_brush_;
     c.settings = settings_;
+    try {
+        const ToolInfo& info = tool_info_cached(c.tool);
+        const glm::vec4 values = tool_params(c.tool);
+        for (size_t i = 0; i < info.params.size(); ++i) {
+            const ToolParam& p = info.params[i];
+            c.tool_params.push_back({p.name, p.min, p.max, values[int(i)], p.description});
+        }
+    } catch (const std::exception&) {
+        // A tool whose file is gone or unreadable shows no parameters (painting says why).
+    }
+    c.view.scale = loop_.navigation().scale;
+    c.view.grab_layer = loop_.settings().grab == GrabTarget::kLayer;
+    c.view.free_turn = loop_.settings().free_turn;
     return c;
 }
 
@@ -440,7 +459,8 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
         std::visit(
             Overloaded{
                 [&](const ui::action::SetTool& t) {
-                    out.emplace_back(std::in_place_type<SetBrush>, SetBrush{to_engine(ui_brush_, t.name)});
+                    out.emplace_back(std::in_place_type<SetBrush>,
+                                     SetBrush{to_engine(ui_brush_, t.name, tool_params(t.name))});
                 },
                 [&](const ui::action::SetBrush& b) {
                     ui_brush_ = b.brush;
@@ -448,16 +468,21 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                     controls.weight = weight_response(ui_brush_);
                     loop_.set_settings(controls);
                     out.emplace_back(std::in_place_type<SetBrush>,
-                                     SetBrush{to_engine(ui_brush_, engine_->brush().tool)});
+                                     SetBrush{to_engine(ui_brush_, engine_->brush().tool,
+                                                        tool_params(engine_->brush().tool))});
                 },
                 [&](const ui::action::NewLayer& l) {
                     // Centred where asked, or 0.7 m in front of the head; axis-aligned.
                     const glm::vec3 forward =
                         input.head_valid ? input.head.orientation * glm::vec3(0, 0, -1) : glm::vec3(0, 0, -1);
+                    // (In the room, then into the world as it is shown now.)
                     const glm::vec3 centre =
-                        l.centre ? *l.centre
-                                 : (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
-                                       0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f);
+                        l.centre
+                            ? *l.centre
+                            : world_from_stage(
+                                  loop_.navigation(),
+                                  (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
+                                      0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f));
                     const float half = 0.5f * l.voxel_size * float(1u << l.depth);
                     out.emplace_back(
                         std::in_place_type<CreateLayer>,
@@ -542,8 +567,40 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                         std::in_place_type<SetRadial>,
                         SetRadial{l->id, RadialSymmetry{sym.radial_copies, centre, {0.0f, 1.0f, 0.0f}}});
                 },
+                [&](const ui::action::PlaceMirror&) {
+                    mirror_armed_ = true;
+                    dropper_armed_ = false;
+                    menu_.toast(ui::Severity::kInfo,
+                                "mirror: hold the controller where the plane goes, its face along the "
+                                "plane, and press the trigger");
+                },
+                [&](const ui::action::SetGrabTarget& g) {
+                    ControlSettings controls = loop_.settings();
+                    controls.grab = g.layer ? GrabTarget::kLayer : GrabTarget::kWorld;
+                    loop_.set_settings(controls);
+                },
+                [&](const ui::action::SetFreeTurn& t) {
+                    ControlSettings controls = loop_.settings();
+                    controls.free_turn = t.on;
+                    loop_.set_settings(controls);
+                },
+                [&](const ui::action::SetToolParam& p) {
+                    const std::string& tool = engine_->brush().tool;
+                    const ToolInfo& info = tool_info_cached(tool);
+                    if (p.index >= info.params.size()) return;
+                    const ToolParam& declared = info.params[p.index];
+                    tool_params(tool);  // the tool's values exist (its defaults, the first time)
+                    param_values_[tool][int(p.index)] = std::clamp(p.value, declared.min, declared.max);
+                    out.emplace_back(std::in_place_type<SetBrush>,
+                                     SetBrush{to_engine(ui_brush_, tool, tool_params(tool))});
+                },
+                [&](const ui::action::ResetView&) {
+                    loop_.reset_view();
+                    menu_.toast(ui::Severity::kInfo, "the world is back at its own size and place");
+                },
                 [&](const ui::action::ArmDropper&) {
                     dropper_armed_ = true;
+                    mirror_armed_ = false;
                     menu_.toast(ui::Severity::kInfo,
                                 "dropper: put the tip on the painting and press the trigger");
                 },
@@ -622,15 +679,24 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
         actions.insert(actions.end(), a.begin(), a.end());
     }
     focus.pointer_on_panel = pointer_.hovering;
+    // The drawn laser: while the menu is open, or while it points at the panel (which then has
+    // the trigger); to the panel, or a short reach that fades, so it never hides the painting.
+    laser_.reset();
+    if (panel_ && dominant.aim_valid && (pointer_.hovering || menu_.state() == ui::MenuState::kActive)) {
+        const auto hit = pointer_.hovering ? ui::laser_hit(panel_pose_, dominant.aim) : std::nullopt;
+        laser_ = Laser{dominant.aim.position, dominant.aim.orientation * glm::vec3(0.0f, 0.0f, -1.0f),
+                       hit ? hit->distance : kLaserReach_m, hit.has_value()};
+    }
     // The dropper takes one press of the trigger: the colour at the tip, nothing painted.
     if (dropper_press_ && dominant.trigger < 0.3f) dropper_press_ = false;
     if (dropper_armed_ && !focus.pointer_on_panel && input.focused && dominant.trigger > 0.55f &&
         !loop_.stroke_open() && (dominant.aim_valid || dominant.grip_valid)) {
         dropper_armed_ = false;
         dropper_press_ = true;
-        const input::Pose tip = tip_pose(dominant, loop_.settings().tip_offset);
+        const glm::vec3 tip =
+            world_from_stage(loop_.navigation(), tip_pose(dominant, loop_.settings().tip_offset).position);
         try {
-            if (const auto picked = engine_->colour_at(tip.position)) {
+            if (const auto picked = engine_->colour_at(tip)) {
                 ui_brush_.colour = glm::vec4(glm::vec3(picked->colour), 1.0f);
                 actions.push_back(ui::action::SetBrush{ui_brush_});
                 menu_.remember_colour(ui_brush_.colour);
@@ -642,12 +708,34 @@ FrameReport PaintingSession::frame(const input::InputFrame& input, float dt_s) {
             menu_.toast(ui::Severity::kError, std::string("the dropper failed: ") + e.what());
         }
     }
-    focus.trigger_taken = dropper_press_;
+    // Placing the mirror plane takes one press too: through the tip, across the controller's x.
+    if (mirror_press_ && dominant.trigger < 0.3f) mirror_press_ = false;
+    if (mirror_armed_ && !focus.pointer_on_panel && input.focused && dominant.trigger > 0.55f &&
+        !loop_.stroke_open() && (dominant.aim_valid || dominant.grip_valid)) {
+        mirror_armed_ = false;
+        mirror_press_ = true;
+        const input::Pose tip =
+            world_from_stage(loop_.navigation(), tip_pose(dominant, loop_.settings().tip_offset));
+        const auto id = engine_->selected();
+        if (const Layer* l = id ? engine_->layer(*id) : nullptr) {
+            const glm::vec3 normal = layer_from_world(*l, tip.orientation) * glm::vec3(1.0f, 0.0f, 0.0f);
+            engine_commands_.emplace_back(
+                std::in_place_type<SetMirror>,
+                SetMirror{l->id, MirrorPlane{layer_from_world(*l, tip.position), normal}});
+            menu_.toast(ui::Severity::kInfo, "mirror plane placed at the tip");
+        } else {
+            menu_.toast(ui::Severity::kWarning, "no layer is selected: no mirror plane placed");
+        }
+    }
+    focus.trigger_taken = dropper_press_ || mirror_press_;
 
     std::vector<Command> commands = carry_out(actions, input);
+    commands.insert(commands.end(), engine_commands_.begin(), engine_commands_.end());
+    engine_commands_.clear();
     for (int i = 0; i < quick.undo; ++i) commands.emplace_back(std::in_place_type<Undo>, Undo{});
     for (int i = 0; i < quick.redo; ++i) commands.emplace_back(std::in_place_type<Redo>, Redo{});
     FrameReport report = loop_.step(input, commands, focus);
+    log_navigation(input);
     report.tick = quick.tick();
     for (const std::string& w : report.warnings) menu_.toast(ui::Severity::kWarning, w, 6.0f);
     for (const std::string& e : report.errors) menu_.toast(ui::Severity::kError, e, 6.0f);
@@ -706,6 +794,48 @@ void PaintingSession::autosave(float dt_s, FrameReport& report) {
     }
 }
 
+const ToolInfo& PaintingSession::tool_info_cached(const std::string& tool) {
+    auto it = tool_infos_.find(tool);
+    if (it == tool_infos_.end()) it = tool_infos_.emplace(tool, tool_info(tool)).first;
+    return it->second;
+}
+
+glm::vec4 PaintingSession::tool_params(const std::string& tool) {
+    // The artist's values for the tool; the first time, the defaults its file declares (the
+    // executer passes params as given, so the Interchange fills them: docs/tools.md).
+    auto it = param_values_.find(tool);
+    if (it != param_values_.end()) return it->second;
+    pv_stroke defaults{};
+    try {
+        apply_param_defaults(tool_info_cached(tool), defaults);
+    } catch (const std::exception&) {
+        return glm::vec4(0.0f);  // no such tool: SetBrush refuses it with the reason
+    }
+    const glm::vec4 values(defaults.params[0], defaults.params[1], defaults.params[2], defaults.params[3]);
+    param_values_.emplace(tool, values);
+    return values;
+}
+
+void PaintingSession::log_navigation(const input::InputFrame& input) {
+    // Once a grab of the world ends (or the view is reset): where the world now is, with the
+    // frame it applies from, for logs and the end-to-end test's check of where paint landed.
+    const Navigation& n = loop_.navigation();
+    if (input.hands[0].grip_click || input.hands[1].grip_click) return;
+    if (n.position == logged_navigation_.position && n.orientation == logged_navigation_.orientation &&
+        n.scale == logged_navigation_.scale)
+        return;
+    logged_navigation_ = n;
+    char line[256];
+    std::snprintf(
+        line, sizeof line,
+        "polyvox: frame %llu: the world at scale %.6f position %.6f %.6f %.6f orientation %.6f %.6f "
+        "%.6f %.6f",
+        static_cast<unsigned long long>(input.frame), double(n.scale), double(n.position.x),
+        double(n.position.y), double(n.position.z), double(n.orientation.w), double(n.orientation.x),
+        double(n.orientation.y), double(n.orientation.z));
+    std::cout << line << std::endl;
+}
+
 void PaintingSession::watch_tools(float dt_s) {
     // Once a second, between strokes: a few stat calls, so no frame pays for a stroke's rebuild.
     since_tool_check_s_ += dt_s;
@@ -717,6 +847,9 @@ void PaintingSession::watch_tools(float dt_s) {
         tool_names_.clear();
         for (const ToolInfo& t : list_tools()) tool_names_.push_back(t.name);
     }
+    // A changed header may declare other parameters: read them again, and start from the defaults.
+    for (const auto* names : {&changes.changed, &changes.added, &changes.removed})
+        for (const std::string& name : *names) tool_infos_.erase(name), param_values_.erase(name);
     std::vector<std::string> rebuild = changes.changed;
     rebuild.insert(rebuild.end(), changes.added.begin(), changes.added.end());
     for (const std::string& name : rebuild) {
@@ -756,10 +889,14 @@ void PaintingSession::watch_memory(bool between_strokes) {
 render::FrameDesc PaintingSession::scene() const {
     render::FrameDesc frame;
     int index = 0;
+    // Layers are placed in the world; the eyes and the hands are in the room: draw the layers
+    // where the navigation puts the world (the brush preview is at the hand already).
+    const Navigation& nav = loop_.navigation();
     for (const Layer& l : engine_->layers()) {
         if (!l.visible) continue;
         if (engine_->selected() == l.id) frame.selected = index;
-        frame.svos.push_back({l.svo, l.position, l.orientation, l.voxel_size});
+        frame.svos.push_back({l.svo, stage_from_world(nav, l.position), stage_from_world(nav, l.orientation),
+                              l.voxel_size * nav.scale});
         ++index;
     }
     for (input::Hand h : {input::Hand::kLeft, input::Hand::kRight}) {
@@ -802,6 +939,11 @@ std::pair<glm::vec3, glm::vec3> PaintingSession::visible_bounds() const {
 void PaintingSession::draw_eye(const render::View& view, bool clear) {
     renderer_.draw(view, scene(), clear);
     if (panel_) panel_->draw_in_world(view, panel_pose_);
+    if (laser_beam_ && laser_)
+        laser_beam_->draw(
+            view, laser_->origin, laser_->direction, laser_->length,
+            laser_->on_panel ? glm::vec4(0.55f, 0.85f, 1.0f, 0.9f) : glm::vec4(0.55f, 0.85f, 1.0f, 0.5f),
+            laser_->on_panel);
 }
 
 }  // namespace pv::interchange

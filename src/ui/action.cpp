@@ -67,6 +67,16 @@ std::string describe(const Action& action) {
                 return "set_symmetry mirror " + num(a.mirror_axis) + " radial " + num(a.radial_copies);
             else if constexpr (std::is_same_v<T, action::ArmDropper>)
                 return "arm_dropper";
+            else if constexpr (std::is_same_v<T, action::PlaceMirror>)
+                return "place_mirror";
+            else if constexpr (std::is_same_v<T, action::SetGrabTarget>)
+                return std::string("set_grab_target ") + (a.layer ? "layer" : "world");
+            else if constexpr (std::is_same_v<T, action::SetFreeTurn>)
+                return std::string("set_free_turn ") + (a.on ? "true" : "false");
+            else if constexpr (std::is_same_v<T, action::ResetView>)
+                return "reset_view";
+            else if constexpr (std::is_same_v<T, action::SetToolParam>)
+                return "set_tool_param " + num(a.index) + " " + num(a.value);
             else if constexpr (std::is_same_v<T, action::ImportMesh>)
                 return "import_mesh " + a.path;
             else if constexpr (std::is_same_v<T, action::RenameLayer>)

@@ -126,6 +126,8 @@ const char* page_key(Page page) {
             return "memory";
         case Page::kSettings:
             return "settings";
+        case Page::kView:
+            return "view";
         case Page::kQuestion:
             return "question";
     }
@@ -185,6 +187,7 @@ void Menu::build_page(Page page, uint32_t arg) {
             add(page_node(Page::kTools, "Tools"), "tools");
             add(page_node(Page::kBrush, "Brush"), "brush");
             add(page_node(Page::kLayers, "Layers"), "layers");
+            add(page_node(Page::kView, "View"), "view");
             add(page_node(Page::kEdit, "Edit"), "edit");
             add(page_node(Page::kFile, "File"), "file");
             add(page_node(Page::kMemory, "Memory"), "memory");
@@ -213,8 +216,9 @@ void Menu::build_page(Page page, uint32_t arg) {
             if (const LayerInfo* l = context_.selected ? layer(context_.selected->value) : nullptr) {
                 // What the size means in the painting: a small tip on a fine layer paints detail.
                 char line[96];
+                // The brush is sized at the hand; the world may be shown scaled (View page).
                 std::snprintf(line, sizeof line, "= %.0f voxels across in %s",
-                              double(b.extent.x / l->voxel_size), l->name.c_str());
+                              double(b.extent.x / (l->voxel_size * c.view.scale)), l->name.c_str());
                 add(text(Control::kNone, line), "voxels");
             }
             add(choice(Control::kBrushShape, "Tip", {"ellipsoid", "box"}, int(b.shape)), "shape");
@@ -223,10 +227,19 @@ void Menu::build_page(Page page, uint32_t arg) {
                 "response");
             add(slider(Control::kBrushWeight, "Weight", b.weight, 0.0f, 1.0f, 0.05f, false, "%.2f"),
                 "weight");
+            // The current tool's own parameters, from its file's header.
+            for (size_t i = 0; i < c.tool_params.size(); ++i) {
+                const ToolParamInfo& p = c.tool_params[i];
+                Element e = slider(Control::kToolParam, p.name.c_str(), p.value, p.min, p.max,
+                                   (p.max - p.min) / 20.0f, false, "%.2f");
+                e.arg = uint32_t(i);
+                e.note = p.description;
+                add(std::move(e), "param_" + p.name);
+            }
             if (const LayerInfo* l = context_.selected ? layer(context_.selected->value) : nullptr) {
-                add(choice(Control::kMirror, l->mirror_axis == 3 ? "Mirror (a placed plane)" : "Mirror",
-                           {"off", "across x", "across y", "across z"},
-                           l->mirror_axis < 0 || l->mirror_axis > 2 ? 0 : l->mirror_axis + 1),
+                add(choice(Control::kMirror, "Mirror",
+                           {"off", "across x", "across y", "across z", "placed (trigger places it)"},
+                           l->mirror_axis < 0 || l->mirror_axis > 3 ? 0 : l->mirror_axis + 1),
                     "mirror");
                 add(int_slider(Control::kRadial, "Radial copies", l->radial_copies, 1, 16), "radial");
             }
@@ -328,6 +341,17 @@ void Menu::build_page(Page page, uint32_t arg) {
                 add(text(Control::kMemoryLine, "Note: heap sets unbalanced; balancing is due"), "balance");
             if (m.level == MemoryLevel::kOk && !m.needs_balancing)
                 add(text(Control::kMemoryLine, "No warnings"), "ok");
+            break;
+        }
+        case Page::kView: {
+            char line[64];
+            std::snprintf(line, sizeof line, "The world at %.2fx its size", double(c.view.scale));
+            add(text(Control::kNone, line), "scale");
+            add(choice(Control::kGrabTarget, "Grips move", {"the world", "the selected layer"},
+                       c.view.grab_layer ? 1 : 0),
+                "grab");
+            add(toggle(Control::kFreeTurn, "Two grips turn freely", c.view.free_turn), "free_turn");
+            add(button(Control::kResetView, "Reset view"), "reset");
             break;
         }
         case Page::kSettings:
@@ -432,6 +456,8 @@ std::string Menu::title() const {
             return "Memory";
         case Page::kSettings:
             return "Settings";
+        case Page::kView:
+            return "View";
         case Page::kQuestion:
             return "Question";
     }
@@ -538,6 +564,12 @@ std::vector<Action> Menu::press(const Element& e) {
         }
         case Control::kMovePanel:
             return {action::MovePanel{}};
+        case Control::kFreeTurn:
+            context_.view.free_turn = !c.view.free_turn;
+            rebuild();
+            return {action::SetFreeTurn{context_.view.free_turn}};
+        case Control::kResetView:
+            return {action::ResetView{}};
         case Control::kTool: {
             context_.tool = c.tools[e.arg];
             rebuild();
@@ -552,6 +584,7 @@ std::vector<Action> Menu::press(const Element& e) {
         case Control::kBrushResponse:
         case Control::kDominantHand:
         case Control::kMirror:
+        case Control::kGrabTarget:
             return adjust(e, +1);
         case Control::kRecentColour: {
             Brush b = c.brush;
@@ -678,6 +711,10 @@ std::vector<Action> Menu::apply_value(const Element& e, float value) {
         case Control::kRadial: {
             const LayerInfo* l = context_.selected ? layer(context_.selected->value) : nullptr;
             if (l == nullptr) return {};
+            if (e.control == Control::kMirror && index == 4) {
+                close();  // out of the way of the tip
+                return {action::PlaceMirror{}};
+            }
             action::SetSymmetry sym{l->mirror_axis, l->radial_copies};
             if (e.control == Control::kMirror) sym.mirror_axis = index >= 1 && index <= 3 ? index - 1 : -1;
             if (e.control == Control::kRadial) sym.radial_copies = int(value);
@@ -711,6 +748,17 @@ std::vector<Action> Menu::apply_value(const Element& e, float value) {
             rebuild();
             return {action::SetDominantHand{hand}};
         }
+        case Control::kToolParam: {
+            if (e.arg >= context_.tool_params.size()) return {};
+            ToolParamInfo& p = context_.tool_params[e.arg];
+            p.value = std::clamp(value, p.min, p.max);
+            rebuild();
+            return {action::SetToolParam{e.arg, p.value}};
+        }
+        case Control::kGrabTarget:
+            context_.view.grab_layer = index == 1;
+            rebuild();
+            return {action::SetGrabTarget{context_.view.grab_layer}};
         case Control::kPanelDistance:
             context_.settings.distance = value;
             rebuild();

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "polyvox/gl/gl_check.h"
+#include "polyvox/gl/saved_draw_state.h"
 #include "polyvox/gl/shader_program.h"
 
 namespace pv::ui {
@@ -298,23 +299,11 @@ std::vector<uint8_t> MenuPanel::read_texture() const {
 // ---- world quad -------------------------------------------------------------------------------
 
 void MenuPanel::draw_in_world(const gl::EyeView& view, const PanelPose& pose) const {
-    GLint program = 0, vao = 0, texture = 0, active_texture = 0, depth_func = 0, viewport[4] = {0, 0, 0, 0};
-    GLint blend_src_rgb = 0, blend_dst_rgb = 0, blend_src_alpha = 0, blend_dst_alpha = 0;
-    GLboolean depth_mask = GL_TRUE;
-    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+    const gl::SavedDrawState saved("MenuPanel::draw_in_world");
+    GLint texture = 0, active_texture = 0;
     glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
     glActiveTexture(GL_TEXTURE0);
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture);
-    glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
-    glGetIntegerv(GL_BLEND_SRC_RGB, &blend_src_rgb);
-    glGetIntegerv(GL_BLEND_DST_RGB, &blend_dst_rgb);
-    glGetIntegerv(GL_BLEND_SRC_ALPHA, &blend_src_alpha);
-    glGetIntegerv(GL_BLEND_DST_ALPHA, &blend_dst_alpha);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    const GLboolean blend = glIsEnabled(GL_BLEND), depth_test = glIsEnabled(GL_DEPTH_TEST),
-                    cull = glIsEnabled(GL_CULL_FACE), scissor = glIsEnabled(GL_SCISSOR_TEST);
 
     const glm::mat4 clip_from_panel = view.projection * view.view * pose.world_from_panel();
     glViewport(view.x, view.y, view.width, view.height);
@@ -330,21 +319,11 @@ void MenuPanel::draw_in_world(const gl::EyeView& view, const PanelPose& pose) co
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    gl::check_gl("MenuPanel::draw_in_world", __FILE__, __LINE__);
 
     glBindTexture(GL_TEXTURE_2D, GLuint(texture));
     glActiveTexture(GLenum(active_texture));
-    glBindVertexArray(GLuint(vao));
-    glUseProgram(GLuint(program));
-    glDepthFunc(GLenum(depth_func));
-    glDepthMask(depth_mask);
-    glBlendFuncSeparate(GLenum(blend_src_rgb), GLenum(blend_dst_rgb), GLenum(blend_src_alpha),
-                        GLenum(blend_dst_alpha));
-    blend ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
-    depth_test ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
-    cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
-    scissor ? glEnable(GL_SCISSOR_TEST) : glDisable(GL_SCISSOR_TEST);
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    gl::check_gl("MenuPanel::draw_in_world", __FILE__, __LINE__);
+    saved.restore();
 }
 
 // ---- screen -----------------------------------------------------------------------------------

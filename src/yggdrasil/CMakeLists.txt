@@ -5,10 +5,10 @@ add_library(polyvox_tool_executer STATIC tool_executer.cpp tool_program.cpp memo
 find_package(Threads REQUIRED)
 target_link_libraries(polyvox_tool_executer PUBLIC polyvox_voxel_state polyvox_stroke Threads::Threads
                       PRIVATE polyvox_warnings)
-# pv::prepare_stroke and pv::make_stroke (tool_executer.h): shared by the Tool Executer and the CPU
-# reference. Host evaluation of the shared geometry headers must round once per operation, as the
+# pv::prepare_stroke and pv::make_stroke (tool_executer.h) and the tool-header parser
+# (tool_header.h): shared by the Tool Executer and the CPU reference. Host evaluation of the shared geometry headers must round once per operation, as the
 # kernels do (shared_c.h), so floating-point contraction is off wherever they are evaluated.
-add_library(polyvox_stroke STATIC prepare_stroke.cpp)
+add_library(polyvox_stroke STATIC prepare_stroke.cpp tool_header.cpp)
 target_compile_options(polyvox_stroke PRIVATE -ffp-contract=off)
 # tool_executer.h includes voxel_state.h and so <CL/cl.h>: the OpenCL headers come along.
 target_link_libraries(polyvox_stroke PUBLIC polyvox_cl PRIVATE polyvox_warnings)

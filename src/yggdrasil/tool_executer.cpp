@@ -25,9 +25,9 @@ bool valid_tool_name(const std::string& name) {
     });
 }
 
-WeightMode weight_mode_of(const std::string& source) {
-    return source.find("@weight strength") != std::string::npos ? WeightMode::kStrength
-                                                                : WeightMode::kScalesTip;
+ToolInfo info_from(const std::string& name, const std::string& path, const std::string& source) {
+    ToolHeader header = parse_tool_header(source, path);
+    return ToolInfo{name, path, header.weight_mode, std::move(header.params)};
 }
 
 // The first error in a build log: "kernels/tools/x.cl:12:5: error: ..." (clang) or
@@ -139,11 +139,27 @@ std::vector<ToolInfo> list_tools() {
         const std::string name = entry.path().stem().string();
         if (!valid_tool_name(name)) continue;
         const std::string path = "kernels/tools/" + name + ".cl";
-        tools.push_back({name, path, weight_mode_of(pv::read_data_file(path))});
+        try {
+            tools.push_back(info_from(name, path, pv::read_data_file(path)));
+        } catch (const ToolBuildError&) {
+            tools.push_back(
+                ToolInfo{name, path, WeightMode::kScalesTip, {}});  // load() reports the header's error
+        }
     }
     std::sort(tools.begin(), tools.end(),
               [](const ToolInfo& a, const ToolInfo& b) { return a.name < b.name; });
     return tools;
+}
+
+ToolInfo tool_info(const std::string& name) {
+    if (!valid_tool_name(name)) throw StrokeError("\"" + name + "\" is not a tool name (use a-z, 0-9 and _)");
+    const std::string path = "kernels/tools/" + name + ".cl";
+    if (!fs::is_regular_file(fs::path(pv::data_root()) / path)) {
+        std::string known;
+        for (const ToolInfo& t : list_tools()) known += (known.empty() ? "" : ", ") + t.name;
+        throw StrokeError("unknown tool \"" + name + "\" (no " + path + "); tools: " + known);
+    }
+    return info_from(name, path, pv::read_data_file(path));
 }
 
 const char* to_string(SegmentStatus status) {
@@ -222,15 +238,9 @@ struct ToolExecuter::Impl {
     }
 
     LoadedTool build(const std::string& name) {
-        if (!valid_tool_name(name))
-            throw StrokeError("\"" + name + "\" is not a tool name (use a-z, 0-9 and _)");
-        const std::string path = "kernels/tools/" + name + ".cl";
-        if (!fs::is_regular_file(fs::path(pv::data_root()) / path)) {
-            std::string known;
-            for (const ToolInfo& t : list_tools()) known += (known.empty() ? "" : ", ") + t.name;
-            throw StrokeError("unknown tool \"" + name + "\" (no " + path + "); tools: " + known);
-        }
-        const std::string source = pv::read_data_file(path);
+        // The header first: it is cheap, and a bad one need not wait for the compiler.
+        ToolInfo info = tool_info(name);
+        const std::string path = info.path;
         cl_program program = nullptr;
         try {
             // The same name and text as the ToolPrebuilder's, so its build is found in the cache.
@@ -240,11 +250,8 @@ struct ToolExecuter::Impl {
             throw ToolBuildError("tool \"" + name + "\" does not compile: " + first_error(e.log(), path) +
                                  "\nbuild log:\n" + e.log());
         }
-        return LoadedTool{{name, path, weight_mode_of(source)},
-                          rt.kernel(program, "te_descend"),
-                          rt.kernel(program, "te_leaf"),
-                          rt.kernel(program, "te_commit"),
-                          rt.kernel(program, "te_aggregate")};
+        return LoadedTool{std::move(info), rt.kernel(program, "te_descend"), rt.kernel(program, "te_leaf"),
+                          rt.kernel(program, "te_commit"), rt.kernel(program, "te_aggregate")};
     }
 
     Counters read_counters() const {

@@ -102,13 +102,14 @@ class Test:
         if autosaves_first > 0:
             ready.wait(240)
         time.sleep(delay)
-        if proc.poll() is None:
+        sent = proc.poll() is None
+        if sent:
             proc.send_signal(sig)  # this test's own child, by PID
         status = proc.wait(240)
         reader.join()
         with open(os.path.join(folder, "log.txt"), "w") as log:
             log.write("\n".join(lines) + "\n")
-        return status, lines
+        return status, lines, sent
 
     def reference(self, frames):
         """The voxels (sorted CSV lines) of a run stopped after `frames` frames."""
@@ -210,8 +211,9 @@ def main(argv):
     def signalled(sig, k, after, delay):
         folder = t.folder(f"{'kill' if sig == signal.SIGKILL else 'term'}-{k}")
         csv = os.path.join(folder, "voxels.csv")
-        status, lines = t.run_to_signal(folder, sig, after, delay, "--voxels", csv)
-        return dict(sig=sig, folder=folder, csv=csv, after=after, delay=delay, status=status, lines=lines)
+        status, lines, sent = t.run_to_signal(folder, sig, after, delay, "--voxels", csv)
+        return dict(sig=sig, folder=folder, csv=csv, after=after, delay=delay, status=status, lines=lines,
+                    sent=sent)
 
     def point(first):  # (autosaves to wait for, then seconds), drawn here so the seed repeats them
         after = rng.randrange(first, 4)
@@ -250,6 +252,15 @@ def main(argv):
             if r["status"] == 0:  # whole: the exit's own save may hold the last frames too
                 allowed.append(total)
             checks.append((where, "recovery file", ("scene", recovery), allowed))
+        elif not r["sent"]:
+            # The replay ran faster than the drawn moment (a quick machine, or the last autosave's
+            # wait ended near the end): a whole run, which must exit 0 with every frame painted.
+            print(f"crash_safety: {where}: ended before the signal; checked as a whole run", flush=True)
+            if r["status"] != 0:
+                fail(f"{where}: an unsignalled run exited with {r['status']}")
+            checks.append((where, "--voxels output", ("csv", r["csv"]), [total]))
+            if os.path.exists(recovery):
+                checks.append((where, "recovery file", ("scene", recovery), [saves[-1], total]))
         else:
             stopped = [int(m.group(1)) for m in map(STOPPED_LINE.match, r["lines"]) if m]
             if not stopped:  # the signal came after the last frame

@@ -1,5 +1,6 @@
 // Stroke scripts and the Engine from the artist's side: new_layer selects the layer it makes, a
-// stroke that changes nothing is reported, bad orientations are refused.
+// stroke that changes nothing is reported, tool parameters by name reach the tool, bad
+// orientations are refused.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -61,6 +62,33 @@ TEST(ScriptEngine, AStrokeThatChangesNothingIsReported) {
     EXPECT_NE(text.find("\"Canvas\""), std::string::npos) << text;
     EXPECT_EQ(engine.history().undo_count(), 1u)
         << "only the layer's creation; empty strokes are no undo steps";
+}
+
+// A script's parameters by name reach the tool: a lone voxel 3 voxels from the centre of a smooth
+// dab of radius 4 (r^2 = 9/16) survives at falloff 1 (strength 7/16) and goes at the default 0.5
+// (strength 0.72; the numbers are worked in reference_tools_test).
+TEST(ScriptEngine, ToolParametersByNameReachTheTool) {
+    const auto voxels_after = [](const std::string& smooth) {
+        const ReplayScript s = parse_replay(nlohmann::json::parse(R"({
+          "polyvox_replay": 1,
+          "commands": [
+            {"new_layer": {"name": "Canvas", "position": [0, 0, 0], "voxel_size": 0.01, "depth": 6}},
+            {"brush": {"tool": "add", "size": 0.005}},
+            {"stroke": {"points": [[0.105, 0.105, 0.105]]}},
+            )" + smooth + R"(
+          ]})"),
+                                            "inline");
+        Engine engine(test::runtime());
+        std::ostringstream log;
+        EXPECT_EQ(replay(engine, s, log, false).failed, 0u) << log.str();
+        return layer_voxels(engine, 0);
+    };
+    EXPECT_EQ(voxels_after(R"({"brush": {"tool": "smooth", "size": 0.08}},
+                               {"stroke": {"points": [[0.135, 0.105, 0.105]], "params": {"falloff": 1}}})"),
+              1u);
+    EXPECT_EQ(voxels_after(R"({"brush": {"tool": "smooth", "size": 0.08}},
+                               {"stroke": {"points": [[0.135, 0.105, 0.105]]}})"),
+              0u);
 }
 
 TEST(ScriptEngine, AnOrientationFarFromUnitLengthIsRefused) {

@@ -290,14 +290,27 @@ TEST(ToolExecuter, WorkListsTooShortGrowAndTheSegmentStillLandsWhole) {
 TEST(ToolExecuter, ListsEveryToolInTheFolder) {
     std::vector<std::string> names;
     for (const ToolInfo& t : list_tools()) names.push_back(t.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"add", "buildup", "flatten", "inflate", "paint", "remove",
-                                               "smooth"}));
-    for (const ToolInfo& t : list_tools())
+    EXPECT_EQ(names, (std::vector<std::string>{"add", "buildup", "flatten", "inflate", "move", "paint",
+                                               "remove", "smooth"}));
+    for (const ToolInfo& t : list_tools()) {
         EXPECT_EQ(t.weight_mode,
                   t.name == "add" || t.name == "remove" || t.name == "inflate" || t.name == "flatten"
                       ? WeightMode::kScalesTip
                       : WeightMode::kStrength)
             << t.name;
+        // smooth and move declare their falloff; the others read no parameter.
+        if (t.name == "smooth" || t.name == "move") {
+            ASSERT_EQ(t.params.size(), 1u) << t.name;
+            EXPECT_EQ(t.params[0].name, "falloff");
+            EXPECT_EQ(t.params[0].min, 0.0f);
+            EXPECT_EQ(t.params[0].max, 1.0f);
+            EXPECT_EQ(t.params[0].default_value, 0.5f);
+        } else {
+            EXPECT_TRUE(t.params.empty()) << t.name;
+        }
+    }
+    EXPECT_EQ(tool_info("smooth").params.size(), 1u);
+    EXPECT_THROW(tool_info("carve"), StrokeError);
 }
 
 // A copy of the data folder with one broken tool beside the real ones.
@@ -327,6 +340,23 @@ TEST(ToolExecuter, ABrokenToolNamesItsFileAndLineAndTheOthersKeepWorking) {
     }
     EXPECT_NO_THROW(f.executer.apply(f.svo, "add", make_stroke(8, 8, 8, 8, 8, 8, 4)));
     EXPECT_FALSE(f.voxels().empty());
+
+    // A header that does not parse: the tool is listed, loading it names the file and the line,
+    // and hot reload hands back the same line.
+    std::ofstream(root / "kernels/tools/badheader.cl") << "// @weight strength\n// @param falloff 0 1 2\n";
+    bool listed = false;
+    for (const ToolInfo& t : list_tools()) listed = listed || t.name == "badheader";
+    EXPECT_TRUE(listed);
+    try {
+        f.executer.load("badheader");
+        ADD_FAILURE() << "the tool with a bad header loaded";
+    } catch (const ToolBuildError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "kernels/tools/badheader.cl line 2: @param falloff: the default 2 is outside 0..1");
+    }
+    EXPECT_EQ(f.executer.reload("badheader").value_or("built"),
+              "kernels/tools/badheader.cl line 2: @param falloff: the default 2 is outside 0..1");
+    EXPECT_NO_THROW(f.executer.apply(f.svo, "add", make_stroke(20, 8, 8, 20, 8, 8, 4)));
     ::unsetenv("POLYVOX_DATA_DIR");
     fs::remove_all(root);
 }

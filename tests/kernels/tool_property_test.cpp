@@ -34,7 +34,7 @@ pv_stroke random_stroke(std::mt19937& rng) {
 const char* random_tool(std::mt19937& rng, int step) {
     if (step < 3) return "add";  // give the other tools something to work on
     const int r = static_cast<int>(rng() % 10);
-    return r < 4 ? "add" : r < 6 ? "remove" : r < 8 ? "paint" : "smooth";
+    return r < 4 ? "add" : r < 6 ? "remove" : r < 8 ? "paint" : r < 9 ? "smooth" : "move";
 }
 
 class ToolProperty : public ::testing::TestWithParam<uint32_t> {};
@@ -49,8 +49,12 @@ TEST_P(ToolProperty, DeviceMatchesTheCpuReference) {
     for (int step = 0; step < 24; ++step) {
         const char* tool = random_tool(rng, step);
         pv_stroke s = random_stroke(rng);
-        if (std::string(tool) == "smooth")  // keep the 27-neighbour tool's work small
+        if (std::string(tool) == "smooth")  // keep the 125-neighbour tool's work small
             for (int k = 0; k < 3; ++k) s.extent[k] = std::min(s.extent[k], 8.0f);
+        // Each declared parameter (smooth's and move's falloff) anywhere in its range.
+        const ToolInfo info = tool_info(tool);
+        for (size_t k = 0; k < info.params.size(); ++k)
+            s.params[k] = std::uniform_real_distribution<float>(info.params[k].min, info.params[k].max)(rng);
         SCOPED_TRACE(::testing::Message()
                      << "seed " << GetParam() << " step " << step << " tool " << tool << " p0 (" << s.p0[0]
                      << ", " << s.p0[1] << ", " << s.p0[2] << ") extent (" << s.extent[0] << ", "

@@ -50,9 +50,10 @@ set_tests_properties(polyvox_render_bad_size PROPERTIES LABELS render
   PASS_REGULAR_EXPRESSION "--size: must be WxH")
 
 # The world-space menu (issue 7): its ImGui texture, laser clicks, the desktop path, and the panel
-# quad's depth against painted SVOs (PoCL paints the scene, llvmpipe draws it).
+# quad's depth against painted SVOs (PoCL paints the scene, llvmpipe draws it); the quad against an
+# analytic projection and the drawn laser beam (issue 18).
 polyvox_add_test(NAME render_ui_panel_tests LABEL render
-  SOURCES ui_panel_test.cpp render_fixture.cpp
+  SOURCES ui_panel_test.cpp ui_panel_projection_test.cpp ui_laser_beam_test.cpp render_fixture.cpp
   LIBS polyvox_ui_gl polyvox_app_scenes polyvox_test_support)
 
 # The Interchange's frame end to end (input to image), headless.

@@ -511,6 +511,83 @@ TEST(PaintingSessionQuickControls, AMirroredStrokePaintsBothSidesAsOneUndo) {
     EXPECT_EQ(voxels(session), 0u) << "one undo takes both copies";
 }
 
+TEST(PaintingSessionQuickControls, APlacedMirrorGoesThroughTheTipAcrossTheControllersX) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    session.frame(input({0.0f, 1.3f, -0.6f}, 0.0f, 0), 0.011f);
+    session.frame_actions({ui::action::PlaceMirror{}});
+    // The press places the plane (the controller level: its x is the world's x), painting nothing.
+    int64_t t = 11'000'000;
+    session.frame(input({0.1f, 1.0f, -0.6f}, 1.0f, t += 11'000'000), 0.011f);
+    session.frame(input({0.1f, 1.0f, -0.6f}, 0.0f, t += 11'000'000), 0.011f);
+    EXPECT_EQ(voxels(session), 0u) << "placing the plane painted";
+    const Layer& canvas = session.engine().layers().front();
+    ASSERT_TRUE(canvas.mirror.has_value());
+    // A stroke from x = 0.2 to 0.28 m, right of the plane x = 0.1: its copy lies from 0.0 to -0.08.
+    paint_stroke(session, t + 11'000'000, 0.2f);
+    const uint32_t depth = session.engine().state().depth(canvas.svo);
+    const std::vector<LeafVoxel> v =
+        leaf_voxels(session.engine().state().snapshot(), session.engine().state().root(canvas.svo), depth);
+    size_t left = 0, right = 0;
+    for (const LeafVoxel& x : v) {
+        const float world_x = canvas.position.x + canvas.voxel_size * (float(x.i) + 0.5f);
+        (world_x < 0.1f ? left : right)++;
+        EXPECT_GT(world_x, -0.08f - 0.02f - 2.0f * canvas.voxel_size) << "beyond the copy's far end";
+    }
+    EXPECT_GT(right, 100u);
+    EXPECT_NEAR(double(left), double(right), 0.05 * double(right)) << "the copy mirrors the stroke";
+}
+
+TEST(PaintingSessionNavigation, TheGripDragsTheDrawnWorldNotTheLayer) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    const glm::vec3 before = session.engine().layers().front().position;
+    int64_t t = 0;
+    for (int i = 0; i <= 30; ++i) {  // the left grip pulls 30 cm to the right (+x), 1 cm a frame
+        input::InputFrame f = input({0.3f, 1.3f, -0.6f}, 0.0f, t += 11'000'000);
+        input::HandInput& left = f.hand(input::Hand::kLeft);
+        left.grip_valid = left.aim_valid = left.grip_click = true;
+        left.grip.position = left.aim.position = {-0.3f + 0.01f * float(i), 1.0f, -0.4f};
+        session.frame(f, 0.011f);
+    }
+    session.frame(input({0.3f, 1.3f, -0.6f}, 0.0f, t += 11'000'000), 0.011f);
+    EXPECT_EQ(session.engine().layers().front().position, before) << "the layer did not move in the world";
+    const render::FrameDesc drawn = session.scene();
+    ASSERT_EQ(drawn.svos.size(), 1u);
+    EXPECT_NEAR(glm::length(drawn.svos[0].position - (before + glm::vec3(0.3f, 0.0f, 0.0f))), 0.0f, 1e-4f)
+        << "the layer is drawn where the world now is";
+    session.frame_actions({ui::action::ResetView{}});
+    EXPECT_NEAR(glm::length(session.scene().svos[0].position - before), 0.0f, 1e-6f) << "reset view";
+}
+
+TEST(PaintingSessionToolParams, AToolsDeclaredParametersAreSlidersThatReachItsStrokes) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    PaintingSession session(desc(docs.dir, 0.0));
+    session.frame_actions({ui::action::SetTool{"smooth"}});
+    // kernels/tools/smooth.cl: `// @param falloff 0 1 0.5 ...`, its only parameter.
+    EXPECT_FLOAT_EQ(session.engine().brush().params[0], 0.5f) << "the tool's default reaches the engine";
+    session.frame(input({0.0f, 1.3f, -0.6f}, 0.0f, 0), 0.011f);  // the menu's context now has the tool
+    ui::Menu& m = session.menu();
+    m.open();
+    int brush_row = -1;
+    for (size_t i = 0; i < m.elements().size(); ++i)
+        if (m.elements()[i].key == "top/brush") brush_row = int(i);
+    ASSERT_GE(brush_row, 0);
+    session.frame_actions(m.activate(brush_row));
+    int slider = -1;
+    for (size_t i = 0; i < m.elements().size(); ++i)
+        if (m.elements()[i].key == "brush/param_falloff") slider = int(i);
+    ASSERT_GE(slider, 0) << "the Brush page has a falloff slider";
+    EXPECT_FLOAT_EQ(m.elements()[size_t(slider)].value, 0.5f);
+    session.frame_actions(m.set_value(slider, 0.2f));
+    EXPECT_FLOAT_EQ(session.engine().brush().params[0], 0.2f);
+    session.frame_actions({ui::action::SetTool{"add"}, ui::action::SetTool{"smooth"}});
+    EXPECT_FLOAT_EQ(session.engine().brush().params[0], 0.2f) << "the artist's value is kept per tool";
+}
+
 // A data root whose tool folder a test may edit: kernels/ copied, include/ and shaders/ linked,
 // POLYVOX_DATA_DIR pointing at it for the test's life.
 struct EditableDataRoot {

@@ -1,5 +1,6 @@
 // The Interchange's pure control function: strokes from the trigger and the moving tip, split
-// when fast, paused on tracking loss; grabs that move, turn and scale the selected layer.
+// when fast, paused on tracking loss; grabs that move, turn and scale the selected layer (with
+// GrabTarget::kLayer; the world's grabs are navigation_test.cpp's).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -203,6 +204,7 @@ TEST(Controls, NothingIsPaintedWithoutFocusOrWithoutALayer) {
 
 TEST(Controls, OneGripMovesTheLayerRigidlyWithTheHand) {
     Session s;
+    s.context.settings.grab = GrabTarget::kLayer;
     input::InputFrame f = s.frame({0, 1, 0}, 0.0f);
     input::HandInput& left = f.hand(input::Hand::kLeft);
     left.grip_valid = true;
@@ -224,6 +226,7 @@ TEST(Controls, OneGripMovesTheLayerRigidlyWithTheHand) {
 
 TEST(Controls, TwoGripsScaleAndTurnAboutTheMidpoint) {
     Session s;
+    s.context.settings.grab = GrabTarget::kLayer;
     input::InputFrame f = s.frame({0, 1, 0}, 0.0f);
     for (input::Hand h : {input::Hand::kLeft, input::Hand::kRight}) {
         f.hand(h).grip_valid = true;
@@ -453,6 +456,11 @@ input::InputFrame grab_frame(const Session& s, glm::vec3 left, std::optional<glm
 }
 
 void expect_sane(const Session& s, const std::string& what) {
+    const Navigation& n = s.state.navigation;
+    EXPECT_TRUE(finite(n.position) && finite(n.orientation)) << what;
+    EXPECT_LT(glm::length(n.position), 5.0f) << what << ": the world stays near the hands";
+    EXPECT_NEAR(glm::length(n.orientation), 1.0f, 1e-4f) << what;
+    EXPECT_TRUE(n.scale >= kMinWorldScale && n.scale <= 10.0f) << what;
     for (const TransformLayer& m : s.moves) {
         EXPECT_TRUE(finite(m.position) && finite(m.orientation)) << what;
         EXPECT_LT(glm::length(m.position), 5.0f) << what << ": the layer stays near the hands";
@@ -463,40 +471,52 @@ void expect_sane(const Session& s, const std::string& what) {
 
 TEST(Controls, AGrabIgnoresJumpsAndBadPoses) {
     const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-    for (const float jump : {20.0f, 10'000.0f, 1e19f, inf, nan}) {
-        Session one;
-        one.feed(grab_frame(one, {1, 1, 0}));
-        one.feed(grab_frame(one, {1, 1.01f, 0}));
-        one.feed(grab_frame(one, {jump, 1, 0}));
-        one.feed(grab_frame(one, {1, 1.02f, 0}));
-        one.feed(grab_frame(one, {1, 1.03f, 0}));
-        expect_sane(one, "one hand, jump " + std::to_string(jump));
-        Session two;
-        two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(0.5f, 1, 0)));
-        two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(jump, 1, 0)));
-        two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(0.5f, 1, 0)));
-        expect_sane(two, "two hands, jump " + std::to_string(jump));
-    }
+    for (const GrabTarget target : {GrabTarget::kWorld, GrabTarget::kLayer})
+        for (const float jump : {20.0f, 10'000.0f, 1e19f, inf, nan}) {
+            Session one;
+            one.context.settings.grab = target;
+            one.feed(grab_frame(one, {1, 1, 0}));
+            one.feed(grab_frame(one, {1, 1.01f, 0}));
+            one.feed(grab_frame(one, {jump, 1, 0}));
+            one.feed(grab_frame(one, {1, 1.02f, 0}));
+            one.feed(grab_frame(one, {1, 1.03f, 0}));
+            expect_sane(one, "one hand, jump " + std::to_string(jump));
+            Session two;
+            two.context.settings.grab = target;
+            two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(0.5f, 1, 0)));
+            two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(jump, 1, 0)));
+            two.feed(grab_frame(two, {-0.5f, 1, 0}, glm::vec3(0.5f, 1, 0)));
+            expect_sane(two, "two hands, jump " + std::to_string(jump));
+        }
     const glm::quat bad_quats[] = {{nan, 0, 0, 0}, {1, inf, 0, 0}, {0, 0, 0, 0}, {3, 0, 0, 0}};
-    for (const glm::quat& q : bad_quats) {
-        Session s;
-        s.feed(grab_frame(s, {1, 1, 0}));
-        s.feed(grab_frame(s, {1, 1, 0}, std::nullopt, q));
-        s.feed(grab_frame(s, {1, 1.01f, 0}));
-        expect_sane(s, "a bad quaternion");
-        for (const TransformLayer& m : s.moves) EXPECT_NEAR(glm::length(m.orientation), 1.0f, 1e-4f);
-    }
+    for (const GrabTarget target : {GrabTarget::kWorld, GrabTarget::kLayer})
+        for (const glm::quat& q : bad_quats) {
+            Session s;
+            s.context.settings.grab = target;
+            s.feed(grab_frame(s, {1, 1, 0}));
+            s.feed(grab_frame(s, {1, 1, 0}, std::nullopt, q));
+            s.feed(grab_frame(s, {1, 1.01f, 0}));
+            expect_sane(s, "a bad quaternion");
+            for (const TransformLayer& m : s.moves) EXPECT_NEAR(glm::length(m.orientation), 1.0f, 1e-4f);
+        }
 }
 
 TEST(Controls, TwoGripsAtOnePointNeitherDivideByZeroNorBlowUpTheScale) {
-    for (const float apart : {0.0f, 2e-4f, 0.005f}) {
-        Session s;
-        s.feed(grab_frame(s, {0, 1, 0}, glm::vec3(apart, 1, 0)));
-        s.feed(grab_frame(s, {-0.05f, 1, 0}, glm::vec3(0.05f + apart, 1, 0)));
-        s.feed(grab_frame(s, {0, 1.01f, 0}, glm::vec3(0, 1.01f, 0)));
-        ASSERT_FALSE(s.moves.empty());
-        expect_sane(s, "hands " + std::to_string(apart) + " m apart");
-    }
+    for (const GrabTarget target : {GrabTarget::kWorld, GrabTarget::kLayer})
+        for (const float apart : {0.0f, 2e-4f, 0.005f}) {
+            Session s;
+            s.context.settings.grab = target;
+            s.feed(grab_frame(s, {0, 1, 0}, glm::vec3(apart, 1, 0)));
+            s.feed(grab_frame(s, {-0.05f, 1, 0}, glm::vec3(0.05f + apart, 1, 0)));
+            s.feed(grab_frame(s, {0, 1.01f, 0}, glm::vec3(0, 1.01f, 0)));
+            if (target == GrabTarget::kLayer) {
+                ASSERT_FALSE(s.moves.empty());
+            } else {
+                EXPECT_TRUE(s.moves.empty()) << "a world grab never moves the layer";
+                EXPECT_GT(glm::length(s.state.navigation.position), 0.001f) << "the world followed the hands";
+            }
+            expect_sane(s, "hands " + std::to_string(apart) + " m apart");
+        }
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <limits>
 #include <set>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "polyvox/gpu/surface.h"
 #include "polyvox/yggdrasil/reference_tools.h"
@@ -225,14 +227,19 @@ TEST(ReferenceTools, SmoothAveragesColoursWithRoundingAndBlendsByWeight) {
     pv_stroke s = make_stroke(20.5f, 20.5f, 20.5f, 20.5f, 20.5f, 20.5f, 1.5f);
     s.weight = 0.5f;
     svo.apply("smooth", s);
-    // avg R = (255 + 27 / 2) / 27 = 9; blend(255, 9, 0.5) = floor(132 + 0.5) = 132.
-    EXPECT_EQ(svo.get(20, 20, 20), 132u);
+    // The 3x3x3 block is the inner part of the 5x5x5 neighbourhood: S = (4 + 6 + 4)^3 = 2744 of
+    // 4096, the red centre weighs 6^3 = 216. Strength a = 0.5 (falloff 0), so the centre stays:
+    // (4096 - 2744) 0.5 = 676 <= 2048. Mean R = (216 * 255 + 2744 / 2) / 2744 = 56452 / 2744 = 20;
+    // blend(255, 20, 0.5) = floor(255 - 117.5 + 0.5) = 138.
+    EXPECT_EQ(svo.get(20, 20, 20), 138u);
     EXPECT_EQ(svo.get(19, 19, 19), 0u);  // outside the brush: untouched
 }
 
 TEST(ReferenceTools, SmoothReadsOnlyTheStateBeforeTheStroke) {
-    // Smoothing a whole 6^3 cube: edge and corner voxels have fewer than 14 filled neighbours and go;
-    // face voxels have 18 and stay, even though their edge neighbours go in the same stroke.
+    // Smoothing a whole 6^3 cube: along each axis a voxel on a face has 1 + 4 + 6 = 11 of 16 of the
+    // weight filled, one in from it 15, deeper 16. Edge voxels have S <= 11 * 11 * 16 = 1936 < 2048
+    // and go; face voxels have S >= 11 * 15 * 15 = 2475 and stay, even though their edge
+    // neighbours go in the same stroke.
     ReferenceSvo svo(5);
     for (uint32_t i = 10; i < 16; ++i)
         for (uint32_t j = 10; j < 16; ++j)
@@ -244,17 +251,79 @@ TEST(ReferenceTools, SmoothReadsOnlyTheStateBeforeTheStroke) {
             (key.i == 10 || key.i == 15) + (key.j == 10 || key.j == 15) + (key.k == 10 || key.k == 15);
         EXPECT_LT(on_edge, 2) << key.i << ", " << key.j << ", " << key.k;
     }
-    // Empty voxels next to a face (9 filled neighbours) stay empty.
+    // Empty voxels next to a face (S = (4 + 1) * 16 * 16 = 1280) stay empty.
     EXPECT_FALSE(svo.get(9, 12, 12).has_value());
 }
 
-TEST(ReferenceTools, SmoothWithWeightZeroKeepsColoursButStillErodes) {
+TEST(ReferenceTools, SmoothWithWeightZeroChangesNothing) {
     ReferenceSvo svo(5);
     svo.set(5, 5, 5, 0xFFFFFFFFu);
     pv_stroke s = make_stroke(5.5f, 5.5f, 5.5f, 5.5f, 5.5f, 5.5f, 1.5f);
-    s.weight = 0.0f;  // strength 0: the tip keeps its size, the count rule still applies
+    s.weight = 0.0f;  // strength 0: the tip keeps its size, the occupancy does not move
     svo.apply("smooth", s);
-    EXPECT_EQ(svo.size(), 0u);
+    EXPECT_EQ(svo.get(5, 5, 5), 0xFFFFFFFFu);
+}
+
+// A lone voxel (S = 216) goes when (4096 - 216) a > 2048, a > 0.528. A dab of radius 4 whose
+// centre is 3 voxels away puts it at r = 3/4, r^2 = 0.5625: a = 1 - falloff * 0.5625.
+TEST(ReferenceTools, SmoothFalloffWeakensItTowardTheRim) {
+    for (const auto& [falloff, kept] :
+         {std::pair{0.0f, false}, std::pair{0.5f, false},   // a = 1, 0.72
+          std::pair{1.0f, true}, std::pair{5.0f, true}}) {  // 0.4375; clamped to 1
+        ReferenceSvo svo(5);
+        svo.set(10, 10, 10, 0xFFFFFFFFu);
+        pv_stroke s = make_stroke(13.5f, 10.5f, 10.5f, 13.5f, 10.5f, 10.5f, 8.0f);
+        s.params[0] = falloff;
+        svo.apply("smooth", s);
+        EXPECT_EQ(svo.get(10, 10, 10).has_value(), kept) << "falloff " << falloff;
+    }
+}
+
+// An axis-aligned box 16 voxels wide at p1 = (16, 16, 16) holds voxels 8..23 on each axis; at
+// weight 1 and falloff 0 each takes the voxel 4 behind it in x: the block at x 10..12 moves to
+// 14..16, and the voxels it left (inside the tip) take the empty ones at x 6..8.
+TEST(ReferenceTools, MoveDisplacesTheMaterialUnderTheTipByTheSegment) {
+    ReferenceSvo svo(5);
+    for (uint32_t i = 10; i <= 12; ++i)
+        for (uint32_t j = 15; j <= 17; ++j)
+            for (uint32_t k = 15; k <= 17; ++k) svo.set(i, j, k, 0xFF000000u | (i << 16) | (j << 8) | k);
+    svo.set(30, 30, 30, 0xFF00FF00u);  // outside the tip: kept
+    pv_stroke s = make_stroke(12, 16, 16, 16, 16, 16, 16.0f);
+    s.shape = PV_TIP_BOX;
+    svo.apply("move", s);
+    EXPECT_EQ(svo.size(), 28u);
+    for (uint32_t i = 14; i <= 16; ++i)
+        for (uint32_t j = 15; j <= 17; ++j)
+            for (uint32_t k = 15; k <= 17; ++k)
+                EXPECT_EQ(svo.get(i, j, k), 0xFF000000u | ((i - 4) << 16) | (j << 8) | k)
+                    << i << "," << j << "," << k;
+    EXPECT_EQ(svo.get(30, 30, 30), 0xFF00FF00u);
+
+    // A dab drags nothing.
+    const std::vector<ReferenceVoxel> before = svo.sorted_voxels();
+    EXPECT_EQ(svo.apply("move", make_stroke(15, 16, 16, 15, 16, 16, 16.0f)).written, 0u);
+    EXPECT_EQ(svo.sorted_voxels(), before);
+}
+
+// An ellipsoid of radius 4 at p1 = (16.5, 16.5, 16.5), d = (2, 0, 0), falloff 1: the voxel at the
+// centre (a = 1) takes the one 2 behind it; (16, 16, 19), r^2 = 9/16, a = 7/16, reads x = floor(16.5
+// - 0.875) = 15; (14, 16, 16), r^2 = 1/4, a = 3/4, reads floor(14.5 - 1.5) = 13 (empty);
+// (15, 16, 19), r^2 = 10/16, a = 3/8, reads floor(15.5 - 0.75) = 14 (empty).
+TEST(ReferenceTools, MoveFallsOffTowardTheRim) {
+    ReferenceSvo svo(5);
+    svo.set(14, 16, 16, 0xFF0000FFu);
+    svo.set(15, 16, 19, 0xFF00FF00u);
+    pv_stroke s = make_stroke(14.5f, 16.5f, 16.5f, 16.5f, 16.5f, 16.5f, 8.0f);
+    s.params[0] = 1.0f;
+    svo.apply("move", s);
+    EXPECT_EQ(svo.sorted_voxels(),
+              (std::vector<ReferenceVoxel>{{16, 16, 16, 0xFF0000FFu}, {16, 16, 19, 0xFF00FF00u}}));
+    // At weight 1/2 the centre moves half as far.
+    ReferenceSvo half(5);
+    half.set(15, 16, 16, 0xFF0000FFu);
+    s.weight = 0.5f;
+    half.apply("move", s);
+    EXPECT_EQ(half.get(16, 16, 16), 0xFF0000FFu);
 }
 
 TEST(ReferenceTools, AStrokeEntirelyOutsideTheGridChangesNothing) {
@@ -264,7 +333,7 @@ TEST(ReferenceTools, AStrokeEntirelyOutsideTheGridChangesNothing) {
     for (const pv_stroke& s :
          {make_stroke(-50, -50, -50, -40, -45, -50, 10), make_stroke(200, 10, 10, 300, 10, 10, 20),
           make_stroke(10, 10, 40, 10, 10, 40, 10), make_stroke(-3.1f, 5, 5, -3.1f, 5, 5, 6)}) {
-        for (const char* tool : {"add", "remove", "paint", "smooth"}) {
+        for (const char* tool : {"add", "remove", "paint", "smooth", "move"}) {
             const ReferenceStats stats = svo.apply(tool, s);
             EXPECT_EQ(stats.inside, 0u) << tool;
             EXPECT_EQ(svo.sorted_voxels(), before) << tool;
@@ -285,6 +354,7 @@ TEST(ReferenceTools, UnknownToolsAndBadStrokesThrowAndChangeNothing) {
     EXPECT_EQ(svo.size(), before);
     EXPECT_EQ(tool_weight_mode("add"), WeightMode::kScalesTip);
     EXPECT_EQ(tool_weight_mode("smooth"), WeightMode::kStrength);
+    EXPECT_EQ(tool_weight_mode("move"), WeightMode::kStrength);
     EXPECT_FALSE(tool_weight_mode("carve").has_value());
 }
 

@@ -221,6 +221,68 @@ TEST(ReplayReader, WhatTheFileIsDecidesHowItIsRead) {
     std::filesystem::remove_all(folder);
 }
 
+// Tool parameters by name, resolved against the tool file's @param lines (docs/tools.md): smooth
+// and move declare falloff 0..1, default 0.5; add declares none.
+glm::vec4 brush_params(const ReplayScript& s, size_t command) {
+    if (const auto* b = std::get_if<SetBrush>(&s.commands.at(command))) return b->brush.params;
+    return std::get<PaintSegment>(s.commands.at(command)).brush.params;
+}
+ReplayScript script_of(const std::string& commands) {
+    return parse_replay(json::parse(R"({"polyvox_replay": 1, "commands": [)" + commands + "]}"), "s.json");
+}
+
+TEST(ReplayReader, ParamsByNameTakeTheToolsRangesAndDefaults) {
+    // Naming a tool gives its defaults; an object sets the parameters it names, the rest their
+    // defaults; an array sets all four as given.
+    const ReplayScript s = script_of(R"(
+        {"brush": {"tool": "smooth"}},
+        {"brush": {"params": {"falloff": 0.25}}},
+        {"brush": {"params": {}}},
+        {"brush": {"tool": "move", "params": [0.75, 2, 3, 4]}},
+        {"brush": {"tool": "add"}},
+        {"brush": {"tool": "move"}},
+        {"stroke": {"points": [[0, 0, 0]], "params": {"falloff": 0}}},
+        {"stroke": {"points": [[0, 0, 0]]}},
+        {"stroke": {"points": [[0, 0, 0]], "brush": {"tool": "smooth", "params": {"falloff": 1}}}})");
+    EXPECT_EQ(brush_params(s, 0), glm::vec4(0.5f, 0, 0, 0));
+    EXPECT_EQ(brush_params(s, 1), glm::vec4(0.25f, 0, 0, 0));
+    EXPECT_EQ(brush_params(s, 2), glm::vec4(0.5f, 0, 0, 0));
+    EXPECT_EQ(brush_params(s, 3), glm::vec4(0.75f, 2, 3, 4));
+    EXPECT_EQ(brush_params(s, 4), glm::vec4(0.0f));
+    EXPECT_EQ(brush_params(s, 5), glm::vec4(0.5f, 0, 0, 0));
+    EXPECT_EQ(brush_params(s, 6), glm::vec4(0.0f));           // the stroke's own
+    EXPECT_EQ(brush_params(s, 7), glm::vec4(0.5f, 0, 0, 0));  // the brush's again
+    EXPECT_EQ(brush_params(s, 8), glm::vec4(1.0f, 0, 0, 0));
+    EXPECT_EQ(std::get<PaintSegment>(s.commands.at(8)).brush.tool, "smooth");
+}
+
+TEST(ReplayReader, ParamsByNameThatTheToolLacksOrOutOfRangeNameTheStroke) {
+    EXPECT_EQ(command_error(R"({"brush": {"tool": "smooth", "params": {"fallof": 0.3}}})"),
+              "s.json: /commands/0/brush/params/fallof: the tool \"smooth\" has no parameter \"fallof\" (its "
+              "parameters: falloff)");
+    EXPECT_EQ(
+        command_error(
+            R"({"brush": {"tool": "move"}}, {"stroke": {"points": [[0, 0, 0]], "params": {"falloff": 2}}})"),
+        "s.json: /commands/1/stroke/params/falloff: must be a number >= 0 and <= 1, not 2");
+    EXPECT_EQ(command_error(R"({"stroke": {"points": [[0, 0, 0]], "params": {"falloff": 0.5}}})"),
+              "s.json: /commands/0/stroke/params/falloff: the tool \"add\" has no parameter \"falloff\" (it "
+              "declares none)");
+    EXPECT_EQ(command_error(R"({"brush": {"tool": "smooth", "params": {"falloff": "soft"}}})"),
+              "s.json: /commands/0/brush/params/falloff: must be a number >= 0 and <= 1, not \"soft\"");
+    EXPECT_EQ(command_error(R"({"brush": {"params": 5}})"),
+              "s.json: /commands/0/brush/params: must be an array of 4 numbers or an object of the tool's "
+              "parameters by name, not a number");
+    EXPECT_EQ(command_error(
+                  R"({"stroke": {"points": [[0, 0, 0]], "brush": {"params": [0, 0, 0, 0]}, "params": {}}})"),
+              "s.json: /commands/0/stroke/params: give the stroke's \"params\" or its brush's, not both");
+    EXPECT_PRED2(
+        starts_with, command_error(R"({"brush": {"tool": "carve", "params": {"depth": 1}}})"),
+        "s.json: /commands/0/brush/params: names parameters of the tool \"carve\", which has no header "
+        "to declare them: unknown tool \"carve\" (no kernels/tools/carve.cl); tools: add, ");
+    // Without parameters by name an unknown tool is the painting's error, not the reader's.
+    EXPECT_EQ(command_error(R"({"brush": {"tool": "carve"}})"), "no error");
+}
+
 TEST(ReplayReader, TheCommittedScriptsAreValid) {
     for (const char* name : {"demo.json", "sphere.json"}) {
         const ReplayScript s = load_replay(std::string(POLYVOX_SOURCE_DIR) + "/assets/strokes/" + name);

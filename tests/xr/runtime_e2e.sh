@@ -16,7 +16,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="$(cd "${1:?usage: runtime_e2e.sh BUILD_DIR}" && pwd)"
-frames="${POLYVOX_XR_E2E_FRAMES:-160}"   # the null compositor paces 20 frames a second: about 8 s, a loop of the 5.5 s script and more
+frames="${POLYVOX_XR_E2E_FRAMES:-180}"   # the null compositor paces 20 frames a second: about 9 s, a loop of the 6.75 s script and more
 timeline="$root/assets/input/xr-e2e.json"
 out="$build/tests/xr/e2e"
 rootfs="${POLYVOX_XR_RUNTIME_DIR:-$root/build/xr-runtime}/rootfs"
@@ -61,7 +61,7 @@ same_painting() {  # same_painting PHASE SCENE CSV DIR
     echo "xr_runtime_e2e: $1: the recovery file opens and holds the painting ($(($(wc -l <"$got") - 1)) voxels)"
 }
 remote_client="'$build/tests/xr/polyvox_xr_remote_client' '$timeline' --seconds 120"
-polyvox_xr=("$build/src/app/polyvox" --xr --eye-width 320 --scene "$root/assets/strokes/sphere.json")
+polyvox_xr=("$build/src/app/polyvox" --xr --eye-width 320 --scene "$root/assets/strokes/sphere-mirror.json")
 
 if [[ " $phases " == *" main "* ]]; then
     rm -rf "$out"
@@ -78,7 +78,7 @@ if [[ " $phases " == *" main "* ]]; then
     "$build/tests/xr/polyvox_xr_e2e_check" --timeline "$timeline" --input-log "$out/input.jsonl" \
         --app-log "$out/polyvox.log" --eye-shots "$out/eye" || fail "the run did not show what it should (above)"
     # The painting: what the right controller painted lies along its path.
-    /usr/bin/python3 "$root/tests/xr/e2e_paint_check.py" "$out/input.jsonl" "$out/voxels.csv" "$out/polyvox.log" ||
+    /usr/bin/python3 "$root/tests/xr/e2e_paint_check.py" --expect-undo "$out/input.jsonl" "$out/voxels.csv" "$out/polyvox.log" ||
         fail "the painting did not follow the scripted controller (above)"
     echo "xr_runtime_e2e: set-up ${t_setup} s, run ${t_run} s ($frames frames)"
 fi

@@ -11,8 +11,14 @@
 // stroke is a straight line: a dab at the press, nothing while it is held, and at the release the
 // segment from the press to the tip (at the press's orientation, in at most kMaxLinePieces
 // pieces), so the line is as long as the arm moved, however it moved in between.
-// Grabs: grip on one hand moves the selected layer rigidly with that hand; grips on both hands
-// also scale and rotate it about the midpoint between them.
+// Navigation (navigation.h): hand poses arrive in tracking (stage) space; the state's navigation
+// places the world in it. Strokes are painted in the world: the tip is taken into the world and
+// the brush's extents, which are the artist's (stage) metres, are divided by the world's scale.
+// Grabs (ControlSettings::grab): by default the grips grab the world: one grip drags it, two
+// also scale it (kMinWorldScale..kMaxWorldScale) and turn it about their midpoint. With
+// GrabTarget::kLayer they move the selected layer instead: one hand rigidly, two also scaling and
+// rotating it about the midpoint. The jump and speed bounds are checked in stage space, where
+// hands move as hands do, whatever the world's scale.
 //
 // Bad input from the runtime or the hand (issue 14). A pose flagged valid is still checked:
 //  - A pose whose position is not finite or beyond kMaxPositionMagnitude (100 km on any axis: no
@@ -52,6 +58,7 @@
 #include "polyvox/input/input_frame.h"
 #include "polyvox/input/input_mapping.h"
 #include "polyvox/interchange/commands.h"
+#include "polyvox/interchange/navigation.h"
 
 namespace pv::interchange {
 
@@ -78,8 +85,13 @@ struct WeightResponse {
 // The weight for a trigger value (clamped to 0..1).
 float stroke_weight(const WeightResponse& response, float trigger);
 
+// What the grips move.
+enum class GrabTarget : uint8_t { kWorld, kLayer };
+
 struct ControlSettings {
     input::Hand painting_hand = input::Hand::kRight;
+    GrabTarget grab = GrabTarget::kWorld;
+    bool free_turn = false;          // a two-hand world grab turns about every axis, not only the vertical
     WeightResponse weight;           // default: the trigger's value
     float tip_offset = 0.06f;        // metres ahead of the aim pose along its -z
     float max_segment_share = 0.5f;  // longest segment, as a share of the tip's smallest extent
@@ -103,9 +115,11 @@ struct ControlContext {
 
 struct ControlState {
     std::array<input::HandMapping, input::kHandCount> hands{};
+    Navigation navigation;  // where the world is in the room
     // The open stroke.
     bool stroke_open = false;
-    glm::vec3 last_tip{0.0f};
+    glm::vec3 last_tip{0.0f};        // in the world (where the last segment ended)
+    glm::vec3 last_tip_stage{0.0f};  // the same tip in the room, for the jump bounds
     glm::quat last_orientation{1.0f, 0.0f, 0.0f, 0.0f};
     int64_t last_time_ns = 0;       // the previous frame's time
     bool last_tip_tracked = false;  // last_tip is from the previous frame (tracked then)
@@ -117,6 +131,8 @@ struct ControlState {
     std::array<bool, input::kHandCount> gripping{};
     std::array<input::Pose, input::kHandCount> grab_hand{};
     Layer grab_layer;
+    Navigation grab_navigation;
+    GrabTarget grab_target = GrabTarget::kWorld;             // what the grab under way moves
     std::array<input::Pose, input::kHandCount> last_grip{};  // the previous frame's grip poses
 };
 
@@ -135,7 +151,8 @@ bool usable_pose(const input::Pose& pose);
 // no faster than kMaxHandSpeed and no farther than kMaxFrameStep (only the latter when dt_ns <= 0).
 bool plausible_motion(glm::vec3 from, glm::vec3 to, int64_t dt_ns);
 
-// The brush tip's pose for a hand: ahead of the aim pose (the grip pose when aim is not tracked).
+// The brush tip's pose for a hand, in stage space: ahead of the aim pose (the grip pose when aim
+// is not tracked).
 input::Pose tip_pose(const input::HandInput& hand, float tip_offset);
 
 // Splits a segment into equal pieces no longer than `max_length`, orientations slerped from

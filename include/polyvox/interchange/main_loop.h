@@ -34,8 +34,11 @@ public:
     FrameReport step(const input::InputFrame& input, const std::vector<Command>& extra = {},
                      MenuFocus menu = {});
 
-    // Where each hand's brush tip is now (for the preview), when tracked.
+    // Where each hand's brush tip is now (for the preview), in stage space, when tracked.
     std::optional<input::Pose> tip(input::Hand hand) const;
+    // Where the world is in the room (navigation.h); reset_view puts it back where it started.
+    const Navigation& navigation() const { return state_.navigation; }
+    void reset_view() { state_.navigation = {}, state_.grab_navigation = {}; }
     const ControlSettings& settings() const { return settings_; }
     // Whether the painting hand is in a stroke (its trigger held), whatever the Engine has seen.
     bool stroke_open() const { return state_.stroke_open; }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "polyvox/interchange/scene_file.h"
 #include "polyvox/interchange/tool_watcher.h"
 #include "polyvox/render/renderer.h"
+#include "polyvox/ui/laser_beam.h"
 #include "polyvox/ui/menu.h"
 #include "polyvox/ui/menu_panel.h"
 #include "polyvox/ui/placement.h"
@@ -104,9 +106,11 @@ public:
     render::Renderer& renderer() { return renderer_; }
     ui::Menu& menu() { return menu_; }
     // Removes the world panel (the desktop window draws its own interface instead).
-    void drop_world_menu() { panel_.reset(); }
+    void drop_world_menu() { panel_.reset(), laser_beam_.reset(); }
     const ui::PanelPose& panel_pose() const { return panel_pose_; }
     input::Hand painting_hand() const { return settings_.dominant_hand; }
+    // Where the world is in the room (the grips move it; View > Reset view puts it back).
+    const Navigation& navigation() const { return loop_.navigation(); }
 
 private:
     std::vector<Command> carry_out(const std::vector<ui::Action>& actions, const input::InputFrame& input);
@@ -124,6 +128,10 @@ private:
     void autosave(float dt_s, FrameReport& report);
     void watch_memory(bool between_strokes);
     void watch_tools(float dt_s);
+    void log_navigation(const input::InputFrame& input);
+    // The tool's header (cached; a hot reload forgets it) and the artist's parameter values.
+    const ToolInfo& tool_info_cached(const std::string& tool);
+    glm::vec4 tool_params(const std::string& tool);
 
     std::unique_ptr<cl::Runtime> runtime_;
     std::unique_ptr<ToolPrebuilder> prebuilder_;  // before the Engine: tools build while it starts
@@ -140,9 +148,24 @@ private:
     ui::QuickControls quick_;
     ToolWatcher tool_watcher_;  // hot reload: kernels/tools as at the last look
     double since_tool_check_s_ = 0.0;
-    bool dropper_armed_ = false;  // the next trigger press picks a colour
-    bool dropper_press_ = false;  // this press of the trigger is the dropper's (until released)
+    bool dropper_armed_ = false;            // the next trigger press picks a colour
+    bool dropper_press_ = false;            // this press of the trigger is the dropper's (until released)
+    bool mirror_armed_ = false;             // the next trigger press places the mirror plane
+    bool mirror_press_ = false;             // this press of the trigger placed it (until released)
+    std::vector<Command> engine_commands_;  // for this frame's engine, from outside the menu
+    Navigation logged_navigation_;          // the last one log_navigation printed
+    std::map<std::string, ToolInfo> tool_infos_;
+    std::map<std::string, glm::vec4> param_values_;  // per tool, in its params[] slots
     std::unique_ptr<ui::MenuPanel> panel_;
+    // The painting hand's laser, drawn in each eye after the panel (this frame's; none: not drawn).
+    struct Laser {
+        glm::vec3 origin, direction;
+        float length;
+        bool on_panel;
+    };
+    static constexpr float kLaserReach_m = 0.6f;
+    std::unique_ptr<ui::LaserBeam> laser_beam_;
+    std::optional<Laser> laser_;
     ui::PanelPose panel_pose_;
     ui::PointerInput pointer_;
     input::InputFrame last_input_;

@@ -101,6 +101,25 @@ struct SetSymmetry {
     int mirror_axis = -1;
     int radial_copies = 1;
 };
+// The painting hand's next trigger press places the selected layer's mirror plane: through the
+// tip, facing along the controller's x axis (its left-right), so the plane is what the
+// controller's face points along.
+struct PlaceMirror {};
+// What the grips move (interchange/controls.h GrabTarget): the world, or the selected layer.
+struct SetGrabTarget {
+    bool layer = false;
+};
+// Whether a two-hand world grab turns about every axis (true) or about the vertical only.
+struct SetFreeTurn {
+    bool on = false;
+};
+// The current tool's parameter `index` (its @param line's place) set to `value` (within range).
+struct SetToolParam {
+    uint32_t index = 0;
+    float value = 0.0f;
+};
+// The world back where it was at the start: scale 1, not moved or turned.
+struct ResetView {};
 // A mesh file (mesh_import_extensions()) voxelised into a new layer of the selected layer's
 // depth, its box centred at `centre` (world; none: where the mesh's own coordinates put it).
 struct ImportMesh {
@@ -119,13 +138,15 @@ struct Answer {
 };
 }  // namespace action
 
-using Action = std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,
-                            action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
-                            action::SetLayerDepth, action::SetRotationLock, action::MovePanel,
-                            action::SetDominantHand, action::SetPanelDistance, action::SetPanelScale,
-                            action::Undo, action::Redo, action::Save, action::Open, action::Export,
-                            action::Answer, action::SaveAs, action::OpenFile, action::NewPainting,
-                            action::RenameLayer, action::ImportMesh, action::ArmDropper, action::SetSymmetry>;
+using Action =
+    std::variant<action::SetTool, action::SetBrush, action::NewLayer, action::SelectLayer,
+                 action::DeleteLayer, action::SetLayerVisible, action::SetLayerVoxelSize,
+                 action::SetLayerDepth, action::SetRotationLock, action::MovePanel, action::SetDominantHand,
+                 action::SetPanelDistance, action::SetPanelScale, action::Undo, action::Redo, action::Save,
+                 action::Open, action::Export, action::Answer, action::SaveAs, action::OpenFile,
+                 action::NewPainting, action::RenameLayer, action::ImportMesh, action::ArmDropper,
+                 action::SetSymmetry, action::PlaceMirror, action::SetGrabTarget, action::SetFreeTurn,
+                 action::ResetView, action::SetToolParam>;
 
 // "set_tool add", "set_layer_visible 3 false", ...: for logs and test messages.
 std::string describe(const Action& action);

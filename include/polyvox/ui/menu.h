@@ -53,6 +53,20 @@ struct MemoryStatus {
     bool needs_balancing = false;
 };
 
+// One parameter the current tool's file declares (`// @param`, docs/tools.md), as a slider.
+struct ToolParamInfo {
+    std::string name;
+    float min = 0.0f, max = 1.0f, value = 0.0f;
+    std::string description;
+};
+
+// Where the world is in the room (interchange/navigation.h) and what the grips move.
+struct ViewInfo {
+    float scale = 1.0f;  // the world shown at this size
+    bool grab_layer = false;
+    bool free_turn = false;
+};
+
 struct MenuContext {
     std::vector<std::string> tools;  // list_tools() names, sorted
     std::string tool;                // the current tool
@@ -66,6 +80,8 @@ struct MenuContext {
     Brush brush;
     PanelSettings settings;
     Backends backends;
+    ViewInfo view;
+    std::vector<ToolParamInfo> tool_params;  // the current tool's, with the artist's values
 };
 
 enum class MenuState : uint8_t { kInactive, kActive };
@@ -82,6 +98,7 @@ enum class Page : uint8_t {
     kFile,
     kMemory,
     kSettings,
+    kView,      // navigation: the world's scale, what the grips move, reset view
     kQuestion,  // what Menu::ask asked: the question, then one button per answer
 };
 const char* to_string(Page page);
@@ -142,6 +159,10 @@ enum class Control : uint8_t {
     kPanelDistance,
     kPanelScale,
     kAnswer,  // arg: the answer's index
+    kGrabTarget,
+    kFreeTurn,
+    kToolParam,  // arg: the parameter's index (its slot in the stroke's params)
+    kResetView,
 };
 
 struct Element {

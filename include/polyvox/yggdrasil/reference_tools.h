@@ -1,17 +1,21 @@
 // reference_tools.h — a plain C++ model of one SVO's leaf voxels and the built-in tools, for property
 // tests against the Tool Executer and for benchmarks.
 //
-// Geometry and colour come only from the shared headers (swept_tip.h, surface.h), so the model and
-// the kernels agree on every voxel. Leaf voxel (i, j, k), 0 <= i, j, k < 2^depth, has its centre at
-// (i + 0.5, j + 0.5, k + 0.5) and is "inside" a stroke when pv_swept_contains() says so there.
+// The inside test and colour blending come from the shared headers (swept_tip.h, surface.h), so the
+// model and the kernels agree on every voxel; the tools' own rules (the blur, the falloff, the
+// drag) are written out again here, not shared with kernels/. Leaf voxel (i, j, k), 0 <= i, j, k < 2^depth,
+// has its centre at (i + 0.5, j + 0.5, k + 0.5) and is "inside" a stroke when pv_swept_contains() says so
+// there.
 //
 //   add     every inside voxel becomes filled with pv_pack_rgba8(colour), overwriting it
 //   remove  every inside voxel becomes empty
 //   paint   every inside, filled voxel gets pv_blend_rgba8(old, pv_pack_rgba8(colour), weight)
-//   smooth  on the state before the stroke: for each inside voxel v, N = its 3x3x3 neighbourhood
-//           (v included; outside the grid is empty), count = filled voxels of N. count >= 14:
-//           v = pv_blend_rgba8(v filled ? old : avg, avg, weight), avg per channel
-//           = (sum over filled voxels of N + count / 2) / count; otherwise v becomes empty.
+//   smooth  on the state before the stroke, for each inside voxel v: a = strength(v centre),
+//           S = sum of w(di) w(dj) w(dk) over the filled voxels of v's 5x5x5 neighbourhood (outside
+//           the grid is empty), w = 1 4 6 4 1 (4096 in all). v filled stays filled when
+//           (4096 - S) a <= 2048, v empty fills when S a >= 2048 (float products); a v left filled
+//           gets pv_blend_rgba8(v filled ? old : mean, mean, a), mean per channel
+//           = (sum of w c over the filled voxels + S / 2) / S.
 //   inflate on the state before the stroke: each inside, empty voxel with at least one filled face
 //           neighbour (6 of them; outside the grid is empty) becomes filled with their mean colour
 //           (per channel (sum + count / 2) / count). Filled voxels never change.
@@ -20,8 +24,16 @@
 //           c the voxel centre: an inside voxel with d > 0 becomes empty, one with d <= 0 filled
 //           (an empty one with pv_pack_rgba8(colour), a filled one keeps its colour).
 //
+//   move    d = p1 - p0; a dab (d = 0) changes nothing. Every voxel whose centre c is inside the
+//           tip at p1 alone takes the state, before the stroke, of voxel floor(c - d a) per axis
+//           (float; outside the grid: empty), a = strength(c) measured from p1.
+//
+// strength(c) = weight * (1 - clamp(params[0], 0, 1) * min(r2, 1)), r2 the squared distance from c
+// to the nearest point of the segment in the tip's unit-shape space, computed with the kernels'
+// float operations in their order (tool_api.clh pv_falloff_strength; written out again here).
+//
 // add, remove, inflate and flatten scale the tip by the weight (WeightMode::kScalesTip); paint,
-// smooth and buildup use it as strength (WeightMode::kStrength).
+// smooth, buildup and move use it as strength (WeightMode::kStrength).
 #pragma once
 
 #include <cstdint>
@@ -76,10 +88,10 @@ public:
     uint32_t depth() const { return depth_; }
     uint32_t side() const { return 1u << depth_; }  // voxels along each axis
 
-    // Applies a built-in tool ("add", "remove", "paint", "smooth", "inflate", "buildup", "flatten") to the
-    // stroke, whose given fields are filled; root and depth are set here and prepare_stroke() derives the
-    // rest with the tool's weight mode. Throws StrokeError for an unknown tool or a refused stroke, before
-    // anything changed.
+    // Applies a built-in tool ("add", "remove", "paint", "smooth", "inflate", "buildup", "flatten", "move")
+    // to the stroke, whose given fields are filled; root and depth are set here and prepare_stroke() derives
+    // the rest with the tool's weight mode. Throws StrokeError for an unknown tool or a refused stroke,
+    // before anything changed.
     ReferenceStats apply(const std::string& tool, pv_stroke stroke);
 
     const std::unordered_map<VoxelKey, Voxel, VoxelKeyHash>& voxels() const { return voxels_; }
@@ -97,6 +109,12 @@ private:
     void check_key(uint32_t i, uint32_t j, uint32_t k) const;
     // The mean colour of the filled face neighbours of voxel (i, j, k), nullopt when none is filled.
     std::optional<uint32_t> face_neighbour_mean(int64_t i, int64_t j, int64_t k) const;
+    // The colour of voxel (i, j, k), nullopt when it is empty or outside the grid.
+    std::optional<uint32_t> find(int64_t i, int64_t j, int64_t k) const;
+    // smooth's result for voxel (i, j, k) at strength a: its colour, or nullopt for empty.
+    std::optional<uint32_t> smoothed(int64_t i, int64_t j, int64_t k, float strength) const;
+    // move over the voxels lo..hi (inclusive, clipped to the grid) of a prepared stroke.
+    ReferenceStats move(const pv_stroke& stroke, const int64_t lo[3], const int64_t hi[3]);
 
     uint32_t depth_;
     std::unordered_map<VoxelKey, Voxel, VoxelKeyHash> voxels_;

@@ -19,21 +19,10 @@
 #include "polyvox/gpu/stroke.h"
 #include "polyvox/voxel_state/journal.h"
 #include "polyvox/voxel_state/voxel_state.h"
+#include "polyvox/yggdrasil/tool_errors.h"
+#include "polyvox/yggdrasil/tool_header.h"
 
 namespace pv {
-
-// A stroke the executer refuses (NaN, zero extent, bad quaternion, unknown tool, ...). Nothing
-// in the Voxel State changed.
-class StrokeError : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;
-};
-
-// A tool file that does not build: names the file, the line and the compiler's message.
-class ToolBuildError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // A device error during a segment whose rollback failed too: the Voxel State may hold part of
 // the segment. what() has both errors. The caller must validate the state and stop painting.
@@ -42,17 +31,14 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// How a tool reads the stroke's weight, from the tool file's `// @weight` line.
-enum class WeightMode { kScalesTip, kStrength };
-
-struct ToolInfo {
-    std::string name;  // file name without .cl
-    std::string path;  // relative to the data root: kernels/tools/<name>.cl
-    WeightMode weight_mode = WeightMode::kScalesTip;
-};
-
-// Every kernels/tools/*.cl, sorted by name.
+// Every kernels/tools/*.cl, sorted by name, with what its header declares (tool_header.h). A
+// tool whose header does not parse is listed all the same, with the default weight mode and no
+// parameters, so that the menus show it; ToolExecuter::load reports its header's error.
 std::vector<ToolInfo> list_tools();
+
+// One tool's header, read from its file now. Throws StrokeError for a name that is no tool file
+// (the message lists the tools) and ToolBuildError for a header that does not parse.
+ToolInfo tool_info(const std::string& name);
 
 // How a segment ended. Only kApplied changed the Voxel State.
 enum class SegmentStatus {
@@ -96,8 +82,9 @@ public:
     explicit ToolExecuter(VoxelState& state, ExecuterOptions options = {});
     ~ToolExecuter();
 
-    // Loads (injects and builds) a tool; already-loaded tools are kept. Throws ToolBuildError,
-    // and the tools loaded before keep working.
+    // Loads (injects and builds) a tool; already-loaded tools are kept. Throws ToolBuildError
+    // (the compiler's message, or the header's: tool_header.h), and the tools loaded before keep
+    // working.
     const ToolInfo& load(const std::string& name);
     // Hot reload: builds the tool again from its file as it is now and uses it from the next
     // segment on. When the new text does not build, the last good build stays in use and the
@@ -107,11 +94,13 @@ public:
 
     // Applies one segment as a transaction. `stroke` has its given fields filled (p0, p1,
     // extent, orientation, colour, params, weight, speed, phase, shape); root and depth come from
-    // the SVO. Before it runs, the shortest heap set is checked against estimate_nodes_per_set
-    // and the sets balanced when short. A heap set running dry rolls it back; unless the sets
-    // were balanced, they are and it runs again, else it returns kNeedMemory. A full journal or
-    // work list rolls it back, grows and runs it again. An OpenCL error rolls it back and is
-    // rethrown. Throws StrokeError for bad input (nothing changed).
+    // the SVO. The params go to the tool as given, zeros included: the caller fills the tool's
+    // defaults (apply_param_defaults, tool_header.h) where it wants them. Before it runs, the
+    // shortest heap set is checked against estimate_nodes_per_set and the sets balanced when
+    // short. A heap set running dry rolls it back; unless the sets were balanced, they are and it
+    // runs again, else it returns kNeedMemory. A full journal or work list rolls it back, grows
+    // and runs it again. An OpenCL error rolls it back and is rethrown. Throws StrokeError for
+    // bad input (nothing changed).
     StrokeStats apply(SvoId svo, const std::string& tool, pv_stroke stroke);
 
     // The journal of the last applied segment, for undo.
