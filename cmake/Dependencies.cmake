@@ -45,3 +45,34 @@ include(ImGui)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(assimp 5 REQUIRED CONFIG)
+
+# OpenVDB, optional (.vdb export, src/interchange/vdb_export.cpp): found -> the interface target
+# polyvox_openvdb, which defines POLYVOX_HAVE_OPENVDB for what links it. Found directly, as
+# tests/bench/openvdb.cmake explains: Debian's FindOpenVDB.cmake fails the whole configure without
+# Boost.Iostreams and sets BUILD_SHARED_LIBS in the caller's scope. Imath is linked by name (its
+# CMake config names Python files Debian does not install). -DPOLYVOX_WITH_OPENVDB=OFF leaves it out.
+option(POLYVOX_WITH_OPENVDB "Write .vdb files when OpenVDB is found" ON)
+set(POLYVOX_HAVE_OPENVDB OFF)
+if(POLYVOX_WITH_OPENVDB)
+  find_path(POLYVOX_OPENVDB_INCLUDE_DIR openvdb/openvdb.h)
+  find_library(POLYVOX_OPENVDB_LIBRARY openvdb)
+  find_library(POLYVOX_OPENVDB_IMATH_LIBRARY NAMES Imath-3_1 Imath)
+  find_path(POLYVOX_OPENVDB_BOOST_INCLUDE_DIR boost/numeric/conversion/conversion_traits.hpp)
+  find_package(TBB CONFIG QUIET)
+  if(POLYVOX_OPENVDB_INCLUDE_DIR AND POLYVOX_OPENVDB_LIBRARY AND POLYVOX_OPENVDB_IMATH_LIBRARY
+     AND POLYVOX_OPENVDB_BOOST_INCLUDE_DIR AND TARGET TBB::tbb)
+    add_library(polyvox_openvdb INTERFACE)
+    target_include_directories(polyvox_openvdb SYSTEM INTERFACE ${POLYVOX_OPENVDB_INCLUDE_DIR}
+                               ${POLYVOX_OPENVDB_BOOST_INCLUDE_DIR})
+    target_link_libraries(polyvox_openvdb INTERFACE ${POLYVOX_OPENVDB_LIBRARY} ${POLYVOX_OPENVDB_IMATH_LIBRARY}
+                          TBB::tbb)
+    target_compile_definitions(polyvox_openvdb INTERFACE POLYVOX_HAVE_OPENVDB)
+    set(POLYVOX_HAVE_OPENVDB ON)
+  endif()
+endif()
+if(POLYVOX_HAVE_OPENVDB)
+  message(STATUS "OpenVDB ${POLYVOX_OPENVDB_LIBRARY}: .vdb export enabled")
+else()
+  message(STATUS "OpenVDB not found (or POLYVOX_WITH_OPENVDB=OFF): .vdb export disabled; "
+                 "scripts/setup installs libopenvdb-dev and libboost-dev")
+endif()

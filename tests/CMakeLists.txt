@@ -9,11 +9,21 @@ set(POLYVOX_POCL_CACHE "${PROJECT_SOURCE_DIR}/build/pocl-cache")
 add_custom_target(polyvox_unit_tests)
 
 # polyvox_add_test(NAME n LABEL l SOURCES s... LIBS t...)
+# GoogleTest's header takes longer to compile than most tests do: it (with GLM and the standard
+# headers every test uses) is precompiled once, here, and every test program reuses it.
+add_library(polyvox_test_pch STATIC support/test_pch.cpp)
+target_link_libraries(polyvox_test_pch PRIVATE GTest::gtest glm::glm polyvox_warnings)
+target_compile_definitions(polyvox_test_pch PRIVATE POLYVOX_SOURCE_DIR="${POLYVOX_SOURCE_DIR}")
+target_precompile_headers(polyvox_test_pch PRIVATE
+  <gtest/gtest.h> <glm/glm.hpp> <glm/gtc/quaternion.hpp>
+  <algorithm> <cmath> <cstdint> <functional> <map> <memory> <optional> <string> <vector>)
+
 function(polyvox_add_test)
   cmake_parse_arguments(ARG "" "NAME;LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main polyvox_warnings)
   target_compile_definitions(${ARG_NAME} PRIVATE POLYVOX_SOURCE_DIR="${POLYVOX_SOURCE_DIR}")
+  target_precompile_headers(${ARG_NAME} REUSE_FROM polyvox_test_pch)
   add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS ${ARG_LABEL}
                        ENVIRONMENT "POCL_CACHE_DIR=${POLYVOX_POCL_CACHE}")

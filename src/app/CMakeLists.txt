@@ -6,6 +6,6 @@ target_include_directories(polyvox_app_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(polyvox_app_scenes PUBLIC polyvox_renderer polyvox_tool_executer PRIVATE polyvox_warnings)
 
 add_executable(polyvox
-  main.cpp cli_numbers.cpp device_report.cpp render_command.cpp session_modes.cpp xr_mode.cpp desktop_mode.cpp simulate_xr_mode.cpp desktop_events.cpp replay_command.cpp frame_sources.cpp script_replay.cpp scene_commands.cpp stop_signals.cpp start_clock.cpp)
+  main.cpp command_line.cpp cli_numbers.cpp device_report.cpp render_command.cpp session_modes.cpp xr_mode.cpp desktop_mode.cpp simulate_xr_mode.cpp desktop_events.cpp replay_command.cpp frame_sources.cpp script_replay.cpp scene_commands.cpp stop_signals.cpp start_clock.cpp)
 target_compile_definitions(polyvox PRIVATE POLYVOX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(polyvox PRIVATE polyvox_session polyvox_app_scenes polyvox_xr CLI11::CLI11 polyvox_warnings)

@@ -120,6 +120,7 @@ public:
         interchange::FrameStart f;
         f.input = brush_input(now);
         f.dt_s = float(dt);
+        f.min_near = input::OrbitCamera::kNear;
         f.render = visible && (frames_left_ > 0 || o_.frames > 0 || painting_ || frames_done_ < 2 ||
                                ui_.animating(world_.menu()) || world_.menu().question().has_value());
         if (f.render) --frames_left_;
@@ -128,8 +129,9 @@ public:
 
     int eye_count() const override { return 1; }
 
-    gl::EyeView bind_eye(const interchange::FrameStart&, int) override {
+    gl::EyeView bind_eye(const interchange::FrameStart& f, int) override {
         PV_CHECK_GL(glBindFramebuffer(GL_FRAMEBUFFER, 0));
+        clip_ = f.clip;
         return eye_view();
     }
 
@@ -184,7 +186,9 @@ private:
     gl::EyeView eye_view() const {
         gl::EyeView v;
         v.view = camera_.view();
-        v.projection = camera_.projection(aspect());
+        // The camera's far plane, or the scene's when that is farther (a painting a kilometre across).
+        v.projection = render::with_clip_planes(camera_.projection(aspect()),
+                                                {clip_.near, std::max(camera_.far_plane(), clip_.far)});
         v.width = width_;
         v.height = height_;
         return v;
@@ -536,6 +540,7 @@ private:
     std::string title_;
     Clock::time_point start_ = Clock::now(), last_ = Clock::now(), last_drawn_ = Clock::now();
     int width_ = 0, height_ = 0;
+    render::ClipPlanes clip_;  // this frame's (FrameStart::clip)
     int frames_done_ = 0;
     int frames_left_ = kFramesAfterEvent;
     float fps_ = 0.0f;

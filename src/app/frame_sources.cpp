@@ -154,11 +154,11 @@ void write_voxels(interchange::PaintingSession& session, const std::string& path
     }
 }
 
-gl::EyeView head_view(const input::InputFrame& f, int w, int h) {
-    if (!f.head_valid) return render::look_at(kFallbackEye, kFallbackTarget, 1.0f, w, h);
+gl::EyeView head_view(const input::InputFrame& f, int w, int h, render::ClipPlanes clip) {
+    if (!f.head_valid) return render::look_at(kFallbackEye, kFallbackTarget, 1.0f, w, h, clip.near, clip.far);
     gl::EyeView v;
     v.view = glm::inverse(input::to_matrix(f.head));
-    v.projection = glm::perspective(1.0f, float(w) / float(h), 0.05f, 1000.0f);
+    v.projection = glm::perspective(1.0f, float(w) / float(h), clip.near, clip.far);
     v.width = w;
     v.height = h;
     return v;

@@ -90,7 +90,8 @@ bool write_output(const char* option, const std::function<void()>& write);
 inline constexpr glm::vec3 kFallbackEye{0.0f, 1.6f, 0.6f};
 inline constexpr glm::vec3 kFallbackTarget{0.0f, 1.0f, -0.6f};
 
-// The view from the input's head pose (or the fallback), for a width x height viewport.
-gl::EyeView head_view(const input::InputFrame& frame, int width, int height);
+// The view from the input's head pose (or the fallback), for a width x height viewport, with
+// the frame's clip planes (FrameStart::clip).
+gl::EyeView head_view(const input::InputFrame& frame, int width, int height, render::ClipPlanes clip);
 
 }  // namespace pv::app

@@ -36,21 +36,24 @@ struct Camera {
 };
 
 // The two eyes 64 mm apart along the camera's right axis, or the one centre eye.
-std::vector<render::View> eye_views(const Camera& cam, int w, int h, bool stereo) {
-    if (!stereo) return {render::look_at(cam.eye, cam.target, cam.fovy, w, h)};
-    const render::View centre = render::look_at(cam.eye, cam.target, cam.fovy, w, h);
+// `clip`: planes that hold the scene (render::clip_planes_for).
+std::vector<render::View> eye_views(const Camera& cam, int w, int h, bool stereo, render::ClipPlanes clip) {
+    if (!stereo) return {render::look_at(cam.eye, cam.target, cam.fovy, w, h, clip.near, clip.far)};
+    const render::View centre = render::look_at(cam.eye, cam.target, cam.fovy, w, h, clip.near, clip.far);
     const glm::vec3 right = glm::vec3(glm::inverse(centre.view)[0]);
     std::vector<render::View> views;
     for (int e = 0; e < 2; ++e) {
         const glm::vec3 offset = right * (e == 0 ? -0.032f : 0.032f);
-        render::View v = render::look_at(cam.eye + offset, cam.target + offset, cam.fovy, w, h);
+        render::View v =
+            render::look_at(cam.eye + offset, cam.target + offset, cam.fovy, w, h, clip.near, clip.far);
         v.x = e * w;
         views.push_back(v);
     }
     return views;
 }
 
-int run_window(render::Renderer& renderer, const render::FrameDesc& frame, Camera cam) {
+int run_window(render::Renderer& renderer, const VoxelState& state, const render::FrameDesc& frame,
+               Camera cam) {
     // The context already exists (made before the renderer); orbit with the left button, zoom with the wheel.
     GLFWwindow* window = glfwGetCurrentContext();
     static double scroll = 0.0;
@@ -77,7 +80,8 @@ int run_window(render::Renderer& renderer, const render::FrameDesc& frame, Camer
         if (w > 0 && h > 0) {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             renderer.upload();
-            renderer.draw(render::look_at(cam.eye, cam.target, cam.fovy, w, h), frame);
+            const render::ClipPlanes clip = render::clip_planes_for(frame, state, cam.eye);
+            renderer.draw(render::look_at(cam.eye, cam.target, cam.fovy, w, h, clip.near, clip.far), frame);
             renderer.end_frame();
         }
         glfwSwapBuffers(window);
@@ -86,28 +90,6 @@ int run_window(render::Renderer& renderer, const render::FrameDesc& frame, Camer
 }
 
 }  // namespace
-
-CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
-    CLI::App* cmd = app.add_subcommand("render", "Render a scene headless into a PNG (or in a window)");
-    cmd->add_option("--scene", o.scene,
-                    "builtin:NAME (voxel, sphere, room, pair, painted) or a stroke script (JSON)")
-        ->capture_default_str();
-    cmd->add_option("--camera", o.camera,
-                    "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES]: eye and target in metres (within 1e6), fov 0.1 to 179");
-    cmd->add_option("--size", o.size, "Image size per eye, WxH (each 1 to 16384, at most 2^25 pixels in all)")
-        ->capture_default_str();
-    cmd->add_option("--out", o.out, "PNG file to write")->capture_default_str();
-    cmd->add_option(
-        "--brush", o.brush,
-        "X,Y,Z,DIAMETER[,R,G,B]: draw a brush-tip preview there (diameter up to 10 m, colour 0..1)");
-    cmd->add_option("--select", o.selected, "Outline the box of this SVO (index in the scene; -1: none)");
-    cmd->add_flag("--stereo", o.stereo, "Both eyes side by side (the image is 2W x H)");
-    cmd->add_flag("--no-grid", o.no_grid, "Leave out the floor grid");
-    cmd->add_flag("--visits", o.visits, "Show nodes visited per pixel (white = 64) instead of colour");
-    cmd->add_flag("--window", o.window, "Show the scene in a window instead of writing a PNG");
-    cmd->add_option("--cl-device", o.cl_device, "OpenCL device (as for --info)");
-    return cmd;
-}
 
 int run_render_command(const RenderOptions& o) {
     // Every value before any work (cli_numbers.h's ranges): nothing is opened, painted or written
@@ -172,9 +154,10 @@ int run_render_command(const RenderOptions& o) {
     render::Renderer renderer(state);
     std::cout << "Renderer data path: " << render::to_string(renderer.data_path().path) << " ("
               << renderer.data_path().reason << ")\n";
-    if (window) return run_window(renderer, frame, cam);
+    if (window) return run_window(renderer, state, frame, cam);
 
-    const std::vector<render::View> views = eye_views(cam, w, h, o.stereo);
+    const std::vector<render::View> views =
+        eye_views(cam, w, h, o.stereo, render::clip_planes_for(frame, state, cam.eye));
     gl::OffscreenTarget target(o.stereo ? 2 * w : w, h);
     target.bind();
     const render::UploadStats up = renderer.upload();

@@ -2,10 +2,14 @@
 // (EGL, no X server) or in a GLFW window.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <string>
+
+// CLI11 is declared, not included: it is heavy to compile, and only the files that build the
+// command line (main.cpp and the commands' own .cpp files) need it whole.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace pv::app {
 

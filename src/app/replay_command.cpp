@@ -57,7 +57,7 @@ public:
     int eye_count() const override { return 1; }
     gl::EyeView bind_eye(const interchange::FrameStart& f, int) override {
         target_.bind();
-        return head_view(f.input, target_.width(), target_.height());
+        return head_view(f.input, target_.width(), target_.height(), f.clip);
     }
     void finish_eye(const interchange::FrameStart&, int) override {}
     void end_frame(const interchange::FrameStart& f, const interchange::FrameReport& report) override {
@@ -81,11 +81,6 @@ private:
     bool stopped_ = false;
 };
 
-// An output's name given as "" is a mistake, not "no output": said at once, naming the option.
-const CLI::Validator kFileName(
-    [](std::string& name) { return name.empty() ? std::string("the file name is empty") : std::string(); },
-    "FILE");
-
 // The values this command reads, checked before any work (docs/replay.md): a bad one is refused
 // with nothing read, painted or written.
 void check_values(const ReplayOptions& o) {
@@ -96,38 +91,6 @@ void check_values(const ReplayOptions& o) {
 }
 
 }  // namespace
-
-CLI::App* add_replay_command(CLI::App& app, ReplayOptions& o) {
-    CLI::App* cmd = app.add_subcommand(
-        "replay", "Replay a stroke script (docs/replay.md) or an input timeline (docs/xr.md) headless");
-    cmd->add_option("script", o.timeline, "Stroke script or input timeline (JSON)")->required();
-    // --frames, --fps, --size and --camera are checked by check_values (cli_numbers.h's ranges).
-    cmd->add_option("--frames", o.frames, "Timeline: frames to run, 0 to 3600000 (default: its length)");
-    cmd->add_option("--fps", o.fps, "Timeline: frames per second of timeline time, 0.01 to 1000")
-        ->capture_default_str();
-    cmd->add_option("--input-log", o.input_log,
-                    "Timeline: write each frame's input (JSON lines) to this file")
-        ->check(kFileName);
-    cmd->add_option("--png", o.png, "Write a PNG of the painting (a timeline: seen from the scripted head)")
-        ->check(kFileName);
-    cmd->add_option("--camera", o.camera, "EX,EY,EZ,TX,TY,TZ[,FOV_DEGREES] for --png (default: framed)");
-    cmd->add_option("--voxels", o.voxels, "Write every filled voxel as CSV (layer,i,j,k,r,g,b,a)")
-        ->check(kFileName);
-    cmd->add_option("--out", o.out, "Save the painting as a scene file (.pvox)")->check(kFileName);
-    cmd->add_option("--scene", o.scene,
-                    "Timeline: the stroke script or .pvox to start from (default: an empty canvas)");
-    cmd->add_option("--size", o.size, "Image size WxH")->capture_default_str();
-    cmd->add_option("--cl-device", o.cl_device, "OpenCL device (as for --info)");
-    cmd->add_option("--documents", o.documents,
-                    "Timeline: keep a recovery file (autosaved, and on exit) in this folder "
-                    "(default: none; ~/PolyVox is never touched)")
-        ->check(kFileName);
-    cmd->add_option("--autosave", o.autosave_s,
-                    "Timeline: seconds of timeline time between autosaves of the recovery file (0: never)")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
-    return cmd;
-}
 
 int run_replay_command(const ReplayOptions& o) {
     const StopSignals signals;

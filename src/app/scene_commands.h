@@ -16,9 +16,11 @@ namespace pv::app {
 
 struct ExportOptions {
     std::string scene;  // .pvox to read
-    std::string out;    // .glb, .obj or .ply to write
+    std::string out;    // a mesh (.glb, .gltf, .obj, .ply, .stl: mesh_format_for) or voxels (.vox, .vdb)
     bool include_hidden = false;
     bool quiet = false;
+    float simplify = 0.0f;         // --simplify: the fraction of triangles to keep; 0: no simplification
+    float simplify_error = 2e-2f;  // --simplify-error (SimplifyOptions::max_error): a fraction of the extent
 };
 
 struct ImportOptions {
@@ -26,6 +28,11 @@ struct ImportOptions {
     std::string out;   // .pvox to write
     uint32_t depth = 8;
     bool quiet = false;
+    double voxel_size = 0.0;       // --voxel-size, metres; 0: fitted to --depth
+    std::string units;             // --units mm|cm|m|in; empty: metres
+    double scale = 1.0;            // --scale, after --units
+    std::string up = "y";          // --up y|z
+    std::string fill = "nonzero";  // --fill nonzero|evenodd (helper C)
 };
 
 struct SceneCommandOptions {

@@ -60,7 +60,8 @@ void write_png(interchange::Engine& engine, const ScriptReplayOptions& o, const 
     gl::OffscreenTarget image(w, h);
     image.bind();
     renderer.upload();
-    renderer.draw(render::look_at(eye, target, fovy, w, h), frame);
+    const render::ClipPlanes clip = render::clip_planes_for(frame, engine.state(), eye);
+    renderer.draw(render::look_at(eye, target, fovy, w, h, clip.near, clip.far), frame);
     renderer.end_frame();
     gl::write_png_rgba8(o.png, image.width(), image.height(), image.read_rgba(), true);
 }

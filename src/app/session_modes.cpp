@@ -65,60 +65,7 @@ void adapt_to_display(const SessionOptions& o, interchange::PaintingSession& wor
         o.render_scale, render::frame_budget_ms(mode != nullptr ? mode->refreshRate : 0)));
 }
 
-const CLI::Validator kFileName(
-    [](std::string& name) { return name.empty() ? std::string("the file name is empty") : std::string(); },
-    "FILE");
-
 }  // namespace
-
-void add_session_options(CLI::App& app, SessionOptions& o) {
-    app.add_option("--frames", o.frames, "Run this many frames, then end the session cleanly")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--input-log", o.input_log,
-                   "Write each frame's input (JSON, one line a frame) to this file")
-        ->check(kFileName);
-    auto* desktop = app.add_flag_callback(
-        "--desktop", [&o] { o.mode = SessionMode::kDesktop; },
-        "Paint in a desktop window with the mouse (docs/desktop.md), even when OpenXR is available");
-    auto* simulate =
-        app.add_flag_callback(
-               "--simulate-xr", [&o] { o.mode = SessionMode::kSimulateXr; },
-               "Simulate the headset and controllers with mouse and keyboard in a window, for trying "
-               "the XR controls (docs/xr.md)")
-            ->excludes(desktop);
-    app.add_flag_callback(
-           "--xr", [&o] { o.mode = SessionMode::kXr; },
-           "Use OpenXR and fail when no runtime is active (default: fall back to the desktop)")
-        ->excludes(desktop)
-        ->excludes(simulate);
-    app.add_option("--eye-shots", o.eye_shots,
-                   "Write the last frame's eye images to PREFIX-left.png and PREFIX-right.png")
-        ->check(kFileName);
-    app.add_option("--scene", o.scene, "Start from a stroke script (.json) or a scene file (.pvox)");
-    app.add_option("--voxels", o.voxels, "On exit, write every filled voxel as CSV (layer,i,j,k,r,g,b,a)")
-        ->check(kFileName);
-    app.add_flag("--recover", o.recover, "Start from the autosaved painting (~/PolyVox/recovery.pvox)");
-    app.add_option("--eye-width", o.eye_width, "XR: cap each eye's swapchain width in pixels")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--documents", o.documents,
-                   "Folder for the painting, its exports and the recovery file (default: ~/PolyVox)");
-    app.add_option("--autosave", o.autosave_s,
-                   "Seconds between autosaves of the recovery file (0: never; a signal still saves)")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--render-scale", o.render_scale,
-                   "The cone trace's resolution per axis: auto (lower it when frames miss the display's "
-                   "rate, docs/renderer.md) or a pinned scale from 0.35 to 1")
-        ->capture_default_str()
-        ->check([](const std::string& text) {
-            try {
-                render::parse_resolution_scale(text, 0.0);
-                return std::string();
-            } catch (const std::invalid_argument& e) {
-                return std::string(e.what());
-            }
-        });
-}
 
 bool session_options_given(const SessionOptions& o) {
     return o.mode != SessionMode::kAuto || o.frames > 0 || !o.input_log.empty() || !o.eye_shots.empty();

@@ -2,8 +2,13 @@
 // (input from a timeline file). All three produce the same InputFrame each frame.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
+
+// CLI11 is declared, not included: it is heavy to compile, and only the files that build the
+// command line (main.cpp and the commands' own .cpp files) need it whole.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace pv::gl {
 class WindowGl;

@@ -85,7 +85,7 @@ public:
 
     gl::EyeView bind_eye(const interchange::FrameStart& f, int) override {
         PV_CHECK_GL(glBindFramebuffer(GL_FRAMEBUFFER, 0));
-        return head_view(f.input, width_, height_);
+        return head_view(f.input, width_, height_, f.clip);
     }
 
     void finish_eye(const interchange::FrameStart&, int) override {

@@ -148,7 +148,10 @@ public:
 
     gl::EyeView bind_eye(const interchange::FrameStart& f, int eye) override {
         xr::EyeImage image;
-        if (end_ != XrEnd::kLost && guard([&] { image = xr_.acquire_eye(eye); })) {
+        if (end_ != XrEnd::kLost && guard([&] {
+                xr_.set_clip_planes(f.clip.near, f.clip.far);
+                image = xr_.acquire_eye(eye);
+            })) {
             target_.bind(image.colour_texture, image.depth_texture, image.width, image.height);
             width_ = image.width;
             height_ = image.height;
@@ -163,7 +166,7 @@ public:
         int ww = 0, wh = 0;
         window_.framebuffer_size(ww, wh);
         PV_CHECK_GL(glBindFramebuffer(GL_FRAMEBUFFER, 0));
-        return head_view(f.input, std::max(ww, 1), std::max(wh, 1));
+        return head_view(f.input, std::max(ww, 1), std::max(wh, 1), f.clip);
     }
 
     void finish_eye(const interchange::FrameStart&, int eye) override {

@@ -9,10 +9,20 @@ target_link_libraries(polyvox_interchange PUBLIC polyvox_tool_executer polyvox_i
 
 # Scene files (.pvox, docs/scene-format.md) and mesh export/import (docs/export.md). The format
 # code (scene_file*.cpp) is host-only; scene_io.cpp opens scenes into the Engine.
-add_library(polyvox_scene STATIC scene_file.cpp scene_file_disk.cpp scene_io.cpp mesh_export.cpp mesh_import.cpp
-  mesh_import_precheck.cpp mesh_import_voxeliser.cpp)
+add_library(polyvox_scene STATIC scene_file.cpp scene_file_disk.cpp scene_io.cpp mesh_export.cpp mesh_write.cpp mesh_import.cpp
+  mesh_import_precheck.cpp mesh_import_voxeliser.cpp layer_blocks.cpp vox_palette.cpp vox_export.cpp vdb_export.cpp)
 target_link_libraries(polyvox_scene PUBLIC polyvox_interchange polyvox_voxel_state
   PRIVATE PkgConfig::XXHASH PkgConfig::ZSTD assimp::assimp polyvox_warnings)
+# .vdb export when OpenVDB was found (cmake/Dependencies.cmake); only vdb_export.cpp includes it.
+if(POLYVOX_HAVE_OPENVDB)
+  target_link_libraries(polyvox_scene PRIVATE polyvox_openvdb)
+endif()
+# Import's base-colour textures (stb_image from libstb-dev, compiled for PNG and JPEG alone and
+# without our warnings: third-party code) and export's simplification (libmeshoptimizer-dev).
+find_package(meshoptimizer CONFIG REQUIRED)
+target_sources(polyvox_scene PRIVATE mesh_import_texture.cpp image_decoder.cpp mesh_simplify.cpp)
+set_source_files_properties(image_decoder.cpp PROPERTIES COMPILE_OPTIONS "-w")
+target_link_libraries(polyvox_scene PRIVATE meshoptimizer::meshoptimizer)
 
 # The painting session (Interchange + menu + renderer) and the one frame loop, as a library so
 # that the render tests drive it headless.

@@ -13,6 +13,7 @@ FrameLoopTotals run_frames(FrameSource& source, Presenter& presenter, PaintingSe
         totals.segments += report.segments;
         session.upload();
         if (frame->render) {
+            frame->clip = session.clip_planes(frame->input.head.position, frame->min_near);
             for (int eye = 0; eye < presenter.eye_count(); ++eye) {
                 const gl::EyeView view = presenter.bind_eye(*frame, eye);
                 session.draw_eye(view);

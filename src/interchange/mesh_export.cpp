@@ -1,26 +1,17 @@
-// mesh_export.cpp — surface nets over leaf voxels, and writing meshes through Assimp.
+// mesh_export.cpp — surface nets over leaf voxels, and a scene's layers as meshes. The files are
+// written by mesh_write.cpp.
 //
 // Sections:
 //   1. Surface nets (extract_surface)
 //   2. Scenes to meshes
-//   3. Assimp writers
 #include "polyvox/interchange/mesh_export.h"
-
-#include <assimp/cexport.h>
-#include <assimp/config.h>
-#include <assimp/scene.h>
-#include <assimp/Exporter.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
-#include <memory>
 #include <optional>
-#include <string_view>
 #include <unordered_map>
 
-#include "polyvox/core/files.h"
 #include "polyvox/gpu/surface.h"
 #include "polyvox/voxel_state/surface_voxels.h"
 
@@ -177,6 +168,8 @@ void place_in_world(Mesh& mesh, const Layer& layer, float scale) {
     const glm::quat q = glm::normalize(layer.orientation);
     for (glm::vec3& n : mesh.normals) n = q * n;
     mesh.name = layer.name;
+    mesh.origin = layer.position;
+    mesh.orientation = q;
 }
 
 }  // namespace
@@ -216,6 +209,7 @@ std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden,
                 --level;
             Mesh m = extract_surface(SurfaceVoxels(s, 0, sl.depth, level), sl.depth, sl.layer);
             m.coarsened = level < detail;
+            m.voxel_size = sl.layer.voxel_size * float(uint64_t{1} << (sl.depth - level));
             if (m.name.empty()) m.name = "layer " + to_string(sl.layer.id);
             if (!m.indices.empty()) out.push_back(std::move(m));
         }
@@ -224,87 +218,15 @@ std::vector<Mesh> scene_meshes(const SceneData& scene, bool include_hidden,
     return out;
 }
 
-// ---- 3. Assimp writers ---------------------------------------------------------------------------
-
-std::string mesh_format_for(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext == ".glb") return "glb2";
-    if (ext == ".obj") return "obj";
-    if (ext == ".ply") return "ply";
-    throw MeshExportError(path + ": unknown mesh format \"" + ext + "\" (use .glb, .obj or .ply)");
-}
-
-void write_meshes(const std::string& path, const std::vector<Mesh>& meshes) {
-    const std::string format = mesh_format_for(path);
-    // aiScene's destructor frees everything below with delete / delete[].
-    auto scene = std::make_unique<aiScene>();
-    scene->mRootNode = new aiNode("PolyVox");
-    scene->mNumMaterials = 1;
-    scene->mMaterials = new aiMaterial* [1] { new aiMaterial() };
-    const aiString material_name("painted");
-    scene->mMaterials[0]->AddProperty(&material_name, AI_MATKEY_NAME);
-    const aiColor4D white(1.0f, 1.0f, 1.0f, 1.0f);
-    scene->mMaterials[0]->AddProperty(&white, 1, AI_MATKEY_COLOR_DIFFUSE);
-    scene->mNumMeshes = uint32_t(meshes.size());
-    scene->mMeshes = new aiMesh*[meshes.size()];
-    scene->mRootNode->mNumMeshes = uint32_t(meshes.size());
-    scene->mRootNode->mMeshes = new unsigned[meshes.size()];
-    for (size_t m = 0; m < meshes.size(); ++m) {
-        const Mesh& src = meshes[m];
-        aiMesh* dst = new aiMesh();
-        scene->mMeshes[m] = dst;
-        scene->mRootNode->mMeshes[m] = uint32_t(m);
-        dst->mName = aiString(src.name);
-        dst->mMaterialIndex = 0;
-        dst->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
-        const auto nv = uint32_t(src.positions.size());
-        dst->mNumVertices = nv;
-        dst->mVertices = new aiVector3D[nv];
-        dst->mNormals = new aiVector3D[nv];
-        dst->mColors[0] = new aiColor4D[nv];
-        for (uint32_t v = 0; v < nv; ++v) {
-            dst->mVertices[v] = aiVector3D(src.positions[v].x, src.positions[v].y, src.positions[v].z);
-            dst->mNormals[v] = aiVector3D(src.normals[v].x, src.normals[v].y, src.normals[v].z);
-            const glm::vec4 c = src.colours[v];
-            dst->mColors[0][v] = aiColor4D(c.r, c.g, c.b, c.a);
-        }
-        const auto nf = uint32_t(src.triangles());
-        dst->mNumFaces = nf;
-        dst->mFaces = new aiFace[nf];
-        for (uint32_t f = 0; f < nf; ++f) {
-            dst->mFaces[f].mNumIndices = 3;
-            dst->mFaces[f].mIndices =
-                new unsigned[3]{src.indices[3 * f], src.indices[3 * f + 1], src.indices[3 * f + 2]};
-        }
+size_t painted_hidden_layers(const SceneData& scene) {
+    size_t painted = 0;
+    for (const SceneLayer& sl : scene.layers) {
+        if (sl.layer.visible) continue;
+        VoxelStateSnapshot s;
+        s.nodes = sl.nodes;
+        painted += count_filled_voxels(s, 0, sl.depth) > 0;
     }
-    // Assimp writes into memory, one blob a file (an .obj's .mtl is a second one), named after the
-    // target so the .obj names its .mtl as before; then each file is written atomically.
-    const std::filesystem::path target(path);
-    Assimp::ExportProperties properties;
-    properties.SetPropertyString(AI_CONFIG_EXPORT_BLOB_NAME, target.filename().string());
-    Assimp::Exporter exporter;
-    const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), format, 0u, &properties);
-    if (blob == nullptr)
-        throw MeshExportError(path + ": Assimp could not write it: " + exporter.GetErrorString());
-    const auto bytes = [](const aiExportDataBlob& b) {
-        return std::string_view(static_cast<const char*>(b.data), b.size);
-    };
-    try {
-        // The main file first: it is the large one, so a full disk fails before anything changed.
-        write_file_atomically(target, bytes(*blob));
-        for (const aiExportDataBlob* b = blob->next; b != nullptr; b = b->next) {
-            const std::string name(b->name.C_Str());
-            if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
-                throw MeshExportError(path + ": Assimp made a companion file named \"" + name + "\"");
-            write_file_atomically(target.parent_path() / name, bytes(*b));
-        }
-    } catch (const MeshExportError&) {
-        throw;
-    } catch (const std::runtime_error& e) {
-        throw MeshExportError(e.what());
-    }
+    return painted;
 }
 
 }  // namespace pv::interchange

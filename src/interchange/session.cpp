@@ -1,11 +1,13 @@
 #include "polyvox/interchange/session.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -17,6 +19,7 @@
 #include "polyvox/input/input_mapping.h"
 #include "polyvox/interchange/mesh_export.h"
 #include "polyvox/interchange/mesh_import.h"
+#include "polyvox/interchange/mesh_simplify.h"
 #include "polyvox/interchange/replay.h"
 #include "polyvox/interchange/scene_io.h"
 #include "polyvox/ui/settings.h"
@@ -401,6 +404,26 @@ void PaintingSession::answer(const ui::action::Answer& a) {
     }
 }
 
+namespace {
+
+// The files of `folder` that the importer reads (mesh_import_extensions(), any case), sorted.
+std::vector<std::string> mesh_files_in(const std::filesystem::path& folder) {
+    std::vector<std::string> files;
+    const std::vector<std::string>& kinds = mesh_import_extensions();
+    std::error_code ec;
+    for (auto it = std::filesystem::directory_iterator(folder, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+        std::string ext = it->path().extension().string();
+        for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        if (std::find(kinds.begin(), kinds.end(), ext) != kinds.end() && it->is_regular_file(ec))
+            files.push_back(it->path().string());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+}  // namespace
+
 ui::MenuContext PaintingSession::menu_context() {
     ui::MenuContext c;
     c.tools = tool_names_;
@@ -440,12 +463,28 @@ ui::MenuContext PaintingSession::menu_context() {
     c.view.scale = loop_.navigation().scale;
     c.view.grab_layer = loop_.settings().grab == GrabTarget::kLayer;
     c.view.free_turn = loop_.settings().free_turn;
+    // The Import page's list: the folder is read once each time the File pages are shown, not
+    // every frame.
+    const bool on_file_pages = menu_.state() == ui::MenuState::kActive &&
+                               (menu_.page() == ui::Page::kFile || menu_.page() == ui::Page::kImport);
+    if (on_file_pages && !mesh_files_listed_) mesh_files_ = mesh_files_in(documents_);
+    mesh_files_listed_ = on_file_pages;
+    c.mesh_files = mesh_files_;
+    c.documents = documents_.string();
     return c;
 }
 
 std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& actions,
                                                 const input::InputFrame& input) {
     std::vector<Command> out;
+    // 0.7 m in front of the head at its height, in the room, then into the world as it is shown.
+    const auto in_front_of_head = [&] {
+        const glm::vec3 forward =
+            input.head_valid ? input.head.orientation * glm::vec3(0, 0, -1) : glm::vec3(0, 0, -1);
+        const glm::vec3 head = input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0);
+        return world_from_stage(loop_.navigation(),
+                                head + 0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f));
+    };
     for (const ui::Action& a : actions) {
         if (ui::apply(a, settings_)) {
             placement_.set_settings(settings_);
@@ -472,17 +511,8 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                                                         tool_params(engine_->brush().tool))});
                 },
                 [&](const ui::action::NewLayer& l) {
-                    // Centred where asked, or 0.7 m in front of the head; axis-aligned.
-                    const glm::vec3 forward =
-                        input.head_valid ? input.head.orientation * glm::vec3(0, 0, -1) : glm::vec3(0, 0, -1);
-                    // (In the room, then into the world as it is shown now.)
-                    const glm::vec3 centre =
-                        l.centre
-                            ? *l.centre
-                            : world_from_stage(
-                                  loop_.navigation(),
-                                  (input.head_valid ? input.head.position : glm::vec3(0, 1.5f, 0)) +
-                                      0.7f * glm::normalize(glm::vec3(forward.x, 0.0f, forward.z) + 1e-6f));
+                    // Centred where asked, or in front of the head; axis-aligned.
+                    const glm::vec3 centre = l.centre ? *l.centre : in_front_of_head();
                     const float half = 0.5f * l.voxel_size * float(1u << l.depth);
                     out.emplace_back(
                         std::in_place_type<CreateLayer>,
@@ -548,7 +578,11 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                         return menu_.toast(ui::Severity::kError, "not renamed: " + why, 8.0f);
                     dirty_ = unsaved_ = true;
                 },
-                [&](const ui::action::ImportMesh& m) { import_mesh_now(m); },
+                [&](const ui::action::ImportMesh& m) {
+                    ui::action::ImportMesh placed = m;
+                    if (!placed.centre) placed.centre = in_front_of_head();
+                    import_mesh_now(placed);
+                },
                 [&](const ui::action::SetSymmetry& sym) {
                     const auto id = engine_->selected();
                     const Layer* l = id ? engine_->layer(*id) : nullptr;
@@ -613,8 +647,19 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                 [&](const ui::action::Export&) {
                     try {
                         std::filesystem::create_directories(export_path().parent_path());
-                        write_meshes(export_path().string(), scene_meshes(capture_scene(*engine_)));
-                        menu_.toast(ui::Severity::kInfo, "exported " + export_path().string());
+                        // Simplified as far as a deviation of one voxel allows: the surface is only
+                        // known to a voxel, so nothing the painting holds is lost.
+                        std::vector<Mesh> meshes = scene_meshes(capture_scene(*engine_));
+                        size_t before = 0, after = 0;
+                        for (Mesh& m : meshes) {
+                            const SimplifyReport r = simplify_mesh(m, menu_export_simplify(m.voxel_size));
+                            before += r.triangles_before;
+                            after += r.triangles_after;
+                        }
+                        write_meshes(export_path().string(), meshes);
+                        menu_.toast(ui::Severity::kInfo, "exported " + export_path().string() + ": " +
+                                                             std::to_string(after) + " triangles (" +
+                                                             std::to_string(before) + " before simplifying)");
                     } catch (const std::exception& e) {
                         menu_.toast(ui::Severity::kError, std::string("export failed: ") + e.what(), 8.0f);
                     }
@@ -894,7 +939,12 @@ render::FrameDesc PaintingSession::scene() const {
     const Navigation& nav = loop_.navigation();
     for (const Layer& l : engine_->layers()) {
         if (!l.visible) continue;
-        if (engine_->selected() == l.id) frame.selected = index;
+        if (engine_->selected() == l.id) {
+            frame.selected = index;
+            // Its symmetries, where the copies go (in its voxel coordinates, as the layer has them).
+            if (l.mirror) frame.guides.push_back({index, false, l.mirror->point, l.mirror->normal});
+            if (l.radial.copies > 1) frame.guides.push_back({index, true, l.radial.point, l.radial.axis});
+        }
         frame.svos.push_back({l.svo, stage_from_world(nav, l.position), stage_from_world(nav, l.orientation),
                               l.voxel_size * nav.scale});
         ++index;
@@ -934,6 +984,10 @@ std::pair<glm::vec3, glm::vec3> PaintingSession::visible_bounds() const {
     if (lo.x <= hi.x) return {lo, hi};
     if (box_lo.x <= box_hi.x) return {box_lo, box_hi};
     return {glm::vec3(-0.5f, 0.6f, -1.7f), glm::vec3(0.5f, 1.6f, -0.7f)};
+}
+
+render::ClipPlanes PaintingSession::clip_planes(glm::vec3 eye, float min_near) const {
+    return render::clip_planes_for(scene(), engine_->state(), eye, min_near);
 }
 
 void PaintingSession::draw_eye(const render::View& view, bool clear) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "polyvox/core/srgb.h"
 #include "polyvox/gpu/surface.h"
 #include "polyvox/render/trace_constants.h"
 
@@ -30,7 +31,10 @@ glm::vec3 shade(glm::vec3 albedo, glm::vec3 n, glm::vec3 dir, glm::vec3 light, g
     const float hemi = 0.5f + 0.5f * glm::dot(n, up);
     const float ambient = PV_LIGHT_GROUND + (PV_LIGHT_SKY - PV_LIGHT_GROUND) * hemi;
     const float key = PV_LIGHT_KEY * std::max(glm::dot(n, light), 0.0f);
-    return albedo * (ambient + key);
+    // Lit in linear light, shown sRGB-encoded (shaders/light.glsl).
+    const float lit = ambient + key;
+    return {linear_to_srgb(srgb_to_linear(albedo.r) * lit), linear_to_srgb(srgb_to_linear(albedo.g) * lit),
+            linear_to_srgb(srgb_to_linear(albedo.b) * lit)};
 }
 
 TraceResult trace_svo(const std::vector<pv_node>& nodes, uint32_t root, uint32_t depth, glm::vec3 o,

@@ -263,6 +263,8 @@ void Renderer::draw(const View& view, const FrameDesc& frame, bool clear) {
     if (frame.grid) draw_grid(view, clip_from_world);
     if (frame.selected >= 0 && size_t(frame.selected) < draws.size())
         draw_outline(draws[size_t(frame.selected)]);
+    for (const SymmetryGuide& g : frame.guides)
+        if (g.svo >= 0 && size_t(g.svo) < draws.size()) draw_guide(draws[size_t(g.svo)], g);
     for (const BrushPreview& b : frame.brushes) draw_brush(clip_from_world, b);
     glDepthMask(GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
@@ -372,6 +374,42 @@ void Renderer::draw_outline(const SvoDraw& draw) {
     glBindVertexArray(mesh_vao_.get());
     glDrawArrays(GL_LINES, edges_first_, edges_count_);
     glDepthFunc(GL_LESS);
+}
+
+void Renderer::draw_guide(const SvoDraw& draw, const SymmetryGuide& g) {
+    const float length = glm::length(g.direction);
+    if (!(length > 0.0f)) return;
+    const glm::vec3 n = g.direction / length;
+    const glm::vec3 t =
+        glm::normalize(glm::cross(n, std::abs(n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 b = glm::cross(n, t);
+    const float side = draw.extent;
+    glm::mat4 model(1.0f);
+    if (g.axis) {
+        // The outline's first edge, (0,0,0) to (1,0,0), laid along the axis 1.2 times the SVO's
+        // side: a line, so it is a pixel wide at any distance.
+        model[0] = glm::vec4(n * 1.2f * side, 0.0f);
+        model[3] = glm::vec4(g.point - n * 0.6f * side, 1.0f);
+    } else {
+        // The unit box (centred) as a square slab one voxel thick, as wide as the SVO.
+        model[0] = glm::vec4(t * side, 0.0f);
+        model[1] = glm::vec4(b * side, 0.0f);
+        model[2] = glm::vec4(n, 0.0f);
+        model[3] = glm::vec4(g.point, 1.0f);
+    }
+    const GLuint p = overlay_.get();
+    glUseProgram(p);
+    set_mat4(p, "u_clip_from_model", draw.clip_from_svo * model);
+    glProgramUniformMatrix3fv(p, gl::uniform_location(p, "u_world_normal"), 1, GL_FALSE,
+                              glm::value_ptr(glm::mat3(0.0f)));  // unlit: the same tint from every side
+    glBindVertexArray(mesh_vao_.get());
+    if (g.axis) {
+        glProgramUniform4f(p, gl::uniform_location(p, "u_colour"), 1.0f, 0.45f, 0.85f, 0.9f);
+        glDrawArrays(GL_LINES, edges_first_, 2);
+    } else {
+        glProgramUniform4f(p, gl::uniform_location(p, "u_colour"), 0.35f, 0.8f, 1.0f, 0.16f);
+        glDrawArrays(GL_TRIANGLES, box_first_, box_count_);
+    }
 }
 
 void Renderer::draw_brush(const glm::mat4& clip_from_world, const BrushPreview& b) {

@@ -1,5 +1,8 @@
 #include "polyvox/render/view.h"
 
+#include <algorithm>
+#include <cstdint>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace pv::render {
@@ -25,6 +28,32 @@ View look_at(glm::vec3 eye, glm::vec3 target, float fovy, int width, int height,
 float near_distance(const glm::mat4& p) {
     // GL perspective: p[3][2] = -2fn / (f - n), p[2][2] = -(f + n) / (f - n); infinite far too.
     return p[3][2] / (p[2][2] - 1.0f);
+}
+
+ClipPlanes clip_planes_for(const FrameDesc& frame, const VoxelState& state, glm::vec3 eye, float min_near) {
+    float farthest = 0.0f;
+    for (const SvoInstance& s : frame.svos) {
+        // The SVO's box: its corner plus its three edges, 2^depth voxels long, in world metres.
+        const float side = s.voxel_size * float(uint64_t{1} << std::min<uint32_t>(state.depth(s.svo), 63));
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner_svo(float(c & 1), float((c >> 1) & 1), float((c >> 2) & 1));
+            const glm::vec3 corner = s.position + s.orientation * (side * corner_svo);
+            farthest = std::max(farthest, glm::length(corner - eye));
+        }
+    }
+    ClipPlanes planes;
+    planes.far = std::max(kMinFarPlane, 1.01f * farthest + 1.0f);
+    planes.near = std::max(min_near, planes.far * 1e-5f);
+    return planes;
+}
+
+glm::mat4 with_clip_planes(glm::mat4 p, ClipPlanes planes) {
+    // GL perspective: p[2][2] = -(f + n) / (f - n), p[3][2] = -2fn / (f - n); the rest of the
+    // third column (an OpenXR frustum's offsets) does not depend on n or f.
+    const float n = planes.near, f = planes.far;
+    p[2][2] = -(f + n) / (f - n);
+    p[3][2] = -2.0f * f * n / (f - n);
+    return p;
 }
 
 float pixel_angle(const View& view) {

@@ -217,11 +217,17 @@ void DesktopInterface::tools_panel(Menu& menu, const DesktopStatus& status, Desk
         ImGui::Separator();
         ImGui::TextUnformatted("Symmetry");
         action::SetSymmetry sym{l.mirror_axis, l.radial_copies};
-        int mirror = l.mirror_axis >= 0 && l.mirror_axis <= 2 ? l.mirror_axis + 1 : 0;
+        // 3: a plane placed by a click (through the tip, across the view's right axis).
+        int mirror = l.mirror_axis >= 0 && l.mirror_axis <= 3 ? l.mirror_axis + 1 : 0;
         bool sym_changed = false;
-        if (ImGui::Combo("mirror", &mirror, "off\0across x\0across y\0across z\0")) {
-            sym.mirror_axis = mirror - 1;
-            sym_changed = true;
+        if (ImGui::Combo("mirror", &mirror,
+                         "off\0across x\0across y\0across z\0placed (click places it)\0")) {
+            if (mirror == 4) {
+                out.actions.push_back(action::PlaceMirror{});
+            } else {
+                sym.mirror_axis = mirror - 1;
+                sym_changed = true;
+            }
         }
         int radial = l.radial_copies;
         if (ImGui::SliderInt("radial", &radial, 1, 16)) {
@@ -230,8 +236,17 @@ void DesktopInterface::tools_panel(Menu& menu, const DesktopStatus& status, Desk
         }
         if (sym_changed) out.actions.push_back(sym);
     }
+    // The current tool's own parameters (its file's @param lines), as the headset's Brush page has.
+    ImGui::Separator();
+    if (c.tool_params.empty()) ImGui::TextDisabled("(no parameters for %s)", c.tool.c_str());
+    for (size_t i = 0; i < c.tool_params.size(); ++i) {
+        const ToolParamInfo& p = c.tool_params[i];
+        float value = p.value;
+        if (ImGui::SliderFloat(p.name.c_str(), &value, p.min, p.max, "%.2f"))
+            out.actions.push_back(action::SetToolParam{uint32_t(i), value});
+        if (ImGui::IsItemHovered() && !p.description.empty()) ImGui::SetTooltip("%s", p.description.c_str());
+    }
     ImGui::PopItemWidth();
-    ImGui::TextDisabled("(no parameters for %s)", c.tool.c_str());
     ImGui::End();
 }
 

@@ -128,6 +128,8 @@ const char* page_key(Page page) {
             return "settings";
         case Page::kView:
             return "view";
+        case Page::kImport:
+            return "import";
         case Page::kQuestion:
             return "question";
     }
@@ -311,6 +313,22 @@ void Menu::build_page(Page page, uint32_t arg) {
             add(std::move(save), "save");
             add(std::move(open), "open");
             add(std::move(exp), "export");
+            add(page_node(Page::kImport, "Import a mesh"), "import");
+            break;
+        }
+        case Page::kImport: {
+            if (c.mesh_files.empty())
+                add(text(Control::kNone, "No mesh files in " + c.documents +
+                                             ": put .obj, .glb, .gltf, "
+                                             ".ply or .stl files there"),
+                    "none");
+            for (size_t i = 0; i < c.mesh_files.size(); ++i) {
+                const std::string& path = c.mesh_files[i];
+                Element e = button(Control::kImportMesh, path.substr(path.find_last_of('/') + 1));
+                e.arg = uint32_t(i);
+                e.note = "a new layer in front of you, at its real size";
+                add(std::move(e), "mesh_" + std::to_string(i));
+            }
             break;
         }
         case Page::kMemory: {
@@ -458,6 +476,8 @@ std::string Menu::title() const {
             return "Settings";
         case Page::kView:
             return "View";
+        case Page::kImport:
+            return "Import a mesh";
         case Page::kQuestion:
             return "Question";
     }
@@ -625,6 +645,10 @@ std::vector<Action> Menu::press(const Element& e) {
             return {action::Open{}};
         case Control::kExport:
             return {action::Export{}};
+        case Control::kImportMesh:
+            if (e.arg >= c.mesh_files.size()) return {};
+            close();  // the new layer appears in front of the artist: out of its way
+            return {action::ImportMesh{c.mesh_files[e.arg], std::nullopt}};
         default:
             return {};  // sliders, bars and text: nothing to press
     }

@@ -92,6 +92,7 @@ GlxContext glx_context_from_glfw(GLFWwindow* window, int gl_major, int gl_minor)
 
 struct XrSessionRunner::Impl {
     XrSessionDesc desc;
+    float near_now = 0.0f, far_now = 0.0f;  // set_clip_planes; 0: the desc's
     std::function<void(const std::string&)> log;
     SessionStateMachine machine;
 
@@ -564,8 +565,11 @@ struct XrSessionRunner::Impl {
         return info;
     }
 
-    float near_plane() const { return desc.near > 0.0f ? desc.near : 0.05f; }
-    float far_plane() const { return desc.far > 0.0f ? desc.far : 100.0f; }
+    float near_plane() const { return near_now > 0.0f ? near_now : desc.near > 0.0f ? desc.near : 0.05f; }
+    float far_plane() const {
+        const float far = far_now > 0.0f ? far_now : desc.far > 0.0f ? desc.far : 100.0f;
+        return std::max(far, 2.0f * near_plane());
+    }
 
     EyeImage acquire_eye(int e) {
         if (!frame_open || !views_valid || e < 0 || e > 1)
@@ -690,6 +694,10 @@ void XrSessionRunner::poll_events() { impl_->poll_events(); }
 
 FrameBegin XrSessionRunner::begin_frame(input::InputFrame& input) { return impl_->begin_frame(input); }
 EyeImage XrSessionRunner::acquire_eye(int eye) { return impl_->acquire_eye(eye); }
+void XrSessionRunner::set_clip_planes(float near, float far) {
+    impl_->near_now = near;
+    impl_->far_now = far;
+}
 void XrSessionRunner::release_eye(int eye) { impl_->release_eye(eye); }
 bool XrSessionRunner::end_frame() { return impl_->end_frame(); }
 

@@ -64,6 +64,8 @@ endforeach()
 add_executable(mesh_import_fuzz mesh_import_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/interchange/mesh_import.cpp
                ${PROJECT_SOURCE_DIR}/src/interchange/mesh_import_precheck.cpp
                ${PROJECT_SOURCE_DIR}/src/interchange/mesh_import_voxeliser.cpp
+               ${PROJECT_SOURCE_DIR}/src/interchange/mesh_import_texture.cpp
+               ${PROJECT_SOURCE_DIR}/src/interchange/image_decoder.cpp
                ${PROJECT_SOURCE_DIR}/src/interchange/scene_file.cpp ${PROJECT_SOURCE_DIR}/src/core/files.cpp)
 target_compile_options(mesh_import_fuzz PRIVATE ${POLYVOX_FUZZ_FLAGS})
 target_link_options(mesh_import_fuzz PRIVATE ${POLYVOX_FUZZ_FLAGS})

@@ -12,7 +12,7 @@ import stat
 import time
 from pathlib import Path
 
-from hostile import SOURCE, Case
+from hostile import SOURCE, Case, gltf_valid
 
 SAMPLE = SOURCE / "assets" / "scenes" / "v1-sample.pvox"
 SPHERE = SOURCE / "assets" / "strokes" / "sphere.json"
@@ -85,8 +85,11 @@ def cube_obj(name):
 
 
 def magic(path: Path, expected: bytes):
+    """None when the file starts with `expected`, and for a GLB when the glTF validator passes it."""
     data = path.read_bytes()
-    return None if data.startswith(expected) else f"{path.name} does not start with {expected!r}: {data[:16]!r}"
+    if not data.startswith(expected):
+        return f"{path.name} does not start with {expected!r}: {data[:16]!r}"
+    return gltf_valid(path) if expected == GLB else None
 
 
 def all_of(*checks):

@@ -16,7 +16,7 @@ import os
 import shutil
 import struct
 
-from hostile import Case, HERE
+from hostile import Case, HERE, gltf_valid
 
 FILES = HERE / "files"
 MEM_MB = 2048    # export of a 271-byte file, or a refusal: far below what the bugs reached
@@ -44,7 +44,7 @@ def glb_cube(d, result):
         return "out.glb is not a whole GLB file"
     if "48 triangles" not in result.out:
         return "the solid cube was not exported as a cube (48 triangles at level 1)"
-    return None
+    return gltf_valid(path)
 
 
 def fifo(name):

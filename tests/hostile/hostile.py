@@ -69,6 +69,25 @@ class Result:
     seconds: float
 
 
+GLTF_VALIDATE = SOURCE / "tests" / "tools" / "gltf_validate.mjs"
+
+
+def gltf_valid(path: Path) -> Optional[str]:
+    """None when the Khronos glTF validator (tests/tools/gltf_validate.mjs) finds no error and no
+    warning in the .glb or .gltf at `path`; else what it said. A missing node or validator package
+    is a failure too (scripts/setup installs both)."""
+    try:
+        proc = subprocess.run(["node", str(GLTF_VALIDATE), str(path)], capture_output=True, text=True,
+                              timeout=120)
+    except FileNotFoundError:
+        return "node is missing, so the glTF validator cannot run: run scripts/setup"
+    except subprocess.TimeoutExpired:
+        return f"the glTF validator ran for more than 120 s on {path.name}"
+    if proc.returncode == 0:
+        return None
+    return f"the glTF validator exited with {proc.returncode} on {path.name}:\n" + (proc.stdout + proc.stderr)[-3000:]
+
+
 def tree(folder: Path):
     """Every regular file under `folder` (relative path -> sha256), links and special files by kind."""
     found = {}

@@ -21,6 +21,7 @@
 #include "polyvox/interchange/scene_io.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "support/test_runtime.h"
+#include "unit/gltf_validator.h"
 
 namespace pv::interchange {
 namespace {
@@ -321,6 +322,7 @@ TEST(SceneIo, APaintedSphereExportsAsAClosedMeshNearTheSphere) {
     const std::string glb = temp_path("sphere.glb");
     write_meshes(glb, meshes);
     EXPECT_GT(std::filesystem::file_size(glb), 1000u);
+    pv::test::expect_valid_gltf(glb);
 }
 
 }  // namespace

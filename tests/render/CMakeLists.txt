@@ -14,7 +14,7 @@ polyvox_add_test(NAME render_link_tests LABEL render
 # The Renderer against its CPU reference, the LOD counter, the data path and the shaders' C twins.
 # Scenes are painted with the Tool Executer, so these need PoCL as well as llvmpipe.
 polyvox_add_test(NAME render_renderer_tests LABEL render
-  SOURCES render_fixture.cpp render_compare_test.cpp lod_test.cpp upload_test.cpp overlay_test.cpp
+  SOURCES render_fixture.cpp render_compare_test.cpp lod_test.cpp upload_test.cpp overlay_test.cpp clip_planes_test.cpp
           adaptive_resolution_test.cpp
   LIBS polyvox_app_scenes polyvox_test_support)
 

@@ -94,3 +94,45 @@ TEST_F(RenderTest, SelectedSvoHasItsBoxOutlined) {
 
 }  // namespace
 }  // namespace pv::render::test
+
+namespace pv::render::test {
+namespace {
+
+// The selected layer's symmetry guides: the mirror plane a see-through square as wide as the SVO,
+// the radial axis a line, both hidden where the painting is nearer.
+TEST_F(RenderTest, SymmetryGuidesShowThePlaneAndTheAxis) {
+    const Scene s = scene("sphere");  // a 128-voxel SVO of 1 cm voxels, a ball inside
+    const View view = look_at({0.0f, 1.0f, 2.5f}, {0.0f, 1.0f, 0.0f}, 1.0f, kW, kH);
+    FrameDesc frame = bare_frame(s);
+    const SvoInstance& svo = frame.svos[0];
+    const glm::vec3 centre = svo.position + svo.orientation * glm::vec3(svo.voxel_size * 64.0f);
+    const GpuImage plain = render(frame, view);
+
+    // A plane across z through the SVO's centre: faces the eye, 1.28 m square.
+    frame.guides = {{0, false, glm::vec3(64.0f), glm::vec3(0.0f, 0.0f, 1.0f)}};
+    const GpuImage plane = render(frame, view);
+    const glm::vec3 corner = centre + glm::vec3(0.6f, 0.6f, 0.0f);  // in the square, off the ball
+    EXPECT_GT(int(at(plane, corner, view)[2]), int(at(plain, corner, view)[2]) + 15) << "tinted blue";
+    const glm::vec3 outside = centre + glm::vec3(0.0f, 0.75f, 0.0f);  // above the square
+    EXPECT_NEAR(int(at(plane, outside, view)[2]), int(at(plain, outside, view)[2]), 2);
+    EXPECT_NEAR(int(at(plane, centre, view)[0]), int(at(plain, centre, view)[0]), 2) << "behind the ball";
+
+    // A vertical radial axis: a line that sticks out above and below the ball.
+    frame.guides = {{0, true, glm::vec3(64.0f), glm::vec3(0.0f, 2.0f, 0.0f)}};
+    const GpuImage axis = render(frame, view);
+    // A line on a pixel boundary lights the column on either side: the redder of the two.
+    const auto red_near = [&](const GpuImage& img, glm::vec3 p) {
+        return std::max(int(at(img, p - glm::vec3(0.02f, 0, 0), view)[0]),
+                        int(at(img, p + glm::vec3(0.02f, 0, 0), view)[0]));
+    };
+    const glm::vec3 above = centre + glm::vec3(0.0f, 0.7f, 0.0f);
+    EXPECT_GT(red_near(axis, above), red_near(plain, above) + 40) << "a pink line";
+    const glm::vec3 beside = centre + glm::vec3(0.3f, 0.7f, 0.0f);
+    EXPECT_NEAR(int(at(axis, beside, view)[0]), int(at(plain, beside, view)[0]), 2) << "and thin";
+    const glm::vec3 beyond = centre + glm::vec3(0.0f, 0.85f, 0.0f);  // 1.2 x 1.28 m long: ends at 0.77
+    EXPECT_NEAR(int(at(axis, beyond, view)[0]), int(at(plain, beyond, view)[0]), 2)
+        << "and as long as the layer";
+}
+
+}  // namespace
+}  // namespace pv::render::test

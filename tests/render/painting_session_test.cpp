@@ -12,6 +12,7 @@
 #include "polyvox/ui/sketchbook.h"
 #include "polyvox/voxel_state/leaf_voxels.h"
 #include "support/test_runtime.h"
+#include "unit/gltf_validator.h"
 
 namespace pv::interchange {
 namespace {
@@ -332,6 +333,7 @@ TEST(PaintingSessionFiles, SaveAsNamesThePaintingAndWritesItsThumbnail) {
     EXPECT_EQ(book[0].thumbnail, docs.dir / "ball study.png");
     session.frame_actions({ui::action::Export{}});
     EXPECT_TRUE(fs::exists(docs.dir / "ball study.glb"));
+    pv::test::expect_valid_gltf((docs.dir / "ball study.glb").string());
 }
 
 TEST(PaintingSessionFiles, NamesThatAreNotPaintingsAreRefusedAndNothingIsWritten) {
@@ -437,6 +439,44 @@ TEST(PaintingSessionFiles, AMeshImportsAsANewSelectedLayerCentredWhereAsked) {
     // A file that is not a mesh: an error message, nothing changes.
     session.frame_actions({ui::action::ImportMesh{(docs.dir / "settings.json").string(), centre}});
     EXPECT_EQ(session.engine().layers().size(), 2u);
+}
+
+// The headset has no file dialog: File > Import a mesh lists the mesh files of the documents
+// folder, and pressing one puts it 0.7 m in front of the head as a new layer.
+TEST(PaintingSessionFiles, TheHeadsetsImportPageListsTheMeshesAndPutsOneInFront) {
+    gl::HeadlessGl gl;
+    Documents docs;
+    fs::create_directories(docs.dir);
+    fs::copy_file(fs::path(POLYVOX_SOURCE_DIR) / "tests/fuzz/mesh_seeds/cube.obj", docs.dir / "Cube.OBJ");
+    std::ofstream(docs.dir / "notes.txt") << "not a mesh\n";
+    PaintingSession session(desc(docs.dir, 0.0));
+    const auto press = [&](const std::string& key) {
+        ui::Menu& m = session.menu();
+        for (size_t i = 0; i < m.elements().size(); ++i)
+            if (m.elements()[i].key == key) {
+                session.frame_actions(m.activate(int(i)));
+                // A frame: the session's context for the page just opened (the folder is read).
+                session.frame(input({0.0f, 1.3f, -0.6f}, 0.0f, 0), 0.011f);
+                return true;
+            }
+        return false;
+    };
+    session.frame(input({0.0f, 1.3f, -0.6f}, 0.0f, 0), 0.011f);  // the head at (0, 1.6, 0.4), facing -z
+    session.menu().open();
+    ASSERT_TRUE(press("top/file"));
+    ASSERT_TRUE(press("file/import"));
+    std::vector<std::string> rows;
+    for (const ui::Element& e : session.menu().elements())
+        if (e.key.rfind("import/mesh_", 0) == 0) rows.push_back(e.label);
+    EXPECT_EQ(rows, std::vector<std::string>{"Cube.OBJ"}) << "the text file is not listed";
+    ASSERT_TRUE(press("import/mesh_0"));
+    ASSERT_EQ(session.engine().layers().size(), 2u);
+    const Layer& cube = session.engine().layers().back();
+    EXPECT_EQ(session.engine().selected(), cube.id);
+    const float half = 0.5f * cube.voxel_size * float(1u << session.engine().state().depth(cube.svo));
+    const glm::vec3 expected(0.0f, 1.6f, 0.4f - 0.7f);  // 0.7 m ahead of the head, at its height
+    EXPECT_LT(glm::length(cube.position + glm::vec3(half) - expected), 1e-4f);
+    EXPECT_EQ(session.menu().state(), ui::MenuState::kInactive) << "the menu makes way for the new layer";
 }
 
 TEST(PaintingSessionFiles, OpeningAPaintingBringsBackItsBrushAndRecentColours) {

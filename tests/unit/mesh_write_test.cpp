@@ -1,6 +1,7 @@
 // mesh_write_test.cpp — write_meshes writes whole files or none: a full disk (a file size limit,
-// as `ulimit -f` sets) leaves the old .obj/.ply/.glb as it was; a symlink is followed and kept; a
-// file's mode is kept; the .obj's .mtl is written beside it.
+// as `ulimit -f` sets) leaves the old .obj/.ply/.glb/.gltf/.stl as it was, a .gltf's .bin too; a
+// symlink is followed and kept; a file's mode is kept; the .obj's .mtl and the .gltf's .bin are
+// written beside them.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "gltf_validator.h"
 #include "polyvox/interchange/mesh_export.h"
 
 namespace pv::interchange {
@@ -49,9 +51,10 @@ protected:
 
 TEST_F(MeshWriteTest, FullDiskKeepsTheOldFile) {
     const Mesh m = cube_mesh();
-    for (const char* name : {"model.obj", "model.ply", "model.glb"}) {
+    for (const char* name : {"model.obj", "model.ply", "model.glb", "model.gltf", "model.stl"}) {
         const fs::path p = dir_ / name;
         std::ofstream(p) << "old";
+        std::ofstream(dir_ / "model.bin") << "old";
         struct rlimit old_limit {};
         ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
         struct rlimit small = old_limit;
@@ -64,9 +67,12 @@ TEST_F(MeshWriteTest, FullDiskKeepsTheOldFile) {
             message = e.what();
         }
         ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &old_limit), 0);
-        EXPECT_NE(message.find(p.string() + ": writing failed: File too large"), std::string::npos)
+        // A .gltf's buffer is the larger file, written first: that is the one that fails.
+        const fs::path failed = p.extension() == ".gltf" ? dir_ / "model.bin" : p;
+        EXPECT_NE(message.find(failed.string() + ": writing failed: File too large"), std::string::npos)
             << name << ": " << message;
         EXPECT_EQ(read(p), "old") << name;
+        EXPECT_EQ(read(dir_ / "model.bin"), "old") << name;
     }
 }
 
@@ -81,14 +87,22 @@ TEST_F(MeshWriteTest, SymlinkFollowedModeKeptMtlBeside) {
     EXPECT_EQ(read(dir_ / "real" / "model.glb").substr(0, 4), "glTF");
     EXPECT_EQ(fs::status(dir_ / "real" / "model.glb").permissions() & fs::perms::all,
               fs::perms::owner_read | fs::perms::owner_write);
+    pv::test::expect_valid_gltf((dir_ / "model.glb").string());
 
     write_meshes((dir_ / "model.obj").string(), {m});
     const std::string obj = read(dir_ / "model.obj");
     EXPECT_NE(obj.find("mtllib model.mtl"), std::string::npos) << obj.substr(0, 200);
     EXPECT_NE(read(dir_ / "model.mtl").find("newmtl"), std::string::npos);
+
+    write_meshes((dir_ / "model.gltf").string(), {m});
+    EXPECT_NE(read(dir_ / "model.gltf").find("\"model.bin\""), std::string::npos)
+        << read(dir_ / "model.gltf").substr(0, 400);
+    EXPECT_GT(fs::file_size(dir_ / "model.bin"), 10000u);
+    pv::test::expect_valid_gltf((dir_ / "model.gltf").string());
     int entries = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++entries;
-    EXPECT_EQ(entries, 4) << "real/, model.glb, model.obj, model.mtl and no temporaries";
+    EXPECT_EQ(entries, 6)
+        << "real/, model.glb, model.obj, model.mtl, model.gltf, model.bin and no temporaries";
 }
 
 }  // namespace

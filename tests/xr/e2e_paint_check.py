@@ -128,7 +128,9 @@ def main(log_path, voxels_path, app_log, expect_undo):
     kept = [(a, b, s["radius"]) for s in strokes if not s["undone"] for m in (False, True) for a, b in segments(s, m)]
     if not kept:
         sys.exit("e2e_paint_check: every stroke was undone; nothing is left to check")
-    tolerance = voxel * 1.8 + 0.005
+    # 1.8 voxels for the tip's rasterisation, plus 5 mm of tracking slack in the room, which is
+    # 5 mm / scale in the world while the world is shown at `scale` (the smallest it was).
+    tolerance = voxel * 1.8 + 0.005 / min(n[1] for n in navs)
     painted, far, near = 0, [], {False: 0, True: 0}
     with open(voxels_path) as f:
         header = f.readline().strip()

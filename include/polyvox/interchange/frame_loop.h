@@ -17,6 +17,7 @@
 #include "polyvox/gl/eye_view.h"
 #include "polyvox/input/input_frame.h"
 #include "polyvox/interchange/main_loop.h"
+#include "polyvox/render/view.h"
 
 namespace pv::interchange {
 
@@ -24,9 +25,13 @@ class PaintingSession;
 
 struct FrameStart {
     input::InputFrame input;
-    float dt_s = 0.0f;   // since the previous frame (the autosave timer, the menu's animations)
-    bool render = true;  // false: no picture this frame (OpenXR shouldRender unset, views
-                         // untracked, a minimised window); the tick still runs
+    float dt_s = 0.0f;       // since the previous frame (the autosave timer, the menu's animations)
+    bool render = true;      // false: no picture this frame (OpenXR shouldRender unset, views
+                             // untracked, a minimised window); the tick still runs
+    float min_near = 0.05f;  // the nearest the source's near plane may be (metres)
+    // Set by run_frames after the tick, from the scene seen from the head: the planes every eye's
+    // projection uses this frame, so a painting of any size is drawn whole.
+    render::ClipPlanes clip;
 };
 
 // Where frames come from.

@@ -96,6 +96,8 @@ public:
     // The scene for this frame: visible layers, the brush previews (coloured by tool: `remove`
     // red, `smooth` blue, others the brush's colour), the selected layer's outline.
     render::FrameDesc scene() const;
+    // Near and far planes that hold the whole scene seen from `eye` (render::clip_planes_for).
+    render::ClipPlanes clip_planes(glm::vec3 eye, float min_near) const;
     // Draws one eye into the bound framebuffer: the painting, then the menu panel in the world.
     void draw_eye(const render::View& view, bool clear = true);
     void end_frame() { renderer_.end_frame(); }
@@ -173,6 +175,8 @@ private:
     MemoryReport memory_;
     std::vector<std::string> tool_names_;
     std::filesystem::path documents_;
+    std::vector<std::string> mesh_files_;  // the File > Import page's list (menu_context)
+    bool mesh_files_listed_ = false;
     std::string name_ = "painting";
     std::string pending_open_;  // the painting an Open question is about
     double autosave_s_ = 0.0;

@@ -85,6 +85,7 @@ private:
     glm::vec4 draw_svos(const View& view, const FrameDesc& frame, std::vector<SvoDraw>& draws);
     void upscale(const View& view, int traced_width, int traced_height);
     void draw_grid(const View& view, const glm::mat4& clip_from_world);
+    void draw_guide(const SvoDraw& draw, const SymmetryGuide& guide);
     void draw_outline(const SvoDraw& draw);
     void draw_brush(const glm::mat4& clip_from_world, const BrushPreview& brush);
 

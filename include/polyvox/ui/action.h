@@ -121,7 +121,8 @@ struct SetToolParam {
 // The world back where it was at the start: scale 1, not moved or turned.
 struct ResetView {};
 // A mesh file (mesh_import_extensions()) voxelised into a new layer of the selected layer's
-// depth, its box centred at `centre` (world; none: where the mesh's own coordinates put it).
+// depth, at its real size, its box centred at `centre` (world; none: 0.7 m in front of the head,
+// as a new layer is).
 struct ImportMesh {
     std::string path;
     std::optional<glm::vec3> centre;

@@ -82,6 +82,10 @@ struct MenuContext {
     Backends backends;
     ViewInfo view;
     std::vector<ToolParamInfo> tool_params;  // the current tool's, with the artist's values
+    // The File > Import page: the mesh files in the documents folder (full paths, sorted) and the
+    // folder, as the session found them when the page was last shown.
+    std::vector<std::string> mesh_files;
+    std::string documents;
 };
 
 enum class MenuState : uint8_t { kInactive, kActive };
@@ -99,6 +103,7 @@ enum class Page : uint8_t {
     kMemory,
     kSettings,
     kView,      // navigation: the world's scale, what the grips move, reset view
+    kImport,    // File > Import: the mesh files in the documents folder
     kQuestion,  // what Menu::ask asked: the question, then one button per answer
 };
 const char* to_string(Page page);
@@ -163,6 +168,7 @@ enum class Control : uint8_t {
     kFreeTurn,
     kToolParam,  // arg: the parameter's index (its slot in the stroke's params)
     kResetView,
+    kImportMesh,  // arg: the index in MenuContext::mesh_files
 };
 
 struct Element {

@@ -82,6 +82,9 @@ public:
     // whether it did) and no layer otherwise. begin_frame does nothing while not running.
     FrameBegin begin_frame(input::InputFrame& input);
     EyeImage acquire_eye(int eye);
+    // The near and far planes of the eyes' projections and of the depth layer from now on (the
+    // scene's size changes them frame by frame); 0 keeps the desc's.
+    void set_clip_planes(float near, float far);
     void release_eye(int eye);
     bool end_frame();
     // Asks the runtime to end the session (STOPPING, then EXITING).
