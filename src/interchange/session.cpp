@@ -605,8 +605,9 @@ std::vector<Command> PaintingSession::carry_out(const std::vector<ui::Action>& a
                     mirror_armed_ = true;
                     dropper_armed_ = false;
                     menu_.toast(ui::Severity::kInfo,
-                                "mirror: hold the controller where the plane goes, its face along the "
-                                "plane, and press the trigger");
+                                "mirror: put the tip where the plane goes and press the trigger (on the "
+                                "desktop: click); the plane lies across the controller's or the view's "
+                                "right axis");
                 },
                 [&](const ui::action::SetGrabTarget& g) {
                     ControlSettings controls = loop_.settings();
