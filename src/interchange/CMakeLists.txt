@@ -4,6 +4,9 @@
 add_library(polyvox_interchange STATIC
   paint_segment.cpp layer.cpp commands.cpp controls.cpp engine.cpp history.cpp replay.cpp main_loop.cpp layer_stroke.cpp
   tool_watcher.cpp navigation.cpp)
+# Compiled alone (not in a unity batch): tests/fuzz compiles replay.cpp again with the fuzzing flags and
+# links this library too, which must then hold replay.cpp as a member of its own.
+set_source_files_properties(replay.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(polyvox_interchange PUBLIC polyvox_tool_executer polyvox_input glm::glm nlohmann_json::nlohmann_json
   PRIVATE polyvox_warnings)
 
@@ -15,13 +18,15 @@ target_link_libraries(polyvox_scene PUBLIC polyvox_interchange polyvox_voxel_sta
   PRIVATE PkgConfig::XXHASH PkgConfig::ZSTD assimp::assimp polyvox_warnings)
 # .vdb export when OpenVDB was found (cmake/Dependencies.cmake); only vdb_export.cpp includes it.
 if(POLYVOX_HAVE_OPENVDB)
+  # Alone: OpenVDB's headers are the slowest of all, and no other file needs them.
+  set_source_files_properties(vdb_export.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_link_libraries(polyvox_scene PRIVATE polyvox_openvdb)
 endif()
 # Import's base-colour textures (stb_image from libstb-dev, compiled for PNG and JPEG alone and
 # without our warnings: third-party code) and export's simplification (libmeshoptimizer-dev).
 find_package(meshoptimizer CONFIG REQUIRED)
 target_sources(polyvox_scene PRIVATE mesh_import_texture.cpp image_decoder.cpp mesh_simplify.cpp)
-set_source_files_properties(image_decoder.cpp PROPERTIES COMPILE_OPTIONS "-w")
+set_source_files_properties(image_decoder.cpp PROPERTIES COMPILE_OPTIONS "-w" SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(polyvox_scene PRIVATE meshoptimizer::meshoptimizer)
 
 # The painting session (Interchange + menu + renderer) and the one frame loop, as a library so

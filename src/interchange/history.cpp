@@ -1,5 +1,6 @@
 #include "polyvox/interchange/history.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace pv::interchange {
@@ -14,15 +15,24 @@ size_t entry_bytes(const HistoryEntry& entry) {
 }
 
 void History::begin_stroke(uint64_t layout_epoch) {
-    open_ = OpenStroke{{}, {}, {}, layout_epoch};
+    open_.emplace();
+    open_->layout_epoch = layout_epoch;
     redo_.clear();  // painting anew forgets what was undone
 }
 
 void History::add_segment(const JournalRecord& journal) {
     if (!open_) begin_stroke();
     if (open_->order.empty() && open_->heap_before.empty()) open_->heap_before = journal.heap_before;
-    for (const pv_journal_entry& e : journal.entries)
-        if (open_->first.emplace(e.node, e.before).second) open_->order.push_back(e.node);
+    std::vector<uint64_t>& seen = open_->seen;
+    for (const pv_journal_entry& e : journal.entries) {
+        const size_t word = e.node / 64;
+        const uint64_t bit = uint64_t{1} << (e.node % 64);
+        if (word >= seen.size()) seen.resize(std::max(word + 1, 2 * seen.size()), 0);
+        if (seen[word] & bit) continue;
+        seen[word] |= bit;
+        open_->order.push_back(e.node);
+        open_->before.push_back({e.node, e.before});
+    }
 }
 
 std::vector<uint32_t> History::touched() const { return open_ ? open_->order : std::vector<uint32_t>{}; }
@@ -33,14 +43,14 @@ bool History::end_stroke(const std::vector<pv_node>& after_images, std::vector<p
     StrokeRecord record;
     bool changed = false;
     const bool complete = after_images.size() == open_->order.size();
-    for (size_t i = 0; i < open_->order.size(); ++i) {
-        const uint32_t n = open_->order[i];
-        const pv_node& before = open_->first.at(n);
+    record.before = std::move(open_->before);
+    record.after.resize(record.before.size());
+    for (size_t i = 0; i < record.before.size(); ++i) {
         const pv_node after = i < after_images.size() ? after_images[i] : pv_node{};
         // Descent writes nodes that aggregation folds back: only a byte difference is a change.
-        if (i < after_images.size() && std::memcmp(&before, &after, sizeof(pv_node)) != 0) changed = true;
-        record.before.push_back({n, before});
-        record.after.push_back({n, after});
+        if (i < after_images.size() && std::memcmp(&record.before[i].node, &after, sizeof(pv_node)) != 0)
+            changed = true;
+        record.after[i] = {record.before[i].index, after};
     }
     record.heap_before = std::move(open_->heap_before);
     record.heap_after = std::move(heap_after);

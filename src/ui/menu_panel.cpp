@@ -20,6 +20,62 @@ namespace pv::ui {
 
 namespace {
 
+// FNV-1a over everything the panel draws: equal looks draw equal pixels (a toast's time left is
+// left out: the panel shows its text, not its age).
+class LookHash {
+public:
+    void bytes(const void* data, size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (size_t i = 0; i < n; ++i) h_ = (h_ ^ p[i]) * 1099511628211ull;
+    }
+    template <class T>
+    void value(const T& v) {
+        bytes(&v, sizeof v);
+    }
+    void text(const std::string& s) {
+        value(s.size());
+        bytes(s.data(), s.size());
+    }
+    uint64_t get() const { return h_; }
+
+private:
+    uint64_t h_ = 14695981039346656037ull;
+};
+
+uint64_t panel_look(const Menu& menu, const PointerInput& pointer) {
+    LookHash h;
+    h.value(menu.state());
+    h.value(menu.page());
+    h.value(menu.focus());
+    h.text(menu.title());
+    for (const Element& e : menu.elements()) {
+        h.value(e.kind);
+        h.text(e.label);
+        h.value(e.enabled);
+        h.text(e.note);
+        h.value(e.on);
+        h.value(e.choice);
+        for (const std::string& o : e.options) h.text(o);
+        h.value(e.value);
+        h.value(e.min);
+        h.value(e.max);
+        h.value(e.colour);
+        h.value(e.fraction);
+        if (e.format) h.text(e.format);
+    }
+    for (const Toast& t : menu.toasts()) {
+        h.value(t.severity);
+        h.text(t.text);
+    }
+    h.value(pointer.hovering);
+    if (pointer.hovering) {
+        h.value(pointer.pixel);
+        h.value(pointer.down);
+        h.value(pointer.wheel);
+    }
+    return h.get();
+}
+
 // Makes our ImGui context current for a scope and puts back whatever was current before.
 class ContextScope {
 public:
@@ -265,6 +321,18 @@ std::vector<Action> MenuPanel::build(Menu& menu, const PointerInput& pointer, in
 // ---- texture ----------------------------------------------------------------------------------
 
 std::vector<Action> MenuPanel::render_texture(Menu& menu, const PointerInput& pointer, float dt_s) {
+    const uint64_t look = panel_look(menu, pointer);
+    if (look != last_look_ || redraws_ == 0) {
+        last_look_ = look;
+        settle_ = kSettleFrames;
+    } else if (settle_ == 0) {
+        skipped_dt_s_ += std::max(dt_s, 0.0f);
+        return {};
+    }
+    --settle_;
+    ++redraws_;
+    dt_s = std::max(dt_s, 0.0f) + skipped_dt_s_;
+    skipped_dt_s_ = 0.0f;
     ContextScope scope(imgui_);
     GLint previous_fbo = 0, viewport[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);

@@ -10,11 +10,6 @@
 namespace pv::xr {
 namespace {
 
-std::string version_text(XrVersion v) {
-    return std::to_string(XR_VERSION_MAJOR(v)) + "." + std::to_string(XR_VERSION_MINOR(v)) + "." +
-           std::to_string(XR_VERSION_PATCH(v));
-}
-
 RuntimeProbe probe_or_throw() {
     XrInstanceCreateInfo create_info{};
     create_info.type = XR_TYPE_INSTANCE_CREATE_INFO;

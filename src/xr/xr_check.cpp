@@ -24,6 +24,11 @@ XrResult check_xr(XrResult result, const char* call_text, const char* file, int 
     return result;
 }
 
+std::string version_text(XrVersion v) {
+    return std::to_string(XR_VERSION_MAJOR(v)) + "." + std::to_string(XR_VERSION_MINOR(v)) + "." +
+           std::to_string(XR_VERSION_PATCH(v));
+}
+
 bool means_no_runtime(XrResult result) {
     return result == XR_ERROR_RUNTIME_UNAVAILABLE || result == XR_ERROR_RUNTIME_FAILURE ||
            result == XR_ERROR_INSTANCE_LOST;

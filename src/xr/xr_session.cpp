@@ -47,11 +47,6 @@ T xr_struct(XrStructureType type) {
     return value;
 }
 
-std::string version_text(XrVersion v) {
-    return std::to_string(XR_VERSION_MAJOR(v)) + "." + std::to_string(XR_VERSION_MINOR(v)) + "." +
-           std::to_string(XR_VERSION_PATCH(v));
-}
-
 }  // namespace
 
 // ---- 1. GLX handles from GLFW ---------------------------------------------------------------------

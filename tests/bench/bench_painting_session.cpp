@@ -8,7 +8,7 @@
 // iteration: the session is the measurement.
 //
 // Beside this binary it writes the timeline, painting-session.json (for `polyvox replay FILE
-// --fps 90`), and every frame's times, painting-session-frames.csv.
+// --fps 90`), and every frame's times, painting-session-frames-{adaptive,pinned}.csv.
 // POLYVOX_BENCH_SESSION_FRAMES=N replays only the first N frames (a quick look).
 #include <benchmark/benchmark.h>
 
@@ -29,12 +29,14 @@
 #include "polyvox/gl/offscreen_target.h"
 #include "polyvox/input/input_script.h"
 #include "polyvox/interchange/session.h"
+#include "polyvox/render/resolution_scale.h"
 
 namespace pv {
 namespace {
 
 constexpr int kEyeWidth = 540, kEyeHeight = 300;
 constexpr float kHalfIpd = 0.032f;  // m
+constexpr int kHeadsetHz = 90;      // the reference headset's (HTC Vive) refresh rate
 
 using Clock = std::chrono::steady_clock;
 double ms_between(Clock::time_point a, Clock::time_point b) {
@@ -77,7 +79,11 @@ std::string load_average() {
     return one + " " + five + " " + fifteen;
 }
 
+// adaptive:1 renders as the headset does (render::ResolutionController at the 90 Hz budget, its
+// scale reported as it settles); adaptive:0 pins the full scale, so that runs compare pixel for
+// pixel with each other.
 void BM_PaintingSession(benchmark::State& st) {
+    const bool adaptive = st.range(0) != 0;
     const bench::PaintingTimeline script = bench::painting_timeline();
     const std::filesystem::path file =
         std::filesystem::path(POLYVOX_BENCH_OUTPUT_DIR) / "painting-session.json";
@@ -99,6 +105,9 @@ void BM_PaintingSession(benchmark::State& st) {
     bench::name_device(session.runtime());
     benchmark::AddCustomContext("load_average_at_start", load_average());
     gl::OffscreenTarget target(2 * kEyeWidth, kEyeHeight);
+    if (adaptive)
+        session.renderer().set_resolution_policy(
+            render::parse_resolution_scale("auto", render::frame_budget_ms(kHeadsetHz)));
     session.upload();  // the first, whole-buffer upload belongs to the start, not to a frame
 
     const size_t count = size_t(frames);
@@ -107,6 +116,7 @@ void BM_PaintingSession(benchmark::State& st) {
     std::vector<size_t> layers_after(count);
     std::vector<std::string> tool_after(count);
     std::vector<std::optional<LayerId>> selected_after(count);
+    std::vector<float> scale_at(count);
     size_t segments = 0;
     for (auto _ : st) {
         for (int f = 0; f < frames; ++f) {
@@ -121,6 +131,7 @@ void BM_PaintingSession(benchmark::State& st) {
             const Clock::time_point t2 = Clock::now();
             target.bind();
             for (int eye = 0; eye < 2; ++eye) session.draw_eye(eye_view(in, eye), eye == 0);
+            scale_at[size_t(f)] = session.renderer().resolution_scale();
             session.end_frame();
             glFinish();
             const Clock::time_point t3 = Clock::now();
@@ -135,8 +146,10 @@ void BM_PaintingSession(benchmark::State& st) {
     benchmark::AddCustomContext("load_average_at_end", load_average());
 
     std::vector<double> total, engine, menu, upload, render;
-    std::ofstream csv(std::filesystem::path(POLYVOX_BENCH_OUTPUT_DIR) / "painting-session-frames.csv");
-    csv << "frame,total_ms,engine_ms,menu_ms,upload_ms,render_ms,segments\n";
+    std::ofstream csv(
+        std::filesystem::path(POLYVOX_BENCH_OUTPUT_DIR) /
+        (adaptive ? "painting-session-frames-adaptive.csv" : "painting-session-frames-pinned.csv"));
+    csv << "frame,total_ms,engine_ms,menu_ms,upload_ms,render_ms,segments,scale\n";
     for (size_t f = 0; f < count; ++f) {
         const FrameTimes& t = times[f];
         total.push_back(t.total());
@@ -145,7 +158,7 @@ void BM_PaintingSession(benchmark::State& st) {
         upload.push_back(t.upload);
         render.push_back(t.render);
         csv << f << ',' << t.total() << ',' << t.engine << ',' << t.menu << ',' << t.upload << ',' << t.render
-            << ',' << reports[f].segments << '\n';
+            << ',' << reports[f].segments << ',' << scale_at[f] << '\n';
     }
 
     // The timeline must have done what it says, or the figures describe another session.
@@ -195,6 +208,9 @@ void BM_PaintingSession(benchmark::State& st) {
     st.counters["frames_over_100ms"] =
         double(std::count_if(total.begin(), total.end(), [](double t) { return t > 100.0; }));
     st.counters["segments"] = double(segments);
+    // The scale the frames were drawn at: the smallest, and the median (where it settled).
+    st.counters["scale_min"] = double(*std::min_element(scale_at.begin(), scale_at.end()));
+    st.counters["scale_p50"] = percentile(std::vector<double>(scale_at.begin(), scale_at.end()), 50.0);
     st.counters["strokes"] = double(script.strokes);
 
     // The frames of single events, and what was slowest, for the reader of the figures.
@@ -228,7 +244,13 @@ void BM_PaintingSession(benchmark::State& st) {
     }
     std::fputs(slow.str().c_str(), stderr);
 }
-BENCHMARK(BM_PaintingSession)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PaintingSession)
+    ->ArgName("adaptive")
+    ->Arg(1)
+    ->Arg(0)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace pv

@@ -1,6 +1,6 @@
-# libFuzzer targets, built only when the compiler is clang and links -fsanitize=fuzzer (Debian:
-# scripts/packages-fuzz.txt; configure with CXX=clang++). `ctest -L fuzz` runs each for a bounded
-# time (POLYVOX_FUZZ_SECONDS, default 30) from the committed scene files as seeds.
+# libFuzzer targets, built only when the compiler is clang and links -fsanitize=fuzzer: the asan
+# preset (clang, scripts/packages.txt) builds them, and scripts/fuzz runs them. `ctest -L fuzz`
+# runs each for a bounded time (POLYVOX_FUZZ_SECONDS, default 30) from the committed files as seeds.
 include(CheckCXXSourceCompiles)
 set(CMAKE_REQUIRED_FLAGS "-fsanitize=fuzzer")
 set(CMAKE_REQUIRED_LINK_OPTIONS "-fsanitize=fuzzer")
@@ -10,15 +10,16 @@ extern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }" P
 unset(CMAKE_REQUIRED_FLAGS)
 unset(CMAKE_REQUIRED_LINK_OPTIONS)
 if(NOT POLYVOX_HAVE_LIBFUZZER)
-  message(STATUS "tests/fuzz: clang cannot link -fsanitize=fuzzer (install scripts/packages-fuzz.txt); no fuzz targets")
+  message(STATUS "tests/fuzz: clang cannot link -fsanitize=fuzzer (the asan preset uses clang; scripts/packages.txt installs it); no fuzz targets")
   return()
 endif()
 
 set(POLYVOX_FUZZ_SECONDS 30 CACHE STRING "How long each `ctest -L fuzz` run fuzzes")
 set(POLYVOX_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
 
-# The reader's sources compiled with the fuzzing flags (not the polyvox_scene library, which is
-# built without sanitizers and with the checksum comparison).
+# The reader's sources compiled with the fuzzing flags and FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+# (which skips the checksum comparison, so that the fuzzer gets past it), not the polyvox_scene
+# library.
 add_executable(scene_reader_fuzz scene_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/interchange/scene_file.cpp)
 target_compile_options(scene_reader_fuzz PRIVATE ${POLYVOX_FUZZ_FLAGS})
 target_link_options(scene_reader_fuzz PRIVATE ${POLYVOX_FUZZ_FLAGS})

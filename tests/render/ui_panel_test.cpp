@@ -102,6 +102,44 @@ TEST_F(GlTest, UiPanelCoversOnlyWhereItDrewSoALaserPassesThroughTheRest) {
     }
 }
 
+// The headset draws the panel every frame; its texture is drawn again only while what it shows
+// changes (and kSettleFrames frames after), so a closed menu costs nothing per frame.
+TEST_F(GlTest, UiPanelIsDrawnAgainOnlyWhenWhatItShowsChanges) {
+    MenuPanel panel;
+    Menu menu;
+    menu.set_context(context());
+    const float dt = 1.0f / 90.0f;
+    const auto frames = [&](int n, PointerInput pointer = {}) {
+        for (int i = 0; i < n; ++i) {
+            menu.tick(dt);
+            panel.render_texture(menu, pointer, dt);
+        }
+    };
+    frames(20);
+    EXPECT_EQ(panel.redraws(), uint64_t(MenuPanel::kSettleFrames)) << "the closed menu settled, then stopped";
+    const size_t total = size_t(512 * 640);
+    EXPECT_LT(opaque_pixels(panel.read_texture()), total / 2) << "the texture still shows the closed menu";
+
+    menu.open();
+    frames(1);
+    EXPECT_EQ(panel.redraws(), uint64_t(MenuPanel::kSettleFrames) + 1) << "opening draws at once";
+    EXPECT_GT(opaque_pixels(panel.read_texture()), total * 95 / 100) << "and the texture shows it open";
+    frames(20);
+    EXPECT_EQ(panel.redraws(), uint64_t(2 * MenuPanel::kSettleFrames));
+
+    // A toast draws once it appears, not while its time runs down.
+    menu.toast(Severity::kInfo, "saved", 5.0f);
+    frames(20);
+    EXPECT_EQ(panel.redraws(), uint64_t(3 * MenuPanel::kSettleFrames));
+
+    // A laser moving over the panel draws every frame (ImGui's hover and the pointer's dot).
+    const glm::vec4 row = panel.element_rects().at(1);
+    for (int i = 0; i < 10; ++i)
+        frames(1, PointerInput{true, {row.x + 10.0f + float(i), (row.y + row.w) / 2}, false, 0.0f});
+    EXPECT_EQ(panel.redraws(), uint64_t(3 * MenuPanel::kSettleFrames + 10));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST_F(GlTest, UiLaserClickOnARowActsOnTheMenu) {
     MenuPanel panel;
     Menu menu;

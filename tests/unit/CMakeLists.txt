@@ -20,15 +20,10 @@ polyvox_add_test(NAME ui_settings_test LABEL unit SOURCES ui_settings_test.cpp L
 polyvox_add_test(NAME scene_file_test LABEL unit SOURCES scene_file_test.cpp LIBS polyvox_scene PkgConfig::XXHASH)
 polyvox_add_test(NAME scene_export_test LABEL unit SOURCES scene_export_test.cpp LIBS polyvox_scene assimp::assimp)
 polyvox_add_test(NAME mesh_write_test LABEL unit SOURCES mesh_write_test.cpp LIBS polyvox_scene)
-# `polyvox export`: src/app/scene_commands.cpp compiled into the test (src/app builds only the binary).
-find_package(CLI11 CONFIG REQUIRED)
-polyvox_add_test(NAME scene_commands_test LABEL unit SOURCES scene_commands_test.cpp ${PROJECT_SOURCE_DIR}/src/app/scene_commands.cpp
-                 LIBS polyvox_scene assimp::assimp CLI11::CLI11)
-target_include_directories(scene_commands_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
-# `polyvox import`'s options are parsed by src/app/scene_commands.cpp, compiled into the test too.
-polyvox_add_test(NAME scene_import_test LABEL unit SOURCES scene_import_test.cpp ${PROJECT_SOURCE_DIR}/src/app/scene_commands.cpp
-                 LIBS polyvox_scene CLI11::CLI11 PNG::PNG)
-target_include_directories(scene_import_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
+# `polyvox export` and `polyvox import` (src/app/scene_commands.cpp, the polyvox_scene_commands library).
+polyvox_add_test(NAME scene_commands_test LABEL unit SOURCES scene_commands_test.cpp
+                 LIBS polyvox_scene_commands assimp::assimp)
+polyvox_add_test(NAME scene_import_test LABEL unit SOURCES scene_import_test.cpp LIBS polyvox_scene_commands PNG::PNG)
 polyvox_add_test(NAME mesh_simplify_test LABEL unit SOURCES mesh_simplify_test.cpp LIBS polyvox_scene)
 # Voxel exports: .vox read back by a reader written from the spec alone, .vdb by OpenVDB's own API.
 polyvox_add_test(NAME vox_export_test LABEL unit SOURCES vox_export_test.cpp vox_reader.cpp LIBS polyvox_scene)
@@ -39,9 +34,7 @@ endif()
 # Stroke scripts, input timelines and command-line numbers read from hostile input (issue 15).
 polyvox_add_test(NAME replay_reader_test LABEL unit SOURCES replay_reader_test.cpp LIBS polyvox_interchange)
 polyvox_add_test(NAME input_timeline_reader_test LABEL unit SOURCES input_timeline_reader_test.cpp LIBS polyvox_input)
-polyvox_add_test(NAME cli_numbers_test LABEL unit SOURCES cli_numbers_test.cpp ${PROJECT_SOURCE_DIR}/src/app/cli_numbers.cpp
-                 LIBS polyvox_core)
-target_include_directories(cli_numbers_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
+polyvox_add_test(NAME cli_numbers_test LABEL unit SOURCES cli_numbers_test.cpp LIBS polyvox_scene_commands)
 # The desktop window's camera, cursor brush and shortcut table (pure: no window, no GPU).
 polyvox_add_test(NAME orbit_camera_test LABEL unit SOURCES orbit_camera_test.cpp LIBS polyvox_input)
 polyvox_add_test(NAME cursor_brush_test LABEL unit SOURCES cursor_brush_test.cpp LIBS polyvox_input)
@@ -49,6 +42,5 @@ polyvox_add_test(NAME desktop_shortcuts_test LABEL unit SOURCES desktop_shortcut
 polyvox_add_test(NAME mesh_voxeliser_test LABEL unit SOURCES mesh_voxeliser_test.cpp LIBS polyvox_scene)
 # `polyvox import --fill` and the open-mesh warning, through src/app/scene_commands.cpp.
 polyvox_add_test(NAME mesh_import_fill_cli_test LABEL unit SOURCES mesh_import_fill_cli_test.cpp
-                 ${PROJECT_SOURCE_DIR}/src/app/scene_commands.cpp LIBS polyvox_scene CLI11::CLI11)
-target_include_directories(mesh_import_fill_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
+                 LIBS polyvox_scene_commands)
 polyvox_add_test(NAME mesh_import_hostile_test LABEL unit SOURCES mesh_import_hostile_test.cpp LIBS polyvox_scene)

@@ -17,7 +17,6 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
-#include <unordered_map>
 #include <variant>
 #include <vector>
 
@@ -99,9 +98,14 @@ public:
 private:
     // No default member initialisers: clang decides std::optional<OpenStroke>'s constructibility
     // while History is still incomplete, and a nested struct with them is not constructible there.
+    // The stroke's nodes in the order first written, each with its earliest before-image. `seen`
+    // is a bitmap over node indices (1 bit a node: 512 KiB for 2^22 nodes), so a large stroke's
+    // hundreds of thousands of journal entries are deduplicated without hashing, and the record
+    // is moved out at the end, not rebuilt.
     struct OpenStroke {
-        std::unordered_map<uint32_t, pv_node> first;  // earliest before-image of each written node
+        std::vector<NodeImage> before;
         std::vector<uint32_t> order;
+        std::vector<uint64_t> seen;
         std::vector<pv_heap_set> heap_before;  // from the first segment's journal
         uint64_t layout_epoch;
     };

@@ -43,8 +43,13 @@ public:
 
     // Draws `menu` into the panel texture (cleared to transparent) with `pointer` as ImGui's mouse,
     // and returns what clicks and drags asked for (the menu's own navigate() covers the trackpad).
-    // Leaves the framebuffer binding and viewport as they were.
+    // Leaves the framebuffer binding and viewport as they were. When nothing the panel shows has
+    // changed (the menu's page, focus, elements and toasts, and the pointer) for kSettleFrames
+    // frames, the texture is kept as it is and nothing is drawn: a closed menu in the headset
+    // costs nothing per frame. `redraws()` counts the frames that did draw.
     std::vector<Action> render_texture(Menu& menu, const PointerInput& pointer, float dt_s);
+    static constexpr int kSettleFrames = 3;  // ImGui settles (scrolling, sizes) a frame or two late
+    uint64_t redraws() const { return redraws_; }
 
     // Draws the texture as the panel at `pose` into the bound framebuffer's `view` viewport: depth
     // test LESS and depth write on, premultiplied blending; fully transparent texels are discarded
@@ -84,6 +89,10 @@ private:
     std::vector<glm::vec4> windows_;  // the last frame's window rectangles, like rects_
     int last_focus_ = -1;
     Page last_page_ = Page::kInactive;
+    uint64_t last_look_ = 0;  // panel_look() of the last frame drawn
+    int settle_ = 0;          // frames still to draw after the look last changed
+    float skipped_dt_s_ = 0.0f;
+    uint64_t redraws_ = 0;
 };
 
 }  // namespace pv::ui

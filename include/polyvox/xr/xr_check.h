@@ -26,6 +26,9 @@ private:
 // Success codes (XR_SESSION_LOSS_PENDING, XR_TIMEOUT_EXPIRED...) are returned for the caller to act on.
 XrResult check_xr(XrResult result, const char* call_text, const char* file, int line);
 
+// "1.0.27": an XrVersion as the runtime and the logs name it.
+std::string version_text(XrVersion v);
+
 // Whether a failed xrCreateInstance means "no usable runtime here" (the desktop fallback applies).
 bool means_no_runtime(XrResult result);
 
