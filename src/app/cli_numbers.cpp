@@ -65,6 +65,15 @@ double check_number(double value, const char* option, double lo, double hi) {
     return value;
 }
 
+std::string positive_number_problem(const std::string& text) {
+    char* end = nullptr;
+    const double v = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size())
+        return "must be a number > 0, not \"" + printable(text, 40) + "\"";
+    if (!std::isfinite(v) || !(v > 0.0)) return "must be a number > 0, not " + format_number(v);
+    return "";
+}
+
 int check_integer(int value, const char* option, int lo, int hi) {
     if (value < lo || value > hi)
         fail(option, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +

@@ -31,6 +31,9 @@ std::vector<double> parse_doubles(const std::string& text, const char* what);
 
 // `value` unless it is not finite or outside [lo, hi]: "OPTION: must be a number >= lo and <= hi, not V".
 double check_number(double value, const char* option, double lo, double hi);
+// For CLI11's check() on a size or a factor: "" when `text` is a finite number > 0, else what is
+// wrong ("must be a number > 0, not 0"); CLI11 puts the option's name in front.
+std::string positive_number_problem(const std::string& text);
 int check_integer(int value, const char* option, int lo, int hi);
 
 struct ImageSize {

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <new>
 
+#include "cli_numbers.h"
 #include "polyvox/core/files.h"
 #include "polyvox/interchange/mesh_export.h"
 #include "polyvox/interchange/mesh_import.h"
@@ -72,7 +73,7 @@ SceneCommands add_scene_commands(CLI::App& app, SceneCommandOptions& o) {
         ->add_option("--voxel-size", o.import_mesh.voxel_size,
                      "The voxel's size in metres, instead of --depth: the depth is then the smallest that "
                      "holds the mesh")
-        ->check(CLI::PositiveNumber)
+        ->check(positive_number_problem, "SIZE > 0")
         ->excludes(depth);
     c.import_mesh
         ->add_option("--units", o.import_mesh.units,
@@ -80,7 +81,7 @@ SceneCommands add_scene_commands(CLI::App& app, SceneCommandOptions& o) {
                      "the rest; glTF is in metres by its specification)")
         ->check(CLI::IsMember({"mm", "cm", "m", "in"}));
     c.import_mesh->add_option("--scale", o.import_mesh.scale, "Multiplies the mesh's size (after --units)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number_problem, "FACTOR > 0");
     c.import_mesh
         ->add_option("--up", o.import_mesh.up,
                      "The mesh's up axis: y (default, glTF's) or z (most CAD and 3D-printing files); a Z-up "

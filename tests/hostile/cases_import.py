@@ -216,6 +216,33 @@ def cases():
                      r"count\.stl: the binary STL header declares 4294967295 triangles",
                      write("count.stl", b"\0" * 80 + struct.pack("<I", 0xFFFFFFFF) + b"\0" * 100)))
 
+    # The import's options (units, scale, up axis, voxel size, fill rule): a bad value is refused
+    # before the mesh is read, naming the option, the value and what it takes.
+    for name, args, message in [
+        ("units-unknown", ["--units", "furlong"], r"--units: furlong not in \{mm,cm,m,in\}"),
+        ("scale-zero", ["--scale", "0"], r"--scale: must be a number > 0, not 0"),
+        ("scale-nan", ["--scale", "nan"], r"--scale: must be a number > 0, not nan"),
+        ("scale-not-a-number", ["--scale", "2m"], r'--scale: must be a number > 0, not "2m"'),
+        ("up-axis-unknown", ["--up", "x"], r"--up: x not in \{y,z\}"),
+        ("voxel-size-negative", ["--voxel-size", "-1"], r"--voxel-size: must be a number > 0, not -1"),
+        ("fill-rule-unknown", ["--fill", "odd"], r"--fill: odd not in \{nonzero,evenodd\}"),
+    ]:
+        c.append(Case(name="option-" + name, args=["import", "{d}/cube.obj", "--out", OUT] + args, exit=105,
+                      message=message, setup=write("cube.obj", cube_obj()), time_s=QUICK_S, mem_mb=MEM_MB))
+    # Values that parse but make no sense for this mesh: refused with what would work.
+    c.append(refused("voxel-size-a-nanometre", "{d}/cube.obj",
+                     r"cube\.obj: at a voxel of .* the mesh \(1 m across\) is \d+ voxels across; .*use --voxel-size",
+                     write("cube.obj", cube_obj()), args=["--voxel-size", "1e-9"], time_s=QUICK_S))
+    c.append(refused("scale-a-million-million", "{d}/cube.obj", r"cube\.obj: the scale .* is outside",
+                     write("cube.obj", cube_obj()), args=["--scale", "1e12"], time_s=QUICK_S))
+    c.append(Case(name="depth-and-voxel-size-together",
+                  args=["import", "{d}/cube.obj", "--out", OUT, "--depth", "8", "--voxel-size", "0.01"], exit=108,
+                  message=r"--depth excludes --voxel-size", setup=write("cube.obj", cube_obj()), time_s=QUICK_S,
+                  mem_mb=MEM_MB))
+    # A Z-up millimetre cube imports at its real size (the option is applied, not only accepted).
+    c.append(imported("cube-in-millimetres-z-up", "{d}/cube.obj", write("cube.obj", cube_obj(scale=40.0)),
+                      args=["--units", "mm", "--up", "z", "--depth", "6"]))
+
     # Item 4: a depth whose tree would not fit is refused at once, saying which depth would.
     c.append(refused("cube-depth-12-does-not-fit", "{d}/cube.obj",
                      r"cube\.obj: depth 12 needs about .* nodes .*; the limit is .*: use --depth 1[01] or less",

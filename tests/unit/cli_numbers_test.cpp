@@ -92,6 +92,18 @@ TEST(CliNumbers, RatesFramesAndTheFrameCount) {
     EXPECT_NE(error_of([] { timeline_frames(10.0, 1e30); }).find("at most 3600000"), std::string::npos);
 }
 
+// --scale and --voxel-size (CLI11's own PositiveNumber printed a range up to 1.8e308).
+TEST(CliNumbers, PositiveNumbers) {
+    EXPECT_EQ(positive_number_problem("0.004"), "");
+    EXPECT_EQ(positive_number_problem("1e3"), "");
+    EXPECT_EQ(positive_number_problem("0"), "must be a number > 0, not 0");
+    EXPECT_EQ(positive_number_problem("-2"), "must be a number > 0, not -2");
+    EXPECT_EQ(positive_number_problem("nan"), "must be a number > 0, not nan");
+    EXPECT_EQ(positive_number_problem("inf"), "must be a number > 0, not inf");
+    EXPECT_EQ(positive_number_problem("2 m"), "must be a number > 0, not \"2 m\"");
+    EXPECT_EQ(positive_number_problem(""), "must be a number > 0, not \"\"");
+}
+
 TEST(CliNumbers, NumbersBeyondAFloatAreRefused) {
     EXPECT_EQ(error_of([] { parse_numbers("1,1e39", "--camera"); }),
               "--camera: 1e39 is beyond the range of a float");
