@@ -25,6 +25,7 @@ void History::add_segment(const JournalRecord& journal) {
     if (open_->order.empty() && open_->heap_before.empty()) open_->heap_before = journal.heap_before;
     std::vector<uint64_t>& seen = open_->seen;
     for (const pv_journal_entry& e : journal.entries) {
+        if (e.node == PV_NONE) continue;  // a hole (Journal drops them; never a bitmap of 2^32 bits)
         const size_t word = e.node / 64;
         const uint64_t bit = uint64_t{1} << (e.node % 64);
         if (word >= seen.size()) seen.resize(std::max(word + 1, 2 * seen.size()), 0);

@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "polyvox/ui/menu.h"
 #include "polyvox/yggdrasil/tool_executer.h"
 
 namespace pv::bench {
@@ -30,18 +31,60 @@ constexpr float kPad = 0.9f;         // how far out the thumb touches the pad
 json vec(glm::vec3 v) { return {v.x, v.y, v.z}; }
 json quat(glm::quat q) { return {q.x, q.y, q.z, q.w}; }  // OpenXR order
 
-// The menu's rows this timeline walks (src/ui/menu.cpp builds them; focus starts on row 0).
-enum TopRow { kToolsRow = 3, kBrushRow = 4, kLayersRow = 5, kEditRow = 6 };
-constexpr int kSizeRow = 2;      // Brush page: Back, lock, Size
-constexpr int kUndoRow = 1;      // Edit page: Back, Undo, Redo
-constexpr int kNewLayerRow = 1;  // Layers page: Back, New layer, voxel size, depth, layers...
-constexpr int kNewDepthRow = 3;
-constexpr int kFirstLayerRow = 4;
-constexpr int kSelectRow = 1;  // Layer page: Back, Select
+// The menu's rows this timeline walks, looked up in the menu model itself (src/ui/menu.cpp) by
+// their keys: a row added to a page (the View page moved Edit down one) must not make the
+// timeline press another. Focus starts on row 0 of each page.
+int row_of(const ui::Menu& menu, const std::string& key) {
+    const std::vector<ui::Element>& rows = menu.elements();
+    for (size_t i = 0; i < rows.size(); ++i)
+        if (rows[i].key == key) return int(i);
+    throw std::logic_error("the menu has no row \"" + key + "\" (painting_timeline.cpp walks it)");
+}
+
+struct MenuRows {
+    int tools = 0, brush = 0, layers = 0, edit = 0;  // the top page
+    int size = 0;                                    // Brush
+    int undo = 0;                                    // Edit
+    int new_layer = 0, new_depth = 0, first_layer = 0;  // Layers, with one layer
+    int select = 0;                                     // a layer's page
+};
+
+MenuRows menu_rows() {
+    ui::MenuContext c;
+    c.tools = {"add"};
+    c.tool = "add";
+    c.layers.push_back(ui::LayerInfo{LayerId{1}, "canvas"});
+    c.selected = LayerId{1};
+    ui::Menu menu;
+    menu.set_context(c);
+    menu.open();
+    MenuRows r;
+    r.tools = row_of(menu, "top/tools");
+    r.brush = row_of(menu, "top/brush");
+    r.layers = row_of(menu, "top/layers");
+    r.edit = row_of(menu, "top/edit");
+    const auto on_page = [&](int top_row, const std::function<void()>& read) {
+        menu.activate(top_row);
+        read();
+        menu.activate(0);  // Back
+    };
+    on_page(r.brush, [&] { r.size = row_of(menu, "brush/width"); });
+    on_page(r.edit, [&] { r.undo = row_of(menu, "edit/undo"); });
+    on_page(r.layers, [&] {
+        r.new_layer = row_of(menu, "layers/new");
+        r.new_depth = row_of(menu, "layers/new_depth");
+        r.first_layer = row_of(menu, "layers/layer1");
+        menu.activate(r.first_layer);
+        r.select = row_of(menu, "layer/select");
+        menu.activate(0);
+    });
+    return r;
+}
 
 class Writer {
 public:
     PaintingTimeline out;
+    const MenuRows rows = menu_rows();
 
     Writer() {
         tip_ = {0.15f, 1.2f, -0.6f};
@@ -156,7 +199,7 @@ public:
         }
     }
     // From the closed menu (focus on "Open menu") to a top-level page.
-    void open_page(TopRow row) {
+    void open_page(int row) {
         close_menu();
         enter();
         down(row);
@@ -164,12 +207,12 @@ public:
     }
 
     void resize_brush(int steps) {
-        open_page(kBrushRow);
-        down(kSizeRow);
+        open_page(rows.brush);
+        down(rows.size);
         sideways(steps);  // each step multiplies the tip by 1.2
     }
     void set_tool(const std::string& name) {
-        open_page(kToolsRow);
+        open_page(rows.tools);
         // The Tools page lists the tool files in sorted order, rows 1..: the row follows the folder.
         const std::vector<ToolInfo> tools = list_tools();
         int row = 1;
@@ -181,23 +224,23 @@ public:
         tool_ = name;
     }
     void undo() {
-        open_page(kEditRow);
-        down(kUndoRow);
+        open_page(rows.edit);
+        down(rows.undo);
         out.events.push_back({TimelineEvent::kUndo, press(), "undo"});
     }
     // A new layer of depth 8 (the menu's default is 10): centred in front of the head; selected.
     void new_layer() {
-        open_page(kLayersRow);
-        down(kNewDepthRow);
+        open_page(rows.layers);
+        down(rows.new_depth);
         sideways(-2);
-        up(kNewDepthRow - kNewLayerRow);
+        up(rows.new_depth - rows.new_layer);
         out.events.push_back({TimelineEvent::kNewLayer, press(), "new layer"});
     }
     void select_layer(int index) {
-        open_page(kLayersRow);
-        down(kFirstLayerRow + index);
+        open_page(rows.layers);
+        down(rows.first_layer + index);
         enter();
-        down(kSelectRow);
+        down(rows.select);
         out.events.push_back({TimelineEvent::kSelectLayer, press(), "layer " + std::to_string(index)});
     }
 

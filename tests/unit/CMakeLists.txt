@@ -32,6 +32,8 @@ if(POLYVOX_HAVE_OPENVDB)
   target_link_libraries(vdb_export_test PRIVATE polyvox_openvdb)
 endif()
 # Stroke scripts, input timelines and command-line numbers read from hostile input (issue 15).
+# A stroke's undo record on the host: first before-images, in order, deduplicated by a bitmap.
+polyvox_add_test(NAME history_record_test LABEL unit SOURCES history_record_test.cpp LIBS polyvox_interchange)
 polyvox_add_test(NAME replay_reader_test LABEL unit SOURCES replay_reader_test.cpp LIBS polyvox_interchange)
 polyvox_add_test(NAME input_timeline_reader_test LABEL unit SOURCES input_timeline_reader_test.cpp LIBS polyvox_input)
 polyvox_add_test(NAME cli_numbers_test LABEL unit SOURCES cli_numbers_test.cpp LIBS polyvox_scene_commands)
