@@ -42,9 +42,9 @@ int row_of(const ui::Menu& menu, const std::string& key) {
 }
 
 struct MenuRows {
-    int tools = 0, brush = 0, layers = 0, edit = 0;  // the top page
-    int size = 0;                                    // Brush
-    int undo = 0;                                    // Edit
+    int tools = 0, brush = 0, layers = 0, edit = 0;     // the top page
+    int size = 0;                                       // Brush
+    int undo = 0;                                       // Edit
     int new_layer = 0, new_depth = 0, first_layer = 0;  // Layers, with one layer
     int select = 0;                                     // a layer's page
 };
