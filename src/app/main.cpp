@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cli_numbers.h"
 #include "device_report.h"
 #include "polyvox/core/data_root.h"
 #include "polyvox/xr/runtime_probe.h"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
         "--cl-device", info.cl_device,
         "Use the OpenCL device whose platform or device name contains this text (also POLYVOX_CL_DEVICE)");
     app.add_option("--heap-sets", info.heap_sets, "Number of heap sets (default: derived from the device)")
-        ->check(CLI::PositiveNumber);
+        ->check(pv::app::positive_number_problem, "N > 0");
     pv::app::RenderOptions render;
     CLI::App* render_cmd = pv::app::add_render_command(app, render);
     pv::app::SessionOptions session;

@@ -69,4 +69,7 @@ def cases():
     c.append(option_case("render-select-past-the-scene", ["render", "--scene", "builtin:voxel", "--select", "7"],
                          r"--select: the scene has 1 SVO \(0 to 0\), not 7", time_s=60, mem_mb=4096,
                          writes=CACHES))
+    # A count that must be positive says so (CLI11's own check printed a range up to 1.8e308).
+    c.append(option_case("info-heap-sets-zero", ["--info", "--heap-sets", "0"],
+                         r"--heap-sets: must be a number > 0, not 0", exit=105))
     return c
